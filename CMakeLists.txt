@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(feedsim VERSION 0.1.0 LANGUAGES CXX)
+
+# Build options (Box2D style): viewer, tests, benchmarks, sanitizers.
+option(FEEDSIM_VIEWER "Build the interactive viewer (needs GLFW, OpenGL, Dear ImGui)" ON)
+option(FEEDSIM_TESTS "Build the GoogleTest unit tests and register CTest scenarios" ON)
+option(FEEDSIM_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(FEEDSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(FEEDSIM_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(FEEDSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+# Determinism: no fused multiply-add contraction, so results do not depend on the CPU's FMA unit.
+add_compile_options(-ffp-contract=off)
+if(FEEDSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- Dependencies: Debian packages only (tools/setup.sh installs them) -----------------------
+find_package(PkgConfig REQUIRED)
+# Bullet's double-precision build (libbullet-dev ships bullet-float64.pc); defines BT_USE_DOUBLE_PRECISION.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+find_package(assimp REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+
+add_subdirectory(engine)
+add_subdirectory(src)
+add_subdirectory(tools)
+
+if(FEEDSIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

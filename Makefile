@@ -1,0 +1,40 @@
+# Thin wrapper around CMake/CTest. The two commands a newcomer needs: `make demo`, `make test`.
+BUILD   ?= build
+JOBS    ?= $(shell nproc)
+CMAKE_FLAGS ?=
+
+.PHONY: setup configure build demo test asan clean assets
+
+setup:
+	@tools/setup.sh
+
+$(BUILD)/CMakeCache.txt:
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) >/dev/null
+
+configure: $(BUILD)/CMakeCache.txt
+
+# Incremental build into build/ (binary: build/bin/feedsim).
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+# Set-up, Release build, default headless session and its summary.
+demo: setup
+	@$(MAKE) --no-print-directory build
+	@$(BUILD)/bin/feedsim demo
+
+# Set-up, build, every test through CTest.
+test: setup
+	@$(MAKE) --no-print-directory build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The same tests under AddressSanitizer + UndefinedBehaviorSanitizer, in build-asan/.
+asan: setup
+	@$(MAKE) --no-print-directory build BUILD=build-asan CMAKE_FLAGS="-DFEEDSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+	@cd build-asan && ctest --output-on-failure -j $(JOBS)
+
+# Regenerate the generated assets (URDF, meshes, plates) into assets/.
+assets: build
+	@$(BUILD)/bin/feedsim-assetgen assets
+
+clean:
+	rm -rf $(BUILD) build-asan

@@ -1,0 +1,12 @@
+# The feedsim engine library. Public headers: engine/include/feedsim/; internals in engine/src/.
+file(GLOB_RECURSE FEEDSIM_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(feedsim_engine STATIC ${FEEDSIM_ENGINE_SOURCES})
+target_include_directories(feedsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Third-party headers are SYSTEM so that -Wall -Wextra stays about our own code.
+target_link_libraries(feedsim_engine PUBLIC Eigen3::Eigen PkgConfig::BULLET
+                                     PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp
+                                             PkgConfig::LUA)
+get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
+set_target_properties(PkgConfig::BULLET PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_bullet_inc}")
+target_compile_definitions(feedsim_engine PUBLIC FEEDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

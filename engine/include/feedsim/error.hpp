@@ -1,0 +1,46 @@
+// Errors and results: the one place where failures are described (MuJoCo-style strings, no
+// exception crosses a module boundary). Messages carry their place: "file:line: what".
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace feedsim {
+
+// A failure: a human-readable message that already names the file, line or field at fault.
+struct Error {
+  std::string message;  // e.g. "assets/x.urdf:42: <joint name=\"elbow\">: missing <axis>"
+};
+
+// Either a value or an Error (BehaviorTree.CPP's Expected<T>); test with ok() before value().
+template <typename T>
+class Result {
+ public:
+  Result(T value) : v_(std::move(value)) {}                // NOLINT: implicit by design
+  Result(Error error) : v_(std::move(error)) {}            // NOLINT: implicit by design
+  bool ok() const { return std::holds_alternative<T>(v_); }
+  explicit operator bool() const { return ok(); }
+  T& value() & { return std::get<T>(v_); }
+  const T& value() const& { return std::get<T>(v_); }
+  T&& value() && { return std::get<T>(std::move(v_)); }
+  const Error& error() const { return std::get<Error>(v_); }
+  T& operator*() { return value(); }
+  const T& operator*() const { return value(); }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+
+ private:
+  std::variant<T, Error> v_;
+};
+
+// Result of an operation with no value: an optional Error (empty = success).
+using Status = std::optional<Error>;
+
+// Builds an Error from parts: fail("file.urdf", 12, "missing <axis>") -> "file.urdf:12: missing <axis>".
+Error fail(const std::string& file, int line, const std::string& what);
+// Builds an Error without a line: fail("file.urdf", "no <robot> element") -> "file.urdf: no <robot> element".
+Error fail(const std::string& file, const std::string& what);
+
+}  // namespace feedsim

@@ -1,0 +1,66 @@
+// The physics state: a double-precision Bullet world (btMultiBodyDynamicsWorld) holding robots
+// as fixed-base btMultiBody articulations and static scene bodies. Built from immutable models;
+// the world is the mutable state. Frames: `T_world_*` (world z up, m). Bullet stays private.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "feedsim/error.hpp"
+#include "feedsim/geom.hpp"
+#include "feedsim/model.hpp"
+
+namespace feedsim {
+
+// World settings with defaults; the scene issues will grow this.
+struct PhysicsDef {
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, world frame
+  double collision_margin = 0.001;           // m; Bullet's 0.04 default is for metre-sized bodies
+  int max_hull_vertices = 64;                // convex hulls of meshes are simplified to this
+};
+
+// What was built for one robot, for summaries and tests.
+struct RobotBuildInfo {
+  int bullet_links = 0;         // btMultiBody links (all non-root URDF links)
+  int collision_shapes = 0;     // primitive or hull shapes across all links
+  int hull_vertices = 0;        // total vertices of the simplified convex hulls
+};
+
+class PhysicsWorld {
+ public:
+  explicit PhysicsWorld(const PhysicsDef& def = {});
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // Adds `model` as a fixed-base articulation with its root link at T_world_root; returns the
+  // robot id. Meshes become simplified convex hulls. `model` must outlive this world.
+  Result<int> addRobot(const RobotModel& model, const Eigen::Isometry3d& T_world_root);
+  const RobotBuildInfo& robotInfo(int robot) const;
+
+  // Sets joint positions (size nq, model q order) with zero velocities and updates link poses.
+  void setJointPositions(int robot, const Eigen::VectorXd& q);
+  // Current joint positions (size nq).
+  Eigen::VectorXd jointPositions(int robot) const;
+  // Pose of a URDF link frame in the world, read from the Bullet multibody.
+  Eigen::Isometry3d linkPose(int robot, int link) const;
+
+  // Adds a static triangle-mesh body (concave allowed) at T_world_body; returns its body id.
+  int addStaticMesh(const std::string& name, const geom::TriMesh& mesh, const Eigen::Isometry3d& T_world_body);
+  // Adds a static box (full extents, m) at T_world_body; returns its body id.
+  int addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& T_world_body);
+  // Number of static bodies.
+  int staticBodyCount() const;
+
+  // Advances the simulation by dt seconds (one fixed physics step).
+  void step(double dt);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace feedsim

@@ -1,0 +1,126 @@
+// Mesh URIs and mesh files (assimp). The only file that includes assimp.
+#include "feedsim/mesh_io.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/config.h>
+
+namespace fs = std::filesystem;
+
+namespace feedsim {
+namespace {
+
+bool isFile(const std::string& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
+std::vector<std::string> splitColon(const char* s) {
+  std::vector<std::string> out;
+  if (!s) return out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ':'))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, bool separate,
+             std::vector<geom::TriMesh>& out) {
+  const aiMatrix4x4 T = parent * node->mTransformation;
+  for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+    const aiMesh* m = scene->mMeshes[node->mMeshes[k]];
+    if (separate || out.empty()) {
+      out.emplace_back();
+      out.back().name = m->mName.length ? m->mName.C_Str() : node->mName.C_Str();
+    }
+    geom::TriMesh& dst = out.back();
+    const int base = static_cast<int>(dst.vertices.size());
+    for (unsigned v = 0; v < m->mNumVertices; ++v) {
+      const aiVector3D p = T * m->mVertices[v];
+      dst.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      const aiFace& face = m->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      dst.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                               base + static_cast<int>(face.mIndices[1]),
+                               base + static_cast<int>(face.mIndices[2])});
+    }
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], T, separate, out);
+}
+
+Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) {
+  if (!isFile(path)) return fail(path, "mesh file not found");
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_SortByPType | aiProcess_FindDegenerates;
+  const aiScene* scene = importer.ReadFile(path, flags);
+  if (!scene || !scene->mRootNode)
+    return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
+  std::vector<geom::TriMesh> out;
+  collect(scene, scene->mRootNode, aiMatrix4x4(), separate, out);
+  size_t tris = 0;
+  for (const auto& m : out) tris += m.triangles.size();
+  if (tris == 0) return fail(path, "mesh has no triangles");
+  return out;
+}
+
+}  // namespace
+
+Result<ResolvedUri> resolveMeshUri(const std::string& uri, const std::string& base_dir,
+                                   const PackagePaths& paths) {
+  ResolvedUri r;
+  auto tryPath = [&r](const std::string& p) {
+    r.tried.push_back(p);
+    if (r.path.empty() && isFile(p)) r.path = p;
+  };
+  const std::string pkg = "package://", file = "file://";
+  if (uri.rfind(pkg, 0) == 0) {
+    const std::string rest = uri.substr(pkg.size());
+    const size_t slash = rest.find('/');
+    if (slash == std::string::npos || slash == 0)
+      return Error{"mesh URI '" + uri + "': expected package://NAME/path"};
+    const std::string name = rest.substr(0, slash), rel = rest.substr(slash + 1);
+    std::vector<std::string> dirs = paths.dirs;
+    if (paths.use_ros_package_path)
+      for (const auto& d : splitColon(std::getenv("ROS_PACKAGE_PATH"))) dirs.push_back(d);
+    for (const auto& d : dirs) {
+      fs::path dir = fs::path(d).lexically_normal();
+      if (dir.filename().empty()) dir = dir.parent_path();  // "pkg/" -> "pkg"
+      if (dir.filename() == name) tryPath((dir / rel).string());
+      tryPath((dir / name / rel).string());
+    }
+    if (dirs.empty()) r.tried.push_back("(no package folders: give --package-path DIR or set ROS_PACKAGE_PATH)");
+    return r;
+  }
+  if (uri.rfind(file, 0) == 0) {
+    const std::string p = uri.substr(file.size());
+    tryPath(fs::path(p).is_absolute() ? p : (fs::path(base_dir) / p).string());
+    return r;
+  }
+  const size_t scheme = uri.find("://");
+  if (scheme != std::string::npos)
+    return Error{"mesh URI '" + uri + "': unsupported scheme '" + uri.substr(0, scheme) +
+                 "://' (use a path, file:// or package://)"};
+  tryPath(fs::path(uri).is_absolute() ? uri : (fs::path(base_dir) / uri).string());
+  return r;
+}
+
+Result<geom::TriMesh> loadMeshFile(const std::string& path) {
+  auto r = load(path, false);
+  if (!r) return r.error();
+  return std::move(r.value().front());
+}
+
+Result<std::vector<geom::TriMesh>> loadMeshRegions(const std::string& path) { return load(path, true); }
+
+}  // namespace feedsim

@@ -1,0 +1,237 @@
+// PhysicsWorld: robots as btMultiBody, static bodies, stepping.
+#include "feedsim/physics.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "physics/shapes.hpp"
+
+namespace feedsim {
+
+using physics::fromBt;
+using physics::toBt;
+
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+
+btQuaternion btQuat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+
+// Bullet places each link frame at the centre of mass along the principal axes of inertia:
+// T_link_com (in the URDF link frame) and the principal moments.
+struct ComFrame {
+  Eigen::Isometry3d T_link_com = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d moments = Eigen::Vector3d::Zero();
+};
+
+ComFrame comFrame(const Inertial& in) {
+  ComFrame f;
+  if (in.mass <= 0.0) return f;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(in.inertia);
+  Eigen::Matrix3d R = es.eigenvectors();
+  if (R.determinant() < 0) R.col(2) = -R.col(2);
+  f.T_link_com = in.T_link_inertial;
+  f.T_link_com.linear() = in.T_link_inertial.linear() * R;
+  f.moments = es.eigenvalues().cwiseMax(0.0);
+  return f;
+}
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  PhysicsDef def;
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  physics::ShapeStore shapes;
+
+  struct Robot {
+    const RobotModel* model = nullptr;
+    std::unique_ptr<btMultiBody> body;
+    std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+    std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+    std::vector<ComFrame> com;  // per URDF link
+    RobotBuildInfo info;
+  };
+  std::vector<Robot> robots;
+  std::vector<std::unique_ptr<btCollisionObject>> statics;
+
+  explicit Impl(const PhysicsDef& d) : def(d) { world.setGravity(bt(d.gravity)); }
+
+  ~Impl() {
+    for (auto& r : robots) {
+      for (auto& c : r.limits) world.removeMultiBodyConstraint(c.get());
+      for (auto& c : r.colliders) world.removeCollisionObject(c.get());
+      world.removeMultiBody(r.body.get());
+    }
+    for (auto& s : statics) world.removeCollisionObject(s.get());
+  }
+
+  // Compound of the link's collision elements, in the link's Bullet (COM) frame.
+  btCollisionShape* linkShape(const RobotModel& m, const Link& link, const ComFrame& com, RobotBuildInfo& info) {
+    if (link.collisions.empty()) return nullptr;
+    auto* compound = shapes.keep(new btCompoundShape(true, static_cast<int>(link.collisions.size())));
+    for (const Geometry& g : link.collisions) {
+      btCollisionShape* s = physics::makeConvexShape(g, m, def.collision_margin, def.max_hull_vertices,
+                                                     shapes, info.hull_vertices);
+      if (!s) continue;
+      compound->addChildShape(toBt(com.T_link_com.inverse() * g.T_link_geom), s);
+      ++info.collision_shapes;
+    }
+    compound->setMargin(def.collision_margin);
+    return compound->getNumChildShapes() ? compound : nullptr;
+  }
+
+  void updatePoses(Robot& r) {
+    btAlignedObjectArray<btQuaternion> q;
+    btAlignedObjectArray<btVector3> p;
+    r.body->forwardKinematics(q, p);
+    r.body->updateCollisionObjectWorldTransforms(q, p);
+  }
+};
+
+PhysicsWorld::PhysicsWorld(const PhysicsDef& def) : impl_(std::make_unique<Impl>(def)) {}
+PhysicsWorld::~PhysicsWorld() = default;
+
+Result<int> PhysicsWorld::addRobot(const RobotModel& m, const Eigen::Isometry3d& T_world_root) {
+  if (m.links.empty()) return Error{"addRobot: model '" + m.name + "' has no links"};
+  Impl::Robot r;
+  r.model = &m;
+  const int n = static_cast<int>(m.links.size()) - 1;
+  r.com.reserve(m.links.size());
+  for (const Link& l : m.links) r.com.push_back(comFrame(l.inertial));
+
+  const ComFrame& base = r.com[0];
+  r.body = std::make_unique<btMultiBody>(n, m.links[0].inertial.mass, bt(base.moments), true, false);
+  r.body->setBaseWorldTransform(toBt(T_world_root * base.T_link_com));
+
+  for (int i = 1; i <= n; ++i) {
+    const Link& link = m.links[static_cast<size_t>(i)];
+    const Joint& j = m.joints[static_cast<size_t>(link.parent_joint)];
+    const ComFrame& pc = r.com[static_cast<size_t>(j.parent_link)];
+    const ComFrame& cc = r.com[static_cast<size_t>(i)];
+    // Joint frame in the parent's COM frame, and the child's COM frame in the joint frame.
+    const Eigen::Isometry3d A = pc.T_link_com.inverse() * j.T_parent_joint;
+    const Eigen::Isometry3d& B = cc.T_link_com;
+    const btQuaternion rotParentToThis = btQuat((A.linear() * B.linear()).transpose());
+    const btVector3 parentComToPivot = bt(A.translation());
+    const btVector3 pivotToCom = bt(B.linear().transpose() * B.translation());
+    const btVector3 axis = bt(B.linear().transpose() * j.axis);
+    const int li = i - 1, parent = j.parent_link - 1;
+    const double mass = link.inertial.mass;
+    switch (j.type) {
+      case JointType::Fixed:
+        r.body->setupFixed(li, mass, bt(cc.moments), parent, rotParentToThis, parentComToPivot, pivotToCom);
+        break;
+      case JointType::Revolute:
+      case JointType::Continuous:
+        r.body->setupRevolute(li, mass, bt(cc.moments), parent, rotParentToThis, axis, parentComToPivot,
+                              pivotToCom, true);
+        break;
+      case JointType::Prismatic:
+        r.body->setupPrismatic(li, mass, bt(cc.moments), parent, rotParentToThis, axis, parentComToPivot,
+                               pivotToCom, true);
+        break;
+    }
+  }
+  r.body->finalizeMultiDof();
+  r.body->setHasSelfCollision(false);
+  impl_->world.addMultiBody(r.body.get());
+
+  for (int i = 0; i <= n; ++i) {
+    btCollisionShape* shape = impl_->linkShape(m, m.links[static_cast<size_t>(i)], r.com[static_cast<size_t>(i)], r.info);
+    if (!shape) continue;
+    auto col = std::make_unique<btMultiBodyLinkCollider>(r.body.get(), i - 1);
+    col->setCollisionShape(shape);
+    impl_->world.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+    if (i == 0) r.body->setBaseCollider(col.get());
+    else r.body->getLink(i - 1).m_collider = col.get();
+    r.colliders.push_back(std::move(col));
+  }
+  for (int i = 1; i <= n; ++i) {
+    const Joint& j = m.joints[static_cast<size_t>(m.links[static_cast<size_t>(i)].parent_joint)];
+    if (!j.limited) continue;
+    auto c = std::make_unique<btMultiBodyJointLimitConstraint>(r.body.get(), i - 1, j.lower, j.upper);
+    impl_->world.addMultiBodyConstraint(c.get());
+    r.limits.push_back(std::move(c));
+  }
+  r.info.bullet_links = n;
+  impl_->updatePoses(r);
+  impl_->robots.push_back(std::move(r));
+  return static_cast<int>(impl_->robots.size()) - 1;
+}
+
+const RobotBuildInfo& PhysicsWorld::robotInfo(int robot) const { return impl_->robots[static_cast<size_t>(robot)].info; }
+
+void PhysicsWorld::setJointPositions(int robot, const Eigen::VectorXd& q) {
+  Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
+  const RobotModel& m = *r.model;
+  for (size_t i = 1; i < m.links.size(); ++i) {
+    const Joint& j = m.joints[static_cast<size_t>(m.links[i].parent_joint)];
+    if (j.q_index < 0) continue;
+    r.body->setJointPos(static_cast<int>(i) - 1, q[j.q_index]);
+    r.body->setJointVel(static_cast<int>(i) - 1, 0.0);
+  }
+  impl_->updatePoses(r);
+}
+
+Eigen::VectorXd PhysicsWorld::jointPositions(int robot) const {
+  const Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
+  const RobotModel& m = *r.model;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq);
+  for (size_t i = 1; i < m.links.size(); ++i) {
+    const Joint& j = m.joints[static_cast<size_t>(m.links[i].parent_joint)];
+    if (j.q_index >= 0) q[j.q_index] = r.body->getJointPos(static_cast<int>(i) - 1);
+  }
+  return q;
+}
+
+Eigen::Isometry3d PhysicsWorld::linkPose(int robot, int link) const {
+  const Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
+  const btTransform T_world_com = link == 0 ? r.body->getBaseWorldTransform()
+                                            : r.body->getLink(link - 1).m_cachedWorldTransform;
+  return fromBt(T_world_com) * r.com[static_cast<size_t>(link)].T_link_com.inverse();
+}
+
+int PhysicsWorld::addStaticMesh(const std::string& name, const geom::TriMesh& mesh, const Eigen::Isometry3d& T) {
+  auto obj = std::make_unique<btCollisionObject>();
+  obj->setCollisionShape(physics::makeStaticMeshShape(mesh, impl_->def.collision_margin, impl_->shapes));
+  obj->setWorldTransform(toBt(T));
+  obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+  (void)name;
+  impl_->world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
+                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  impl_->statics.push_back(std::move(obj));
+  return static_cast<int>(impl_->statics.size()) - 1;
+}
+
+int PhysicsWorld::addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& T) {
+  auto obj = std::make_unique<btCollisionObject>();
+  auto* shape = impl_->shapes.keep(new btBoxShape(bt(size / 2)));
+  shape->setMargin(impl_->def.collision_margin);
+  obj->setCollisionShape(shape);
+  obj->setWorldTransform(toBt(T));
+  obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+  (void)name;
+  impl_->world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
+                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  impl_->statics.push_back(std::move(obj));
+  return static_cast<int>(impl_->statics.size()) - 1;
+}
+
+int PhysicsWorld::staticBodyCount() const { return static_cast<int>(impl_->statics.size()); }
+
+void PhysicsWorld::step(double dt) { impl_->world.stepSimulation(dt, 0, dt); }
+
+}  // namespace feedsim

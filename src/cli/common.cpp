@@ -1,0 +1,39 @@
+#include "cli/common.hpp"
+
+#include <iostream>
+
+namespace feedsim::cli {
+
+int reportError(const std::string& message) {
+  std::cerr << "feedsim: error: " << message << "\n";
+  return kExitFailure;
+}
+
+bool parseOrExit(const CommandSpec& spec, int argc, const char* const* argv, int first,
+                 ParsedArgs& out, int& exit_code) {
+  auto parsed = parseArgs(spec, argc, argv, first);
+  if (!parsed) {
+    std::cerr << parsed.error().message << "\n";
+    exit_code = kExitUsage;
+    return false;
+  }
+  if (parsed->help) {
+    std::cout << helpText(spec);
+    exit_code = kExitOk;
+    return false;
+  }
+  out = std::move(parsed.value());
+  return true;
+}
+
+OptionSpec packagePathOption() {
+  return {"package-path", "DIR", "folder holding ROS packages for package:// URIs (also ROS_PACKAGE_PATH)", true};
+}
+
+Result<RobotModel> loadModel(const std::string& path, const ParsedArgs& args) {
+  UrdfOptions opt;
+  opt.packages.dirs = args.all("package-path");
+  return loadUrdfFile(path, opt);
+}
+
+}  // namespace feedsim::cli

@@ -1,0 +1,11 @@
+// The feedsim subcommands. Each takes the full argv and the index of its first own argument and
+// returns the process exit code: 0 success, 1 failure (bad input, load error), 2 usage error.
+#pragma once
+
+namespace feedsim::cli {
+
+int cmdCheck(int argc, const char* const* argv, int first);
+int cmdFk(int argc, const char* const* argv, int first);
+int cmdDemo(int argc, const char* const* argv, int first);
+
+}  // namespace feedsim::cli

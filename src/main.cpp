@@ -1,0 +1,44 @@
+// feedsim: simulator of a semi-automated feeding mode for a JACO2 assistive arm.
+#include <cstring>
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "commands/commands.hpp"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int, const char* const*, int);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"check", feedsim::cli::cmdCheck, "load a URDF and its meshes into Bullet and print what was built"},
+    {"fk", feedsim::cli::cmdFk, "forward kinematics from the Bullet multibody"},
+    {"demo", feedsim::cli::cmdDemo, "load the default scene and print its summary"},
+};
+
+void usage(std::ostream& os) {
+  os << "usage: feedsim COMMAND [options]   (feedsim COMMAND --help for its options)\n\ncommands:\n";
+  for (const auto& c : kCommands) os << "  " << c.name << std::string(10 - std::strlen(c.name), ' ') << c.summary << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(std::cerr);
+    return feedsim::cli::kExitUsage;
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    usage(std::cout);
+    return feedsim::cli::kExitOk;
+  }
+  for (const auto& c : kCommands)
+    if (cmd == c.name) return c.run(argc, argv, 2);
+  std::cerr << "feedsim: unknown command '" << cmd << "'\n";
+  usage(std::cerr);
+  return feedsim::cli::kExitUsage;
+}

@@ -1,0 +1,17 @@
+# Unit tests (GoogleTest) and command-line tests, all run by CTest (`make test`).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# feedsim_add_test(NAME SOURCES... [INCLUDES dirs...]): one GoogleTest executable, its tests
+# registered individually with CTest; they run with the project root as working directory.
+function(feedsim_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;INCLUDES" ${ARGN})
+  add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_util.cpp)
+  target_link_libraries(${name} PRIVATE feedsim_engine GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${T_INCLUDES})
+  target_compile_definitions(${name} PRIVATE FEEDSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+feedsim_add_test(kinematics_test SOURCES kinematics_test.cpp)
+add_dependencies(kinematics_test feedsim)

@@ -1,0 +1,35 @@
+// Shared helpers for tests: running the feedsim binaries, temporary files, the Kinova fixture.
+#pragma once
+
+#include <string>
+
+namespace feedsim::test {
+
+struct CommandResult {
+  int exit_code = -1;     // process exit status (-1 if it did not exit normally)
+  std::string out, err;   // captured stdout and stderr
+};
+
+// Runs `args` (a shell-quoted string) with build/bin/ binaries, capturing both streams.
+CommandResult run(const std::string& binary, const std::string& args);
+// A fresh empty folder under the system temp dir, removed at process exit.
+std::string tempDir();
+// Writes text to path (creating folders); returns path.
+std::string writeFile(const std::string& path, const std::string& text);
+// Reads a whole file ("" if missing).
+std::string readFile(const std::string& path);
+// Kinova's own j2n6s300 fixture folder (../shared/fixtures/kinova-j2n6s300), or "" if absent.
+std::string kinovaFixture();
+// Kinova's URDF inside the fixture.
+std::string kinovaUrdf();
+// Our JACO2 URDF (assets/jaco/j2n6s300.urdf).
+inline const char* kOurUrdf = "assets/jaco/j2n6s300.urdf";
+
+}  // namespace feedsim::test
+
+// Skips the current test with a message when Kinova's fixture is not beside the project.
+#define FEEDSIM_REQUIRE_KINOVA_FIXTURE()                                                        \
+  do {                                                                                        \
+    if (feedsim::test::kinovaFixture().empty())                                               \
+      GTEST_SKIP() << "Kinova's fixture ../shared/fixtures/kinova-j2n6s300 is absent; skipped"; \
+  } while (0)

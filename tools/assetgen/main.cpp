@@ -1,0 +1,20 @@
+// feedsim-assetgen OUTDIR: writes all generated assets under OUTDIR (normally assets/).
+#include <iostream>
+
+#include "assetgen.hpp"
+
+int main(int argc, char** argv) {
+  if (argc != 2 || std::string(argv[1]) == "--help") {
+    std::cerr << "usage: feedsim-assetgen OUTDIR   (writes jaco/, utensils/, plates/, head/, table/)\n";
+    return argc == 2 ? 0 : 2;
+  }
+  std::vector<std::string> written;
+  for (auto* writer : {feedsim::assetgen::writeJacoAssets, feedsim::assetgen::writeSceneAssets}) {
+    if (feedsim::Status s = writer(argv[1], written)) {
+      std::cerr << "feedsim-assetgen: error: " << s->message << "\n";
+      return 1;
+    }
+  }
+  for (const auto& w : written) std::cout << w << "\n";
+  return 0;
+}

@@ -1,0 +1,215 @@
+// The default tool declared in tool_geometry.hpp: holder, spoon (bowl of thin boxes that leaves a
+// real cavity) and pusher, with mass properties computed from the collision boxes.
+#include "tool_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace feedsim::assetgen {
+namespace {
+
+Eigen::Isometry3d translation(double x, double y, double z) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+
+// Axis-aligned box piece centred at (x, y, z) of the link frame.
+BoxPiece alignedBox(const Eigen::Vector3d& half, double x, double y, double z) {
+  return {half, translation(x, y, z)};
+}
+
+// Mass, centre of mass and inertia of uniform-density boxes of total `mass` (kg): each box gets
+// mass in proportion to its volume; inertias are summed about the common com (parallel axes).
+void setMassFromBoxes(PartGeometry& part, double mass) {
+  double total_volume = 0.0;
+  for (const auto& b : part.collision) total_volume += 8.0 * b.half.prod();
+  part.mass = mass;
+  part.com = Eigen::Vector3d::Zero();
+  part.inertia = Eigen::Matrix3d::Zero();
+  if (total_volume <= 0.0) return;
+  for (const auto& b : part.collision) part.com += mass * (8.0 * b.half.prod() / total_volume) * b.pose.translation();
+  part.com /= mass;
+  for (const auto& b : part.collision) {
+    const double m = mass * 8.0 * b.half.prod() / total_volume;
+    const Eigen::Vector3d h2 = b.half.cwiseProduct(b.half);
+    const Eigen::Matrix3d local =
+        Eigen::Vector3d(h2.y() + h2.z(), h2.x() + h2.z(), h2.x() + h2.y()).asDiagonal() * (m / 3.0);
+    const Eigen::Matrix3d R = b.pose.linear();
+    const Eigen::Vector3d d = b.pose.translation() - part.com;
+    part.inertia += R * local * R.transpose() + m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  part.inertia = 0.5 * (part.inertia + part.inertia.transpose());
+}
+
+// A point of an elliptic "lathe" profile: ring semi-axes ex (local x), ey (local y) at height h.
+struct EllipseRing {
+  double ex, ey, h;  // m
+};
+
+// Closed surface swept by elliptic rings about local +z; starts and ends with poles (ex = ey = 0)
+// and runs with the solid on its left (as a counter-clockwise (r, z) profile), so CCW outward.
+geom::TriMesh ellipticLathe(const std::vector<EllipseRing>& p, int segments) {
+  geom::TriMesh m;
+  const int n = static_cast<int>(p.size());
+  m.vertices.emplace_back(0.0, 0.0, p.front().h);
+  for (int k = 1; k < n - 1; ++k) {
+    for (int j = 0; j < segments; ++j) {
+      const double a = 2.0 * std::numbers::pi * j / segments;
+      const EllipseRing& r = p[static_cast<size_t>(k)];
+      m.vertices.emplace_back(r.ex * std::cos(a), r.ey * std::sin(a), r.h);
+    }
+  }
+  const int north = static_cast<int>(m.vertices.size());
+  m.vertices.emplace_back(0.0, 0.0, p.back().h);
+  auto ring = [segments](int k, int j) { return 1 + (k - 1) * segments + (j % segments); };
+  for (int j = 0; j < segments; ++j) m.triangles.push_back({0, ring(1, j + 1), ring(1, j)});
+  for (int k = 1; k < n - 2; ++k) {
+    for (int j = 0; j < segments; ++j) {
+      const int a = ring(k, j), b = ring(k, j + 1), c = ring(k + 1, j + 1), d = ring(k + 1, j);
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({a, c, d});
+    }
+  }
+  for (int j = 0; j < segments; ++j) m.triangles.push_back({north, ring(n - 2, j), ring(n - 2, j + 1)});
+  return m;
+}
+
+// The bowl's inner polygon corner i on the rim (top = true) or on the cavity floor, spoon frame.
+// Corners sit on ellipses at angles pi/2 + pi/N + 2 pi i / N, so a flat edge faces +z (the front).
+Eigen::Vector3d bowlCorner(const ToolDims& d, int i, bool top) {
+  const int n = d.bowl_slabs;
+  const double phi = 0.5 * std::numbers::pi + std::numbers::pi / n + 2.0 * std::numbers::pi * i / n;
+  const double s = top ? 1.0 : 1.0 / d.bowl_flare;
+  const double y = top ? d.bowl_rim_y : d.bowl_rim_y - d.bowl_depth;
+  return {s * d.bowl_half_width * std::cos(phi), y, d.bowl_centre_z + s * d.bowl_half_length * std::sin(phi)};
+}
+
+// Side-wall slab i: a thin box whose inner face contains the planar trapezoid between corners i
+// and i+1 (floor edge and rim edge) and which extends `bowl_wall` outwards from it.
+BoxPiece wallSlab(const ToolDims& d, int i) {
+  const Eigen::Vector3d p0 = bowlCorner(d, i, false), p1 = bowlCorner(d, i + 1, false);
+  const Eigen::Vector3d q0 = bowlCorner(d, i, true), q1 = bowlCorner(d, i + 1, true);
+  Eigen::Vector3d u = (p1 - p0).normalized();
+  const Eigen::Vector3d w = q0 - p0;
+  const Eigen::Vector3d v = (w - w.dot(u) * u).normalized();  // up the wall, in its plane
+  Eigen::Vector3d n = u.cross(v);
+  const Eigen::Vector3d radial(0.5 * (p0 + p1).x(), 0.0, 0.5 * (p0 + p1).z() - d.bowl_centre_z);
+  if (n.dot(radial) < 0.0) {  // make n point out of the bowl, keeping (u, v, n) right-handed
+    u = -u;
+    n = -n;
+  }
+  double lo = 0.0, hi = 0.0;  // extent along u covering both the floor edge and the rim edge
+  for (const Eigen::Vector3d& c : {p0, p1, q0, q1}) {
+    lo = std::min(lo, (c - p0).dot(u));
+    hi = std::max(hi, (c - p0).dot(u));
+  }
+  constexpr double kOverlap = 2e-4;  // slabs overlap a little along u so their seams are closed
+  lo -= kOverlap;
+  hi += kOverlap;
+  const double height = w.dot(v);
+  BoxPiece b;
+  b.half = Eigen::Vector3d(0.5 * (hi - lo), 0.5 * height, 0.5 * d.bowl_wall);
+  b.pose = Eigen::Isometry3d::Identity();
+  b.pose.linear().col(0) = u;
+  b.pose.linear().col(1) = v;
+  b.pose.linear().col(2) = n;
+  b.pose.translation() = p0 + 0.5 * (lo + hi) * u + 0.5 * height * v + 0.5 * d.bowl_wall * n;
+  return b;
+}
+
+// Half extents of the cavity floor polygon about the bowl centre: {max |x|, max |z - centre|}.
+Eigen::Vector2d floorPolygonHalf(const ToolDims& d) {
+  Eigen::Vector2d h = Eigen::Vector2d::Zero();
+  for (int i = 0; i < d.bowl_slabs; ++i) {
+    const Eigen::Vector3d c = bowlCorner(d, i, false);
+    h = h.cwiseMax(Eigen::Vector2d(std::abs(c.x()), std::abs(c.z() - d.bowl_centre_z)));
+  }
+  return h;
+}
+
+// Visual bowl: a thin-walled solid (flat cavity floor, straight flared walls, flat rim) matching
+// the boxes: inner surface through the polygon corners, underside at the bottom plate's underside.
+geom::TriMesh bowlVisual(const ToolDims& d) {
+  const double ax = d.bowl_half_width, az = d.bowl_half_length, s = d.bowl_flare;
+  const double bx = ax / s, bz = az / s, t = d.bowl_wall;
+  const double rim = d.bowl_rim_y, floor = rim - d.bowl_depth, under = floor - d.bowl_bottom;
+  std::vector<EllipseRing> p;
+  p.push_back({0.0, 0.0, under});
+  for (int k = 1; k <= 3; ++k) p.push_back({(bx + t) * k / 3.0, (bz + t) * k / 3.0, under});
+  p.push_back({ax + t, az + t, rim});
+  p.push_back({ax, az, rim});
+  for (int k = 3; k >= 1; --k) p.push_back({bx * k / 3.0, bz * k / 3.0, floor});
+  p.push_back({0.0, 0.0, floor});
+  // Local frame: z' = spoon +y (the opening), x' = spoon x, y' = spoon -z (right-handed).
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  T.translation() = Eigen::Vector3d(0.0, 0.0, d.bowl_centre_z);
+  return geom::transformed(ellipticLathe(p, 48), T);
+}
+
+PartGeometry makeHolder(const ToolDims& d) {
+  PartGeometry part;
+  part.visual = geom::cylinder({0, 0, d.handle_z0}, {0, 0, d.handle_z1}, d.handle_radius, 32);
+  const Eigen::Vector3d adapter_half(d.adapter_half_xy, d.adapter_half_xy, 0.5 * (d.adapter_z1 - d.handle_z1));
+  const double adapter_z = 0.5 * (d.handle_z1 + d.adapter_z1);
+  geom::append(part.visual, geom::box(adapter_half, translation(0, 0, adapter_z)));
+  part.visual.name = "holder";
+  // The round handle collides as the square of equal cross-section area (half side r sqrt(pi)/2).
+  const double hs = 0.5 * d.handle_radius * std::sqrt(std::numbers::pi);
+  part.collision.push_back(
+      alignedBox({hs, hs, 0.5 * (d.handle_z1 - d.handle_z0)}, 0, 0, 0.5 * (d.handle_z0 + d.handle_z1)));
+  part.collision.push_back(alignedBox(adapter_half, 0, 0, adapter_z));
+  setMassFromBoxes(part, d.holder_mass);
+  return part;
+}
+
+PartGeometry makeSpoon(const ToolDims& d) {
+  PartGeometry part;
+  const Eigen::Vector3d shaft_half(0.5 * d.shaft_width, 0.5 * d.shaft_thickness, 0.5 * d.shaft_length);
+  part.collision.push_back(alignedBox(shaft_half, 0, 0, 0.5 * d.shaft_length));
+  const Eigen::Vector2d fh = floorPolygonHalf(d);
+  const double floor = d.bowl_rim_y - d.bowl_depth;
+  part.collision.push_back(alignedBox({fh.x() + d.bowl_wall, 0.5 * d.bowl_bottom, fh.y() + d.bowl_wall}, 0,
+                                      floor - 0.5 * d.bowl_bottom, d.bowl_centre_z));
+  for (int i = 0; i < d.bowl_slabs; ++i) part.collision.push_back(wallSlab(d, i));
+  part.visual = geom::box(shaft_half, translation(0, 0, 0.5 * d.shaft_length));
+  geom::append(part.visual, bowlVisual(d));
+  part.visual.name = "spoon";
+  setMassFromBoxes(part, d.spoon_mass);
+  return part;
+}
+
+PartGeometry makePusher(const ToolDims& d) {
+  PartGeometry part;
+  const Eigen::Vector3d stem_half(0.5 * d.stem_thickness, 0.5 * d.stem_width, 0.5 * d.stem_length);
+  const Eigen::Vector3d blade_half(0.5 * d.blade_thickness, 0.5 * d.blade_width, 0.5 * d.blade_length);
+  part.collision.push_back(alignedBox(stem_half, 0, 0, 0.5 * d.stem_length));
+  part.collision.push_back(alignedBox(blade_half, 0, 0, d.stem_length + 0.5 * d.blade_length));
+  for (const auto& b : part.collision) geom::append(part.visual, geom::box(b.half, b.pose));
+  part.visual.name = "pusher";
+  setMassFromBoxes(part, d.pusher_mass);
+  return part;
+}
+
+}  // namespace
+
+ToolGeometry makeTool() {
+  const ToolDims d;
+  ToolGeometry tool;
+  tool.holder = makeHolder(d);
+  tool.spoon = makeSpoon(d);
+  tool.pusher = makePusher(d);
+  tool.T_ee_holder = Eigen::Isometry3d::Identity();
+  tool.T_holder_spoon = translation(0, 0, d.adapter_z1);
+  const double floor = d.bowl_rim_y - d.bowl_depth;
+  tool.T_spoon_tip =
+      translation(0, floor - d.bowl_bottom, d.bowl_centre_z + floorPolygonHalf(d).y() + d.bowl_wall);
+  tool.T_holder_pusher = translation(0, d.stem_root_y, d.stem_z);
+  tool.T_holder_pusher.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // columns: x_h, -z_h, y_h
+  tool.T_pusher_tip = translation(0, 0, d.stem_length + d.blade_length);
+  return tool;
+}
+
+}  // namespace feedsim::assetgen

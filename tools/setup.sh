@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian packages feedsim needs, only those that are missing.
+# Idempotent and quiet when everything is present. Usage: tools/setup.sh [--viewer]
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libbullet-dev libeigen3-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
+  libassimp-dev liblua5.4-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+if [[ "${1:-}" == "--viewer" ]]; then
+  packages+=(libglfw3-dev libimgui-dev libgl-dev xvfb xauth libgl1-mesa-dri)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+echo "setup: installing missing Debian packages: ${missing[*]}"
+if [[ $(id -u) -ne 0 ]]; then
+  echo "setup: error: not root; install them with: sudo apt-get install -y ${missing[*]}" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"
