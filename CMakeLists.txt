@@ -50,3 +50,13 @@ if(FEEDSIM_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Planned parts (their issues add the sources): say what the options do today.
+if(FEEDSIM_VIEWER AND NOT EXISTS ${PROJECT_SOURCE_DIR}/src/viewer)
+  message(STATUS "feedsim: FEEDSIM_VIEWER is on, but the viewer is not written yet (issue 6)")
+endif()
+if(FEEDSIM_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+elseif(FEEDSIM_BENCH)
+  message(STATUS "feedsim: FEEDSIM_BENCH is on, but no benchmarks are written yet (issue 7)")
+endif()

@@ -15,3 +15,7 @@ endfunction()
 
 feedsim_add_test(kinematics_test SOURCES kinematics_test.cpp)
 add_dependencies(kinematics_test feedsim)
+feedsim_add_test(cli_test SOURCES cli_test.cpp)
+add_dependencies(cli_test feedsim)
+feedsim_add_test(scene_test SOURCES scene_test.cpp)
+add_dependencies(scene_test feedsim feedsim-assetgen)

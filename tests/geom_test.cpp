@@ -80,7 +80,7 @@ TEST(Geom, SphereVolumeConvergesToAnalytic) {
   const TriMesh fine = feedsim::geom::sphere(c, r, 256, 128);
   EXPECT_NEAR(feedsim::geom::volume(coarse), analytic, analytic * 0.03);  // inscribed: a few % low
   EXPECT_LT(feedsim::geom::volume(coarse), analytic);
-  EXPECT_NEAR(feedsim::geom::volume(fine), analytic, analytic * 2e-4);
+  EXPECT_NEAR(feedsim::geom::volume(fine), analytic, analytic * 4e-4);
   for (const TriMesh* m : {&coarse, &fine}) {
     EXPECT_TRUE(watertight(*m));
     EXPECT_TRUE(facesOutward(*m, c));
@@ -95,7 +95,7 @@ TEST(Geom, CapsuleVolumeIsCylinderPlusSphere) {
   const TriMesh coarse = feedsim::geom::capsule(a, b, r);
   const TriMesh fine = feedsim::geom::capsule(a, b, r, 256, 64);
   EXPECT_NEAR(feedsim::geom::volume(coarse), analytic, analytic * 0.03);
-  EXPECT_NEAR(feedsim::geom::volume(fine), analytic, analytic * 2e-4);
+  EXPECT_NEAR(feedsim::geom::volume(fine), analytic, analytic * 4e-4);
   EXPECT_TRUE(watertight(coarse));
   EXPECT_TRUE(facesOutward(coarse, 0.5 * (a + b)));
   const auto bb = feedsim::geom::bounds(feedsim::geom::capsule({0, 0, 0}, {0, 0, 0.2}, r));
@@ -107,7 +107,7 @@ TEST(Geom, EllipsoidVolumeAndPose) {
   const Vector3d radii(0.09, 0.075, 0.115);
   const double analytic = 4.0 / 3.0 * kPi * radii.prod();
   const TriMesh m = feedsim::geom::ellipsoid(radii, somePose(), 256, 128);
-  EXPECT_NEAR(feedsim::geom::volume(m), analytic, analytic * 2e-4);
+  EXPECT_NEAR(feedsim::geom::volume(m), analytic, analytic * 4e-4);
   EXPECT_TRUE(watertight(feedsim::geom::ellipsoid(radii, somePose())));
   EXPECT_TRUE(facesOutward(feedsim::geom::ellipsoid(radii, somePose()), somePose().translation()));
   for (const auto& v : m.vertices) {

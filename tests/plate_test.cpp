@@ -113,8 +113,10 @@ TEST(Plate, ValidationNamesEachField) {
   const std::vector<Case> cases = {
       {"inner_radius", [](PlateDef& d) { d.inner_radius = -0.01; }, "plate.inner_radius must be > 0 (got -0.01)"},
       {"rim_height", [](PlateDef& d) { d.rim_height = 0; }, "plate.rim_height must be > 0 (got 0)"},
-      {"wall_slope_deg", [](PlateDef& d) { d.wall_slope_deg = 60; }, "plate.wall_slope_deg must be in [0, 60) (got 60)"},
-      {"wall_slope_deg", [](PlateDef& d) { d.wall_slope_deg = -1; }, "plate.wall_slope_deg must be in [0, 60) (got -1)"},
+      {"wall_slope_deg", [](PlateDef& d) { d.wall_slope_deg = 60; },
+       "plate.wall_slope_deg must be in [0, 60) (got 60)"},
+      {"wall_slope_deg", [](PlateDef& d) { d.wall_slope_deg = -1; },
+       "plate.wall_slope_deg must be in [0, 60) (got -1)"},
       {"thickness", [](PlateDef& d) { d.thickness = 0; }, "plate.thickness must be > 0 (got 0)"},
       {"rim_width", [](PlateDef& d) { d.rim_width = -0.001; }, "plate.rim_width must be >= 0 (got -0.001)"},
       {"segments", [](PlateDef& d) { d.segments = 8; }, "plate.segments must be >= 16 (got 8)"},
@@ -198,7 +200,8 @@ TEST(Plate, FloorTopIsAtZeroFacingUpAndMeetsTheWallAtInnerRadius) {
       EXPECT_LT(n.z(), 0.0);
     }
   }
-  const double polygon = 0.5 * d.segments * d.inner_radius * d.inner_radius * std::sin(2 * std::numbers::pi / d.segments);
+  const double polygon =
+      0.5 * d.segments * d.inner_radius * d.inner_radius * std::sin(2 * std::numbers::pi / d.segments);
   EXPECT_NEAR(top_area, polygon, 1e-12);
   // The wall's lowest ring is the floor top's outer ring: radius inner_radius at z = 0.
   int at_floor = 0;
@@ -208,7 +211,9 @@ TEST(Plate, FloorTopIsAtZeroFacingUpAndMeetsTheWallAtInnerRadius) {
       ++at_floor;
       EXPECT_NEAR(std::hypot(v.x(), v.y()), d.inner_radius, 1e-12);
     }
-    if (std::abs(v.z() - d.rim_height) < 1e-15) EXPECT_NEAR(std::hypot(v.x(), v.y()), feedsim::plateTopRadius(d), 1e-12);
+    if (std::abs(v.z() - d.rim_height) < 1e-15) {
+      EXPECT_NEAR(std::hypot(v.x(), v.y()), feedsim::plateTopRadius(d), 1e-12);
+    }
   }
   EXPECT_EQ(at_floor, d.segments);
   // Wall triangles face the plate's axis (and up, for a wall leaning out).

@@ -52,9 +52,13 @@ std::string tempDir() {
 }
 
 CommandResult run(const std::string& binary, const std::string& args) {
+  return shell(std::string(FEEDSIM_BIN_DIR) + "/" + binary + " " + args);
+}
+
+CommandResult shell(const std::string& command_line) {
   static const std::string dir = tempDir();
   const std::string out = dir + "/out.txt", err = dir + "/err.txt";
-  const std::string cmd = std::string(FEEDSIM_BIN_DIR) + "/" + binary + " " + args + " >" + out + " 2>" + err;
+  const std::string cmd = command_line + " >" + out + " 2>" + err + " </dev/null";
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -12,6 +12,8 @@ struct CommandResult {
 
 // Runs `args` (a shell-quoted string) with build/bin/ binaries, capturing both streams.
 CommandResult run(const std::string& binary, const std::string& args);
+// Runs a shell command line as is, capturing both streams.
+CommandResult shell(const std::string& command_line);
 // A fresh empty folder under the system temp dir, removed at process exit.
 std::string tempDir();
 // Writes text to path (creating folders); returns path.

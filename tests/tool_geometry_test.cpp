@@ -4,6 +4,7 @@
 #include <map>
 #include <numbers>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "tool_geometry.hpp"
@@ -153,7 +154,8 @@ TEST(ToolGeometry, InertiaIsPhysicallyValid) {
     m_total += m;
     const Vector3d s = 2 * b.half;
     const Vector3d dd = b.pose.translation() - tool.pusher.com;
-    I += (m / 12) * Vector3d(s.y() * s.y() + s.z() * s.z(), s.x() * s.x() + s.z() * s.z(), s.x() * s.x() + s.y() * s.y()).asDiagonal().toDenseMatrix();
+    const Vector3d s2 = s.cwiseProduct(s);
+    I += (m / 12) * Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()).asDiagonal().toDenseMatrix();
     I += m * (dd.squaredNorm() * Eigen::Matrix3d::Identity() - dd * dd.transpose());
   }
   EXPECT_NEAR(m_total, 0.02, 1e-15);
@@ -191,8 +193,8 @@ TEST(ToolGeometry, SpoonTipIsTheBowlsFrontBottom) {
   for (const auto& b : tool.spoon.collision) on_surface = std::min(on_surface, distanceToBox(b, tip));
   EXPECT_LT(on_surface, 1e-12);
   EXPECT_GT(tip.z(), ToolDims{}.bowl_centre_z);  // the front half of the bowl
-  // Pitched nose-down by 0..45 deg (bowl opening up), the tip is the lowest point of the spoon.
-  for (int deg = 0; deg <= 45; deg += 5) {
+  // Pitched nose-down by 0..55 deg (bowl opening up), the tip is the lowest point of the spoon.
+  for (int deg = 0; deg <= 55; deg += 5) {
     const double a = deg * std::numbers::pi / 180;
     const Vector3d down(0, -std::cos(a), std::sin(a));
     for (const auto& p : pts) EXPECT_LE(p.dot(down), tip.dot(down) + 1e-12) << deg;

@@ -76,7 +76,7 @@
     <child link="j2n6s300_link_2"/>
     <origin xyz="0 0 0.2755" rpy="0 1.5707963267948966 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
-    <limit effort="80" velocity="0.6283185307179586" lower="0.8203047484373349" upper="5.462880558742251"/>
+    <limit effort="80" velocity="0.6283185307179586" lower="0.8203047484373349" upper="5.462880558742252"/>
   </joint>
   <link name="j2n6s300_link_3">
     <visual>
@@ -98,7 +98,7 @@
     <child link="j2n6s300_link_3"/>
     <origin xyz="0.41 0 0" rpy="3.141592653589793 0 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
-    <limit effort="40" velocity="0.6283185307179586" lower="0.3316125578789226" upper="5.951572749300663"/>
+    <limit effort="40" velocity="0.6283185307179586" lower="0.33161255787892263" upper="5.951572749300664"/>
   </joint>
   <link name="j2n6s300_link_4">
     <visual>
@@ -236,7 +236,7 @@
     </collision>
     <collision>
       <origin xyz="0 -0.009750000000000002 0.124" rpy="0 0 0"/>
-      <geometry><box size="0.021182133200735406 0.0015 0.02970500813858012"/></geometry>
+      <geometry><box size="0.021182133200735406 0.0015 0.03490151947580816"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.005779855449767992 -0.004212725308836716 0.14068716024334868" rpy="0.6648830244069208 -0.7033220466150275 0"/>
@@ -287,9 +287,9 @@
       <geometry><box size="0.008682209443280669 0.014057446027319457 0.0015"/></geometry>
     </collision>
     <inertial>
-      <origin xyz="0 -0.00280492122076695 0.08652514263754732" rpy="0 0 0"/>
+      <origin xyz="0 -0.0029625676417343724 0.08737578484438886" rpy="0 0 0"/>
       <mass value="0.03"/>
-      <inertia ixx="5.649838142309663e-05" ixy="0" ixz="0" iyy="5.732791760663792e-05" iyz="3.1534206798347437e-06" izz="1.7187299602033675e-06"/>
+      <inertia ixx="5.6360806621484906e-05" ixy="0" ixz="0" iyy="5.7164746677280556e-05" iyz="3.255051441717933e-06" izz="1.7374062419721157e-06"/>
     </inertial>
   </link>
   <joint name="spoon_joint" type="fixed">
@@ -301,7 +301,7 @@
   <joint name="spoon_tip_joint" type="fixed">
     <parent link="spoon"/>
     <child link="spoon_tip"/>
-    <origin xyz="0 -0.0105 0.13885250406929006" rpy="0 0 0"/>
+    <origin xyz="0 -0.0105 0.14145075973790408" rpy="0 0 0"/>
   </joint>
   <link name="pusher">
     <visual>

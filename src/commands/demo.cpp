@@ -1,7 +1,99 @@
-// feedsim demo: placeholder replaced below once the scene loader exists.
-#include "commands/commands.hpp"
+// feedsim demo [SCENE.lua]: loads a scene (default: assets/scenes/default.lua) into Bullet and
+// prints its summary. Until the feeding mode exists (issue 4) this is what `make demo` runs.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
 #include "cli/common.hpp"
+#include "commands/commands.hpp"
+#include "feedsim/kinematics.hpp"
+#include "feedsim/scene_model.hpp"
 
 namespace feedsim::cli {
-int cmdDemo(int, const char* const*, int) { return reportError("demo: not built yet"); }
+namespace {
+
+const CommandSpec kSpec{"demo", "[SCENE.lua]",
+                        "Loads a scene (default: assets/scenes/default.lua): the arm model and its meshes, the\n"
+                        "table, the plate and the user's head into a Bullet world, and prints a summary: the model,\n"
+                        "the bodies, the home pose and whether the plate and the mouth are within reach.",
+                        {},
+                        0, 1};
+
+void printVec(const char* label, const Eigen::Vector3d& v) { std::printf("%s(%.3f, %.3f, %.3f)", label, v.x(), v.y(), v.z()); }
+
+// Spoon frame for a target: forward axis `z_dir`, bowl opening as close to world up as possible.
+Eigen::Isometry3d spoonFrame(const Eigen::Vector3d& p, const Eigen::Vector3d& z_dir) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d z = z_dir.normalized(), x = Eigen::Vector3d::UnitZ().cross(z).normalized(), y = z.cross(x);
+  T.linear() << x, y, z;
+  T.translation() = p;
+  return T;
+}
+
+}  // namespace
+
+int cmdDemo(int argc, const char* const* argv, int first) {
+  ParsedArgs args;
+  int code = kExitOk;
+  if (!parseOrExit(kSpec, argc, argv, first, args, code)) return code;
+  const std::string path = args.positional.empty() ? defaultScenePath() : args.positional[0];
+  auto def = loadSceneFile(path);
+  if (!def) return reportError(def.error().message);
+  auto scene = compileScene(def.value());
+  if (!scene) return reportError(scene.error().message);
+  const SceneModel& s = scene.value();
+  PhysicsWorld world;
+  auto bodies = populateWorld(s, world);
+  if (!bodies) return reportError(bodies.error().message);
+
+  const RobotModel& m = s.arm;
+  const RobotBuildInfo& info = world.robotInfo(bodies->robot);
+  std::printf("feedsim demo: scene '%s' (%s)\n\n", s.def.name.c_str(), s.def.source.c_str());
+  std::printf("arm      %s from %s: %zu links, %d actuated joints, %.3f kg, %zu meshes\n", m.name.c_str(),
+              m.source.c_str(), m.links.size(), m.nq, m.totalMass(), m.meshes.size());
+  std::printf("bullet   %d multibody links, %d collision shapes; %d static bodies (table, plate, head)\n",
+              info.bullet_links, info.collision_shapes, world.staticBodyCount());
+  printVec("mount    base at ", s.def.arm.mount.xyz);
+  std::printf(" m\n");
+  printVec("table    top at ", s.def.table.top.xyz);
+  std::printf(", %.2f x %.2f m\n", s.def.table.size.x(), s.def.table.size.y());
+  printVec("plate    centre at ", s.def.plate.pose.xyz);
+  std::printf(", inner radius %.3f m, rim %.3f m\n", s.def.plate.shape.inner_radius, s.def.plate.shape.rim_height);
+  printVec("head     centre at ", s.def.head.pose.xyz);
+  printVec(", mouth at ", s.def.mouthPose().translation());
+  std::printf("\n");
+
+  const int tip = m.linkIndex("spoon_tip");
+  if (tip < 0) {
+    std::printf("\n(no spoon_tip frame in this model: reach not checked)\n");
+    return kExitOk;
+  }
+  const Eigen::Isometry3d T_world_tip = world.linkPose(bodies->robot, tip);
+  const Eigen::Vector3d plate = s.def.plate.pose.xyz, mouth = s.def.mouthPose().translation();
+  printVec("home     spoon tip at ", T_world_tip.translation());
+  std::printf(", %.3f m above the plate floor, %.3f m from the mouth\n", T_world_tip.translation().z() - plate.z(),
+              (T_world_tip.translation() - mouth).norm());
+
+  // Reach: the scoop start (tip 8 mm above the plate centre, spoon pitched 31 deg nose-down,
+  // heading away from the base) and the mouth (spoon level, coming from the arm's side).
+  const Eigen::Isometry3d T_world_root = s.def.arm.mount.transform();
+  Eigen::Vector3d heading = plate - T_world_root.translation();
+  heading.z() = 0;
+  heading.normalize();
+  const double pitch = std::atan(0.6);
+  const Eigen::Vector3d scoop_dir = heading * std::cos(pitch) - Eigen::Vector3d::UnitZ() * std::sin(pitch);
+  Eigen::Vector3d to_mouth = mouth - T_world_root.translation();
+  to_mouth.z() = 0;
+  struct Target { const char* name; Eigen::Isometry3d T; };
+  const Target targets[] = {{"scoop start", spoonFrame(plate + Eigen::Vector3d(0, 0, 0.008), scoop_dir)},
+                            {"mouth", spoonFrame(mouth, to_mouth)}};
+  bool all = true;
+  for (const Target& t : targets) {
+    auto q = solveIkMultiStart(m, tip, T_world_root.inverse() * t.T, s.home);
+    std::printf("reach    %-12s %s\n", t.name, q ? "reachable" : ("NOT reachable: " + q.error().message).c_str());
+    all = all && q.ok();
+  }
+  return all ? kExitOk : kExitFailure;
+}
+
 }  // namespace feedsim::cli

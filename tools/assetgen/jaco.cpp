@@ -220,14 +220,17 @@ Status writeJacoAssets(const std::string& root, std::vector<std::string>& writte
     Isometry3d O = i == 1 ? Isometry3d::Identity() : dhSegment(dh[i - 2]);
     O.rotate(Eigen::AngleAxisd(j.offset, z));
     const bool limited = i == 2 || i == 3;
-    const double lower[] = {0, 0, 47.0, 19.0}, upper[] = {0, 0, 313.0, 341.0};  // degrees, joints 2 and 3
+    // Kinova's limits, as the literal numbers of Kinova's own URDF: joint 2 in [47, 313] deg,
+    // joint 3 in [19, 341] deg; 36 deg/s (joints 1-3) and 48 deg/s (joints 4-6).
+    const double lower[] = {0, 0, 0.8203047484373349, 0.33161255787892263};
+    const double upper[] = {0, 0, 5.462880558742252, 5.951572749300664};
     const double effort[] = {0, 40, 80, 40, 20, 20, 20};
-    const double velocity = i <= 3 ? 36.0 * M_PI / 180.0 : 48.0 * M_PI / 180.0;
+    const double velocity = i <= 3 ? 0.6283185307179586 : 0.8377580409572781;
     u << "  <joint name=\"" << P << "joint_" << i << "\" type=\"" << (limited ? "revolute" : "continuous") << "\">\n"
       << "    <parent link=\"" << links[i - 1].name << "\"/>\n    <child link=\"" << s.name << "\"/>\n    " << origin(O)
       << "\n    <axis xyz=\"0 0 " << num(j.sign) << "\"/>\n    <limit effort=\"" << num(effort[i]) << "\" velocity=\""
       << num(velocity) << "\"";
-    if (limited) u << " lower=\"" << num(lower[i] * M_PI / 180.0) << "\" upper=\"" << num(upper[i] * M_PI / 180.0) << "\"";
+    if (limited) u << " lower=\"" << num(lower[i]) << "\" upper=\"" << num(upper[i]) << "\"";
     u << "/>\n  </joint>\n";
   }
   u << "  <link name=\"" << P << "end_effector\"/>\n"

@@ -119,25 +119,37 @@ BoxPiece wallSlab(const ToolDims& d, int i) {
   return b;
 }
 
-// Half extents of the cavity floor polygon about the bowl centre: {max |x|, max |z - centre|}.
-Eigen::Vector2d floorPolygonHalf(const ToolDims& d) {
+// Half extents {x, z} of the bottom plate about the bowl centre: the cavity floor polygon grown by
+// the wall thickness, and far enough to cover the slabs' lower corners (which stick out along the
+// floor edges), so that the plate's front edge is the bowl's foremost low point.
+Eigen::Vector2d bottomPlateHalf(const ToolDims& d, const std::vector<BoxPiece>& slabs) {
   Eigen::Vector2d h = Eigen::Vector2d::Zero();
   for (int i = 0; i < d.bowl_slabs; ++i) {
     const Eigen::Vector3d c = bowlCorner(d, i, false);
-    h = h.cwiseMax(Eigen::Vector2d(std::abs(c.x()), std::abs(c.z() - d.bowl_centre_z)));
+    h = h.cwiseMax(Eigen::Vector2d(std::abs(c.x()) + d.bowl_wall, std::abs(c.z() - d.bowl_centre_z) + d.bowl_wall));
+  }
+  const double floor = d.bowl_rim_y - d.bowl_depth;
+  for (const BoxPiece& b : slabs) {
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d c = b.pose * Eigen::Vector3d((i & 1) ? b.half.x() : -b.half.x(),
+                                                         (i & 2) ? b.half.y() : -b.half.y(),
+                                                         (i & 4) ? b.half.z() : -b.half.z());
+      if (c.y() < floor) h = h.cwiseMax(Eigen::Vector2d(std::abs(c.x()), std::abs(c.z() - d.bowl_centre_z)));
+    }
   }
   return h;
 }
 
 // Visual bowl: a thin-walled solid (flat cavity floor, straight flared walls, flat rim) matching
-// the boxes: inner surface through the polygon corners, underside at the bottom plate's underside.
-geom::TriMesh bowlVisual(const ToolDims& d) {
+// the boxes: inner surface through the polygon corners; the flat underside is the ellipse
+// inscribed in the bottom plate (half extents `under_half` {x, z}), so it ends at the spoon tip.
+geom::TriMesh bowlVisual(const ToolDims& d, const Eigen::Vector2d& under_half) {
   const double ax = d.bowl_half_width, az = d.bowl_half_length, s = d.bowl_flare;
   const double bx = ax / s, bz = az / s, t = d.bowl_wall;
   const double rim = d.bowl_rim_y, floor = rim - d.bowl_depth, under = floor - d.bowl_bottom;
   std::vector<EllipseRing> p;
   p.push_back({0.0, 0.0, under});
-  for (int k = 1; k <= 3; ++k) p.push_back({(bx + t) * k / 3.0, (bz + t) * k / 3.0, under});
+  for (int k = 1; k <= 3; ++k) p.push_back({under_half.x() * k / 3.0, under_half.y() * k / 3.0, under});
   p.push_back({ax + t, az + t, rim});
   p.push_back({ax, az, rim});
   for (int k = 3; k >= 1; --k) p.push_back({bx * k / 3.0, bz * k / 3.0, floor});
@@ -165,20 +177,29 @@ PartGeometry makeHolder(const ToolDims& d) {
   return part;
 }
 
-PartGeometry makeSpoon(const ToolDims& d) {
-  PartGeometry part;
+struct Spoon {
+  PartGeometry part;    // the spoon link
+  Eigen::Vector3d tip;  // spoon_tip origin in the spoon frame (m)
+};
+
+Spoon makeSpoon(const ToolDims& d) {
+  Spoon spoon;
+  PartGeometry& part = spoon.part;
   const Eigen::Vector3d shaft_half(0.5 * d.shaft_width, 0.5 * d.shaft_thickness, 0.5 * d.shaft_length);
-  part.collision.push_back(alignedBox(shaft_half, 0, 0, 0.5 * d.shaft_length));
-  const Eigen::Vector2d fh = floorPolygonHalf(d);
+  std::vector<BoxPiece> slabs;
+  for (int i = 0; i < d.bowl_slabs; ++i) slabs.push_back(wallSlab(d, i));
+  const Eigen::Vector2d bh = bottomPlateHalf(d, slabs);
   const double floor = d.bowl_rim_y - d.bowl_depth;
-  part.collision.push_back(alignedBox({fh.x() + d.bowl_wall, 0.5 * d.bowl_bottom, fh.y() + d.bowl_wall}, 0,
-                                      floor - 0.5 * d.bowl_bottom, d.bowl_centre_z));
-  for (int i = 0; i < d.bowl_slabs; ++i) part.collision.push_back(wallSlab(d, i));
+  part.collision.push_back(alignedBox(shaft_half, 0, 0, 0.5 * d.shaft_length));
+  part.collision.push_back(
+      alignedBox({bh.x(), 0.5 * d.bowl_bottom, bh.y()}, 0, floor - 0.5 * d.bowl_bottom, d.bowl_centre_z));
+  part.collision.insert(part.collision.end(), slabs.begin(), slabs.end());
   part.visual = geom::box(shaft_half, translation(0, 0, 0.5 * d.shaft_length));
-  geom::append(part.visual, bowlVisual(d));
+  geom::append(part.visual, bowlVisual(d, bh));
   part.visual.name = "spoon";
   setMassFromBoxes(part, d.spoon_mass);
-  return part;
+  spoon.tip = Eigen::Vector3d(0.0, floor - d.bowl_bottom, d.bowl_centre_z + bh.y());  // front edge, underside
+  return spoon;
 }
 
 PartGeometry makePusher(const ToolDims& d) {
@@ -199,13 +220,12 @@ ToolGeometry makeTool() {
   const ToolDims d;
   ToolGeometry tool;
   tool.holder = makeHolder(d);
-  tool.spoon = makeSpoon(d);
+  const Spoon spoon = makeSpoon(d);
+  tool.spoon = spoon.part;
   tool.pusher = makePusher(d);
   tool.T_ee_holder = Eigen::Isometry3d::Identity();
   tool.T_holder_spoon = translation(0, 0, d.adapter_z1);
-  const double floor = d.bowl_rim_y - d.bowl_depth;
-  tool.T_spoon_tip =
-      translation(0, floor - d.bowl_bottom, d.bowl_centre_z + floorPolygonHalf(d).y() + d.bowl_wall);
+  tool.T_spoon_tip = translation(spoon.tip.x(), spoon.tip.y(), spoon.tip.z());
   tool.T_holder_pusher = translation(0, d.stem_root_y, d.stem_z);
   tool.T_holder_pusher.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // columns: x_h, -z_h, y_h
   tool.T_pusher_tip = translation(0, 0, d.stem_length + d.blade_length);

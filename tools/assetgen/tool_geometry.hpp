@@ -10,7 +10,7 @@
 //           the bowl opens towards +y (scoop with +y up).
 //   spoon_tip  in the spoon frame, axes = spoon axes: the middle of the front edge of the bowl's
 //           underside, i.e. the point that touches the plate first when the spoon is pitched
-//           nose-down by up to ~50 deg with its bowl opening upwards.
+//           nose-down by up to ~55 deg with its bowl opening upwards.
 //   pusher  at holder (0, 0.012, 0.02) (on the handle's surface), axes: z = holder +y (out along the
 //           pusher), x = holder x (the blade normal, the pushing direction), y = z x x = holder -z.
 //           A stem runs along pusher +z, then the blade (0.03 along pusher z, 0.05 along pusher y,

@@ -1,0 +1,31 @@
+-- The default scene: a seated wheelchair user facing +x, a JACO2 mounted on the right side of
+-- the wheelchair, a table in front with a 10.5 cm plate on it. World frame: origin on the floor
+-- below the user, z up, x forward (where the user looks), y to the user's left. Metres, radians.
+-- Every field is optional (docs/conventions.md lists the defaults); unknown fields are errors.
+return {
+  name = "default",
+  seed = 1,
+
+  arm = {
+    urdf = "../jaco/j2n6s300.urdf",
+    mount = { xyz = { 0.0, -0.35, 0.72 }, rpy = { 0, 0, 0 } },  -- base on the wheelchair's right side
+    -- ready pose: spoon tip 10 cm above the plate centre, pitched 31 deg nose-down as for a scoop
+    home = { 2.7638, 3.6850, 0.9760, 3.3327, 0.7175, 2.7756 },
+  },
+
+  table = {
+    size = { 0.80, 1.20, 0.03 },                  -- depth (x), width (y), thickness (m)
+    top = { xyz = { 0.55, 0.0, 0.74 } },          -- centre of the top surface
+  },
+
+  plate = {
+    inner_radius = 0.105, rim_height = 0.035, wall_slope_deg = 15,  -- generated (engine/src/geom/plate.cpp)
+    pose = { xyz = { 0.55, 0.05, 0.746 } },       -- floor top centre: table top + plate thickness
+  },
+
+  head = {
+    mesh = "../head/head.obj",
+    pose = { xyz = { -0.10, 0.0, 1.20 } },        -- head centre of the seated user, facing +x
+    mouth = { xyz = { 0.095, 0.0, -0.045 } },     -- front of the lips, in the head frame
+  },
+}

@@ -1,0 +1,72 @@
+// Scenes: where the arm, table, plate and user's head are. A scene file is a Lua chunk that
+// returns a table (assets/scenes/default.lua); every field has a default (SceneDef) and is
+// checked with a message naming the file and the field. Frames: world z up, metres, radians.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "feedsim/error.hpp"
+#include "feedsim/plate.hpp"
+
+namespace feedsim {
+
+// A pose written in a scene as { xyz = {x, y, z}, rpy = {roll, pitch, yaw} } (m, rad).
+struct PoseDef {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll)
+  Eigen::Isometry3d transform() const;
+};
+
+struct ArmDef {
+  std::string urdf = "assets/jaco/j2n6s300.urdf";  // model file (scene-relative or project-relative)
+  std::vector<std::string> package_paths;          // folders for package:// mesh URIs
+  PoseDef mount;                                   // T_world_root: the arm base on the wheelchair
+  std::vector<double> home;                        // joint positions at start (rad), size nq; empty = zeros
+};
+
+struct TableDef {
+  Eigen::Vector3d size{1.2, 0.8, 0.03};  // full extents (m)
+  PoseDef top;                           // pose of the centre of the top surface
+};
+
+struct PlateSceneDef {
+  PlateDef shape;                        // generated plate (plate.hpp)
+  std::string mesh;                      // optional mesh file instead of the generated plate
+  PoseDef pose;                          // plate frame: centre of the floor top, z up
+};
+
+struct HeadDef {
+  std::string mesh = "assets/head/head.obj";  // regions "head", "face", "mouth"
+  PoseDef pose;                               // head frame: head centre, +x where the face looks
+  PoseDef mouth;                              // mouth frame in the head frame (+x out of the mouth)
+};
+
+struct SceneDef {
+  std::string name = "scene";
+  std::string source;                    // file it was read from
+  std::string dir;                       // folder of that file
+  int seed = 1;                          // random seed for everything random in a run
+  ArmDef arm;
+  TableDef table;
+  PlateSceneDef plate;
+  HeadDef head;
+
+  // Resolves a path written in the scene: absolute as is; else relative to the scene's folder
+  // when that file exists, else relative to the project root (FEEDSIM_SOURCE_DIR).
+  std::string resolve(const std::string& path) const;
+  // Mouth frame in the world.
+  Eigen::Isometry3d mouthPose() const { return head.pose.transform() * head.mouth.transform(); }
+};
+
+// Reads a scene file. Errors: "scene.lua:12: syntax error ..." for Lua errors,
+// "scene.lua: plate.inner_radius must be > 0 (got -1)" for bad fields, and unknown fields are
+// errors ("scene.lua: unknown field 'plate.raduis'").
+Result<SceneDef> loadSceneFile(const std::string& path);
+
+// The project's default scene, assets/scenes/default.lua.
+std::string defaultScenePath();
+
+}  // namespace feedsim

@@ -1,0 +1,38 @@
+// A compiled scene: the scene definition with everything it names loaded and checked (robot
+// model, plate and head meshes, home joint vector). Immutable; populateWorld() builds state.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "feedsim/error.hpp"
+#include "feedsim/geom.hpp"
+#include "feedsim/model.hpp"
+#include "feedsim/physics.hpp"
+#include "feedsim/scene.hpp"
+
+namespace feedsim {
+
+struct SceneModel {
+  SceneDef def;
+  RobotModel arm;                            // the arm's model
+  Eigen::VectorXd home;                      // home joint positions (size arm.nq, rad)
+  std::vector<geom::TriMesh> plate_regions;  // in the plate frame: "floor", "wall", "rim"
+  std::vector<geom::TriMesh> head_regions;   // in the head frame: "head", "face", "mouth"
+};
+
+// Loads the arm (URDF + meshes), the plate (generated, or its mesh) and the head; checks that
+// arm.home has one value per actuated joint inside the joint limits.
+Result<SceneModel> compileScene(const SceneDef& def);
+
+// Ids of the bodies populateWorld() created.
+struct SceneBodies {
+  int robot = -1;                 // PhysicsWorld robot id
+  int table = -1, plate = -1, head = -1;  // static body ids
+};
+
+// Adds the arm at its mount in the home pose, the table, the plate and the head to `world`.
+Result<SceneBodies> populateWorld(const SceneModel& scene, PhysicsWorld& world);
+
+}  // namespace feedsim

@@ -1,0 +1,103 @@
+// Scene files (Lua) -> SceneDef.
+#include <filesystem>
+
+#include "feedsim/scene.hpp"
+#include "lua/lua_state.hpp"
+#include "lua/table_reader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace feedsim {
+
+using lua::TableReader;
+
+Eigen::Isometry3d PoseDef::transform() const {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = xyz;
+  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return T;
+}
+
+std::string SceneDef::resolve(const std::string& path) const {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  const fs::path local = fs::path(dir) / path;
+  std::error_code ec;
+  if (fs::exists(local, ec)) return local.lexically_normal().string();
+  return (fs::path(FEEDSIM_SOURCE_DIR) / path).lexically_normal().string();
+}
+
+std::string defaultScenePath() { return (fs::path(FEEDSIM_SOURCE_DIR) / "assets/scenes/default.lua").string(); }
+
+namespace {
+
+Status readPose(TableReader& t, const char* key, PoseDef& pose) {
+  return t.table(key, [&](TableReader& p) -> Status {
+    if (Status s = p.vec3("xyz", pose.xyz)) return s;
+    return p.vec3("rpy", pose.rpy);
+  });
+}
+
+Status readScene(TableReader& t, SceneDef& s) {
+  if (Status e = t.string("name", s.name)) return e;
+  if (Status e = t.integer("seed", s.seed)) return e;
+  if (s.seed < 0) return t.invalid("seed", "must be >= 0 (got " + std::to_string(s.seed) + ")");
+  if (Status e = t.table("arm", [&](TableReader& a) -> Status {
+        if (Status e2 = a.string("urdf", s.arm.urdf)) return e2;
+        if (Status e2 = a.strings("package_paths", s.arm.package_paths)) return e2;
+        if (Status e2 = readPose(a, "mount", s.arm.mount)) return e2;
+        return a.numbers("home", s.arm.home);
+      }))
+    return e;
+  if (Status e = t.table("table", [&](TableReader& a) -> Status {
+        if (Status e2 = a.vec3("size", s.table.size)) return e2;
+        if (!(s.table.size.minCoeff() > 0.0)) return a.invalid("size", "must be > 0 in x, y and z");
+        return readPose(a, "top", s.table.top);
+      }))
+    return e;
+  if (Status e = t.table("plate", [&](TableReader& a) -> Status {
+        PlateDef& p = s.plate.shape;
+        if (Status e2 = a.number("inner_radius", p.inner_radius)) return e2;
+        if (Status e2 = a.number("rim_height", p.rim_height)) return e2;
+        if (Status e2 = a.number("wall_slope_deg", p.wall_slope_deg)) return e2;
+        if (Status e2 = a.number("thickness", p.thickness)) return e2;
+        if (Status e2 = a.number("rim_width", p.rim_width)) return e2;
+        if (Status e2 = a.string("mesh", s.plate.mesh)) return e2;
+        return readPose(a, "pose", s.plate.pose);
+      }))
+    return e;
+  if (Status e = t.table("head", [&](TableReader& a) -> Status {
+        if (Status e2 = a.string("mesh", s.head.mesh)) return e2;
+        if (Status e2 = readPose(a, "pose", s.head.pose)) return e2;
+        return readPose(a, "mouth", s.head.mouth);
+      }))
+    return e;
+  return t.finish();
+}
+
+}  // namespace
+
+Result<SceneDef> loadSceneFile(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return fail(path, "cannot open scene: file not found");
+  lua::LuaState lua;
+  if (Status s = lua.runFile(path, 1)) return *s;
+  SceneDef def;
+  def.source = path;
+  def.dir = fs::path(path).parent_path().string();
+  def.name = fs::path(path).stem().string();
+  TableReader t(lua.L(), -1, path, "");
+  if (t.status()) return *t.status();
+  if (Status s = readScene(t, def)) return *s;
+  if (Status s = validate(def.plate.shape, "plate")) return fail(path, s->message);
+  for (const auto& [field, file] : {std::pair{"arm.urdf", def.arm.urdf}, std::pair{"plate.mesh", def.plate.mesh},
+                                    std::pair{"head.mesh", def.head.mesh}}) {
+    if (file.empty()) continue;
+    if (!fs::is_regular_file(def.resolve(file), ec))
+      return fail(path, std::string(field) + ": file '" + file + "' not found (tried " + def.resolve(file) + ")");
+  }
+  return def;
+}
+
+}  // namespace feedsim

@@ -1,0 +1,68 @@
+#include "feedsim/scene_model.hpp"
+
+#include "feedsim/mesh_io.hpp"
+#include "feedsim/urdf.hpp"
+
+namespace feedsim {
+namespace {
+
+geom::TriMesh merged(const std::vector<geom::TriMesh>& regions, const std::string& name) {
+  geom::TriMesh m;
+  m.name = name;
+  for (const auto& r : regions) geom::append(m, r);
+  return m;
+}
+
+}  // namespace
+
+Result<SceneModel> compileScene(const SceneDef& def) {
+  SceneModel s;
+  s.def = def;
+  UrdfOptions opt;
+  for (const auto& p : def.arm.package_paths) opt.packages.dirs.push_back(def.resolve(p));
+  auto arm = loadUrdfFile(def.resolve(def.arm.urdf), opt);
+  if (!arm) return fail(def.source, "arm.urdf: " + arm.error().message);
+  s.arm = std::move(arm.value());
+  s.home = Eigen::VectorXd::Zero(s.arm.nq);
+  if (!def.arm.home.empty()) {
+    if (static_cast<int>(def.arm.home.size()) != s.arm.nq)
+      return fail(def.source, "arm.home must have " + std::to_string(s.arm.nq) + " values, one per actuated joint (got " +
+                                  std::to_string(def.arm.home.size()) + ")");
+    const std::vector<int> actuated = s.arm.actuatedJoints();
+    for (int k = 0; k < s.arm.nq; ++k) {
+      const Joint& j = s.arm.joints[static_cast<size_t>(actuated[static_cast<size_t>(k)])];
+      const double v = def.arm.home[static_cast<size_t>(k)];
+      if (j.limited && (v < j.lower || v > j.upper))
+        return fail(def.source, "arm.home[" + std::to_string(k + 1) + "] = " + std::to_string(v) + " is outside " + j.name +
+                                    "'s limits [" + std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]");
+      s.home[k] = v;
+    }
+  }
+  if (def.plate.mesh.empty()) {
+    s.plate_regions = makePlate(def.plate.shape);
+  } else {
+    auto plate = loadMeshRegions(def.resolve(def.plate.mesh));
+    if (!plate) return fail(def.source, "plate.mesh: " + plate.error().message);
+    s.plate_regions = std::move(plate.value());
+  }
+  auto head = loadMeshRegions(def.resolve(def.head.mesh));
+  if (!head) return fail(def.source, "head.mesh: " + head.error().message);
+  s.head_regions = std::move(head.value());
+  return s;
+}
+
+Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
+  SceneBodies b;
+  auto robot = world.addRobot(s.arm, s.def.arm.mount.transform());
+  if (!robot) return robot.error();
+  b.robot = robot.value();
+  world.setJointPositions(b.robot, s.home);
+  Eigen::Isometry3d T_table = s.def.table.top.transform();
+  T_table.translate(Eigen::Vector3d(0, 0, -s.def.table.size.z() / 2));  // box centre below the top surface
+  b.table = world.addStaticBox("table", s.def.table.size, T_table);
+  b.plate = world.addStaticMesh("plate", merged(s.plate_regions, "plate"), s.def.plate.pose.transform());
+  b.head = world.addStaticMesh("head", merged(s.head_regions, "head"), s.def.head.pose.transform());
+  return b;
+}
+
+}  // namespace feedsim

@@ -1,0 +1,149 @@
+// Scenes: the default scene is sensible and reachable; bad scene files give errors that name the
+// file, the line (Lua errors) or the field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "feedsim/kinematics.hpp"
+#include "feedsim/scene_model.hpp"
+#include "test_util.hpp"
+
+namespace feedsim {
+namespace {
+
+TEST(Scene, DefaultSceneLoadsCompilesAndPopulatesAWorld) {
+  auto def = loadSceneFile(defaultScenePath());
+  ASSERT_TRUE(def) << def.error().message;
+  auto s = compileScene(def.value());
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(s->arm.nq, 6);
+  EXPECT_EQ(s->plate_regions.size(), 3u);
+  ASSERT_EQ(s->head_regions.size(), 3u);
+  EXPECT_EQ(s->head_regions[2].name, "mouth");
+  PhysicsWorld world;
+  auto b = populateWorld(s.value(), world);
+  ASSERT_TRUE(b) << b.error().message;
+  EXPECT_EQ(world.staticBodyCount(), 3);
+  EXPECT_TRUE(world.jointPositions(b->robot).isApprox(s->home));
+}
+
+TEST(Scene, DefaultSceneIsSensible) {
+  const SceneDef d = loadSceneFile(defaultScenePath()).value();
+  // The plate sits on the table: its floor top is the table top plus the plate's thickness.
+  EXPECT_NEAR(d.plate.pose.xyz.z(), d.table.top.xyz.z() + d.plate.shape.thickness, 1e-9);
+  // The plate lies on the table top.
+  const Eigen::Vector3d rel = d.plate.pose.xyz - d.table.top.xyz;
+  const double r = plateTopRadius(d.plate.shape) + d.plate.shape.rim_width;
+  EXPECT_LT(std::abs(rel.x()) + r, d.table.size.x() / 2);
+  EXPECT_LT(std::abs(rel.y()) + r, d.table.size.y() / 2);
+  // The mouth is well above the plate (the Record rule's height threshold relies on it), the
+  // head is above the table top, and the arm base is beside the user, behind the table edge.
+  EXPECT_GT(d.mouthPose().translation().z() - d.plate.pose.xyz.z(), 0.3);
+  EXPECT_GT(d.head.pose.xyz.z() - 0.35, d.table.top.xyz.z());
+  EXPECT_LT(d.arm.mount.xyz.x(), d.table.top.xyz.x() - d.table.size.x() / 2);
+  EXPECT_LT(d.arm.mount.xyz.y(), -0.2);
+  // The rim is at least as high as the utensil heads (paper, Section III.A.3): bowl 12 mm, blade 30 mm.
+  EXPECT_GE(d.plate.shape.rim_height, 0.030);
+}
+
+TEST(Scene, PlateAndMouthAreReachableFromHome) {
+  const SceneModel s = compileScene(loadSceneFile(defaultScenePath()).value()).value();
+  const RobotModel& m = s.arm;
+  const int tip = m.linkIndex("spoon_tip");
+  ASSERT_GE(tip, 0);
+  const Eigen::Isometry3d T_world_root = s.def.arm.mount.transform();
+  KinematicsData data;
+  forwardKinematics(m, s.home, data);
+  const Eigen::Vector3d tip_home = T_world_root * data.T_root_link[static_cast<size_t>(tip)].translation();
+  EXPECT_NEAR(tip_home.x(), s.def.plate.pose.xyz.x(), 0.01);
+  EXPECT_NEAR(tip_home.y(), s.def.plate.pose.xyz.y(), 0.01);
+  EXPECT_NEAR(tip_home.z() - s.def.plate.pose.xyz.z(), 0.10, 0.01);
+  // Every point of the plate's floor within 7 cm of the centre, spoon tip down there, position only.
+  IkOptions pos;
+  pos.orientation = false;
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * M_PI / 4;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = s.def.plate.pose.xyz + Eigen::Vector3d(0.07 * std::cos(a), 0.07 * std::sin(a), 0.008);
+    EXPECT_TRUE(solveIk(m, tip, T_world_root.inverse() * T, s.home, pos).ok()) << "plate point " << k;
+  }
+  Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
+  M.translation() = s.def.mouthPose().translation();
+  EXPECT_TRUE(solveIkMultiStart(m, tip, T_world_root.inverse() * M, s.home, pos).ok()) << "mouth";
+}
+
+TEST(Scene, DemoPrintsTheSummaryAndReach) {
+  const auto r = test::run("feedsim", "demo");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  for (const char* s : {"scene 'default'", "6 actuated joints", "3 static bodies", "scoop start  reachable",
+                        "mouth        reachable"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+struct BadScene : ::testing::Test {
+  std::string dir = test::tempDir();
+  Result<SceneDef> load(const std::string& text) { return loadSceneFile(test::writeFile(dir + "/s.lua", text)); }
+  void expectError(const std::string& text, const std::string& message) {
+    auto r = load(text);
+    ASSERT_FALSE(r.ok()) << "accepted: " << text;
+    EXPECT_NE(r.error().message.find(message), std::string::npos) << r.error().message;
+  }
+};
+
+TEST_F(BadScene, EmptyTableTakesAllDefaults) {
+  auto r = load("return {}");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->plate.shape.inner_radius, PlateDef{}.inner_radius);
+  EXPECT_EQ(r->arm.urdf, "assets/jaco/j2n6s300.urdf");
+  EXPECT_TRUE(compileScene(r.value()).ok());
+}
+
+TEST_F(BadScene, ErrorsNameTheFileAndField) {
+  expectError("return { plate = { raduis = 0.1 } }", "s.lua: unknown field 'plate.raduis'");
+  expectError("return { plate = { inner_radius = 'big' } }", "s.lua: plate.inner_radius must be a number (got string)");
+  expectError("return { plate = { inner_radius = -0.1 } }", "plate.inner_radius must be > 0");
+  expectError("return { table = { size = { 1, 2 } } }", "s.lua: table.size must have 3 numbers {x, y, z} (got 2)");
+  expectError("return { head = { pose = { xyz = { 0, 0, 'x' } } } }", "s.lua: head.pose.xyz[3] must be a finite number");
+  expectError("return { seed = 1.5 }", "s.lua: seed must be an integer");
+  expectError("return { arm = { urdf = 'nothere.urdf' } }", "s.lua: arm.urdf: file 'nothere.urdf' not found");
+  expectError("return 42", "s.lua: the scene must be a table (got number)");
+  expectError("return { 1, 2 }", "must have only named fields");
+}
+
+TEST_F(BadScene, LuaErrorsCarryFileAndLine) {
+  expectError("return {\n  plate = { inner_radius = 0.1 \n", "s.lua:3:");  // syntax error at end of file
+  expectError("local x = nil\nreturn { seed = x.y }", "s.lua:2: attempt to index a nil value");
+  expectError("return { seed = io.open('x') }", "s.lua:1: attempt to index a nil value (global 'io')");
+  expectError("return dofile('x.lua')", "s.lua:1: attempt to call a nil value (global 'dofile')");
+}
+
+TEST_F(BadScene, HomeIsCheckedAgainstTheModel) {
+  auto r = load("return { arm = { home = { 0, 3, 3 } } }");
+  ASSERT_TRUE(r) << r.error().message;
+  auto c = compileScene(r.value());
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.error().message.find("arm.home must have 6 values, one per actuated joint (got 3)"), std::string::npos)
+      << c.error().message;
+  c = compileScene(load("return { arm = { home = { 0, 0.1, 3, 0, 0, 0 } } }").value());
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.error().message.find("arm.home[2] = 0.100000 is outside j2n6s300_joint_2's limits"), std::string::npos)
+      << c.error().message;
+}
+
+TEST(Assets, GeneratedAssetsAreUpToDate) {
+  const std::string out = test::tempDir();
+  const auto r = test::run("feedsim-assetgen", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int files = 0;
+  std::istringstream list(r.out);
+  for (std::string rel; std::getline(list, rel);) {
+    ++files;
+    EXPECT_TRUE(test::readFile(out + "/" + rel) == test::readFile("assets/" + rel))
+        << "assets/" << rel << " differs from what feedsim-assetgen writes: run `make assets`";
+  }
+  EXPECT_GE(files, 16);
+}
+
+}  // namespace
+}  // namespace feedsim
