@@ -19,3 +19,7 @@ feedsim_add_test(cli_test SOURCES cli_test.cpp)
 add_dependencies(cli_test feedsim)
 feedsim_add_test(scene_test SOURCES scene_test.cpp)
 add_dependencies(scene_test feedsim feedsim-assetgen)
+feedsim_add_test(geom_test SOURCES geom_test.cpp)
+feedsim_add_test(plate_test SOURCES plate_test.cpp)
+feedsim_add_test(tool_geometry_test SOURCES tool_geometry_test.cpp ${PROJECT_SOURCE_DIR}/tools/assetgen/tool_geometry.cpp
+                 INCLUDES ${PROJECT_SOURCE_DIR}/tools/assetgen)
