@@ -48,12 +48,28 @@ class PhysicsWorld {
   // Pose of a URDF link frame in the world, read from the Bullet multibody.
   Eigen::Isometry3d linkPose(int robot, int link) const;
 
+  // Sets the joint velocity motors' targets (size nq, rad/s or m/s). Every actuated joint has a
+  // velocity motor limited by its URDF effort (or 100 N m / N when none is given); targets start
+  // at 0, so a robot holds its pose against gravity until told otherwise.
+  void setJointVelocityTargets(int robot, const Eigen::VectorXd& qd);
+  // Current joint velocities (size nq).
+  Eigen::VectorXd jointVelocities(int robot) const;
+
+  // Adds a dynamic sphere (radius m, mass kg) at p_world; returns its body id.
+  int addDynamicSphere(const std::string& name, double radius, double mass, const Eigen::Vector3d& p_world);
+  // Pose of a static or dynamic body in the world.
+  Eigen::Isometry3d bodyPose(int body) const;
+  // Name given when the body was added.
+  const std::string& bodyName(int body) const;
+
   // Adds a static triangle-mesh body (concave allowed) at T_world_body; returns its body id.
   int addStaticMesh(const std::string& name, const geom::TriMesh& mesh, const Eigen::Isometry3d& T_world_body);
   // Adds a static box (full extents, m) at T_world_body; returns its body id.
   int addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& T_world_body);
   // Number of static bodies.
   int staticBodyCount() const;
+  // Number of bodies (static and dynamic); body ids are 0 .. bodyCount()-1.
+  int bodyCount() const;
 
   // Advances the simulation by dt seconds (one fixed physics step).
   void step(double dt);

@@ -55,6 +55,10 @@ namespace feedsim {
 Result<Eigen::VectorXd> solveIk(const RobotModel& model, int link, const Eigen::Isometry3d& T_root_target,
                                 const Eigen::VectorXd& q0, const IkOptions& opt,
                                 const Eigen::Isometry3d& T_link_frame) {
+  const Eigen::Matrix3d& R = T_root_target.linear();
+  if (!(R.transpose() * R).isIdentity(1e-9) || R.determinant() < 0.0)
+    return Error{"IK target orientation is not a rotation matrix (orthonormal, determinant +1)"};
+  if (q0.size() != model.nq) return Error{"IK: q0 has " + std::to_string(q0.size()) + " values, the model " + std::to_string(model.nq)};
   Eigen::VectorXd q = q0;
   KinematicsData data;
   const std::vector<int> actuated = model.actuatedJoints();

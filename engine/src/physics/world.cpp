@@ -5,6 +5,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
@@ -61,21 +62,44 @@ struct PhysicsWorld::Impl {
     std::unique_ptr<btMultiBody> body;
     std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
     std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+    std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per q index
+    std::vector<double> motor_force;                              // max force per q index (N m or N)
     std::vector<ComFrame> com;  // per URDF link
     RobotBuildInfo info;
   };
   std::vector<Robot> robots;
-  std::vector<std::unique_ptr<btCollisionObject>> statics;
+  std::vector<std::unique_ptr<btCollisionObject>> bodies;  // static and dynamic, by body id
+  std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
+  std::vector<std::string> body_names;
+  int static_count = 0;
+
+  int addBody(const std::string& name, std::unique_ptr<btCollisionObject> obj, bool is_static) {
+    if (is_static) {
+      obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
+                               btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+      ++static_count;
+    } else {
+      world.addRigidBody(static_cast<btRigidBody*>(obj.get()));
+    }
+    bodies.push_back(std::move(obj));
+    body_names.push_back(name);
+    return static_cast<int>(bodies.size()) - 1;
+  }
 
   explicit Impl(const PhysicsDef& d) : def(d) { world.setGravity(bt(d.gravity)); }
 
   ~Impl() {
     for (auto& r : robots) {
       for (auto& c : r.limits) world.removeMultiBodyConstraint(c.get());
+      for (auto& c : r.motors) world.removeMultiBodyConstraint(c.get());
       for (auto& c : r.colliders) world.removeCollisionObject(c.get());
       world.removeMultiBody(r.body.get());
     }
-    for (auto& s : statics) world.removeCollisionObject(s.get());
+    for (auto& b : bodies) {
+      if (auto* rb = btRigidBody::upcast(b.get())) world.removeRigidBody(rb);
+      else world.removeCollisionObject(b.get());
+    }
   }
 
   // Compound of the link's collision elements, in the link's Bullet (COM) frame.
@@ -166,6 +190,16 @@ Result<int> PhysicsWorld::addRobot(const RobotModel& m, const Eigen::Isometry3d&
     impl_->world.addMultiBodyConstraint(c.get());
     r.limits.push_back(std::move(c));
   }
+  r.motors.resize(static_cast<size_t>(m.nq));
+  r.motor_force.resize(static_cast<size_t>(m.nq));
+  for (int i = 1; i <= n; ++i) {
+    const Joint& j = m.joints[static_cast<size_t>(m.links[static_cast<size_t>(i)].parent_joint)];
+    if (j.q_index < 0) continue;
+    auto motor = std::make_unique<btMultiBodyJointMotor>(r.body.get(), i - 1, 0.0, 0.0);
+    impl_->world.addMultiBodyConstraint(motor.get());
+    r.motor_force[static_cast<size_t>(j.q_index)] = j.effort > 0.0 ? j.effort : 100.0;
+    r.motors[static_cast<size_t>(j.q_index)] = std::move(motor);
+  }
   r.info.bullet_links = n;
   impl_->updatePoses(r);
   impl_->robots.push_back(std::move(r));
@@ -204,16 +238,44 @@ Eigen::Isometry3d PhysicsWorld::linkPose(int robot, int link) const {
   return fromBt(T_world_com) * r.com[static_cast<size_t>(link)].T_link_com.inverse();
 }
 
+void PhysicsWorld::setJointVelocityTargets(int robot, const Eigen::VectorXd& qd) {
+  Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
+  for (size_t k = 0; k < r.motors.size(); ++k) r.motors[k]->setVelocityTarget(qd[static_cast<Eigen::Index>(k)]);
+}
+
+Eigen::VectorXd PhysicsWorld::jointVelocities(int robot) const {
+  const Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
+  const RobotModel& m = *r.model;
+  Eigen::VectorXd qd = Eigen::VectorXd::Zero(m.nq);
+  for (size_t i = 1; i < m.links.size(); ++i) {
+    const Joint& j = m.joints[static_cast<size_t>(m.links[i].parent_joint)];
+    if (j.q_index >= 0) qd[j.q_index] = r.body->getJointVel(static_cast<int>(i) - 1);
+  }
+  return qd;
+}
+
+int PhysicsWorld::addDynamicSphere(const std::string& name, double radius, double mass, const Eigen::Vector3d& p) {
+  auto* shape = impl_->shapes.keep(new btSphereShape(radius));
+  btVector3 inertia(0, 0, 0);
+  shape->calculateLocalInertia(mass, inertia);
+  btTransform T = btTransform::getIdentity();
+  T.setOrigin(bt(p));
+  auto& ms = impl_->motion_states.emplace_back(std::make_unique<btDefaultMotionState>(T));
+  btRigidBody::btRigidBodyConstructionInfo info(mass, ms.get(), shape, inertia);
+  return impl_->addBody(name, std::make_unique<btRigidBody>(info), false);
+}
+
+Eigen::Isometry3d PhysicsWorld::bodyPose(int body) const {
+  return fromBt(impl_->bodies[static_cast<size_t>(body)]->getWorldTransform());
+}
+
+const std::string& PhysicsWorld::bodyName(int body) const { return impl_->body_names[static_cast<size_t>(body)]; }
+
 int PhysicsWorld::addStaticMesh(const std::string& name, const geom::TriMesh& mesh, const Eigen::Isometry3d& T) {
   auto obj = std::make_unique<btCollisionObject>();
   obj->setCollisionShape(physics::makeStaticMeshShape(mesh, impl_->def.collision_margin, impl_->shapes));
   obj->setWorldTransform(toBt(T));
-  obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-  (void)name;
-  impl_->world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
-                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
-  impl_->statics.push_back(std::move(obj));
-  return static_cast<int>(impl_->statics.size()) - 1;
+  return impl_->addBody(name, std::move(obj), true);
 }
 
 int PhysicsWorld::addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& T) {
@@ -222,16 +284,16 @@ int PhysicsWorld::addStaticBox(const std::string& name, const Eigen::Vector3d& s
   shape->setMargin(impl_->def.collision_margin);
   obj->setCollisionShape(shape);
   obj->setWorldTransform(toBt(T));
-  obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-  (void)name;
-  impl_->world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
-                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
-  impl_->statics.push_back(std::move(obj));
-  return static_cast<int>(impl_->statics.size()) - 1;
+  return impl_->addBody(name, std::move(obj), true);
 }
 
-int PhysicsWorld::staticBodyCount() const { return static_cast<int>(impl_->statics.size()); }
+int PhysicsWorld::staticBodyCount() const { return impl_->static_count; }
+int PhysicsWorld::bodyCount() const { return static_cast<int>(impl_->bodies.size()); }
 
-void PhysicsWorld::step(double dt) { impl_->world.stepSimulation(dt, 0, dt); }
+void PhysicsWorld::step(double dt) {
+  for (auto& r : impl_->robots)  // motor limits are impulses per step
+    for (size_t k = 0; k < r.motors.size(); ++k) r.motors[k]->setMaxAppliedImpulse(r.motor_force[k] * dt);
+  impl_->world.stepSimulation(dt, 0, dt);
+}
 
 }  // namespace feedsim

@@ -1,0 +1,74 @@
+// The Bullet world built from our model: the arm holds its pose on its velocity motors, and the
+// spoon's concave bowl really holds food-sized spheres (while a sphere dropped beside it falls).
+#include <gtest/gtest.h>
+
+#include "feedsim/kinematics.hpp"
+#include "feedsim/physics.hpp"
+#include "feedsim/urdf.hpp"
+#include "test_util.hpp"
+
+namespace feedsim {
+namespace {
+
+struct SpoonWorld : ::testing::Test {
+  RobotModel model = loadUrdfFile(test::kOurUrdf).value();
+  PhysicsWorld world;
+  int robot = world.addRobot(model, Eigen::Isometry3d::Identity()).value();
+  int spoon = model.linkIndex("spoon"), tip = model.linkIndex("spoon_tip");
+
+  // Spoon level, bowl opening straight up, tip at p.
+  Eigen::VectorXd levelSpoonAt(const Eigen::Vector3d& p) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() << Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0);  // x, y (up), z (forward)
+    T.translation() = p;
+    Eigen::VectorXd q0(6);
+    q0 << 4.80, 2.92, 1.00, 4.19, 1.44, 1.31;
+    auto q = solveIkMultiStart(model, tip, T, q0);
+    EXPECT_TRUE(q) << q.error().message;
+    return q ? q.value() : q0;
+  }
+  // Steps at 1 kHz with a 100 Hz joint-space P loop on the velocity motors holding `hold`.
+  void run(double seconds, const Eigen::VectorXd& hold, double dt = 0.001) {
+    for (int k = 0; k < static_cast<int>(seconds / dt + 0.5); ++k) {
+      if (k % 10 == 0) world.setJointVelocityTargets(robot, 5.0 * (hold - world.jointPositions(robot)));
+      world.step(dt);
+    }
+  }
+};
+
+TEST_F(SpoonWorld, ArmHoldsItsPoseAgainstGravity) {
+  const Eigen::VectorXd q = levelSpoonAt({0.5, 0.0, 0.1});
+  world.setJointPositions(robot, q);
+  const Eigen::Vector3d before = world.linkPose(robot, tip).translation();
+  run(1.0, q);
+  // A plain joint-space P loop on the velocity motors keeps the tip within a centimetre (measured:
+  // about 6 mm after 1 s); tracking to 1 mm is the Cartesian closed loop's job (issue 3).
+  EXPECT_LT((world.linkPose(robot, tip).translation() - before).norm(), 1e-2);
+  EXPECT_LT(world.jointVelocities(robot).norm(), 1e-2);
+}
+
+TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
+  const Eigen::VectorXd q = levelSpoonAt({0.5, 0.0, 0.1});
+  world.setJointPositions(robot, q);
+  run(0.2, q);
+  const Eigen::Isometry3d T_spoon = world.linkPose(robot, spoon);
+  const double r = 0.00275, mass = 1000.0 * 4.0 / 3.0 * M_PI * r * r * r;  // 5.5 mm, density of water
+  std::vector<int> in_bowl;
+  const double offsets[][2] = {{0, 0}, {0.006, 0.008}, {-0.006, -0.008}, {0.006, -0.01}, {-0.006, 0.01}};
+  for (const auto& o : offsets)  // bowl centre at spoon z = 0.124, rim plane y = 0.0015; drop from 15 mm above
+    in_bowl.push_back(world.addDynamicSphere("food", r, mass, T_spoon * Eigen::Vector3d(o[0], 0.0165, 0.124 + o[1])));
+  const int beside = world.addDynamicSphere("food", r, mass, T_spoon * Eigen::Vector3d(0.05, 0.0165, 0.124));
+  run(1.5, q);
+  const Eigen::Isometry3d T_now = world.linkPose(robot, spoon);
+  for (int b : in_bowl) {
+    const Eigen::Vector3d p = T_now.inverse() * world.bodyPose(b).translation();  // in the spoon frame
+    EXPECT_LT(std::abs(p.x()), 0.016) << "sphere " << b;
+    EXPECT_LT(std::abs(p.z() - 0.124), 0.0235) << "sphere " << b;
+    EXPECT_GT(p.y(), -0.0105) << "sphere " << b;   // above the bowl's underside: in the cavity
+    EXPECT_LT(p.y(), 0.0015 + 2 * r) << "sphere " << b;  // not perched on the rim
+  }
+  EXPECT_LT(world.bodyPose(beside).translation().z(), T_now.translation().z() - 0.05) << "the control sphere fell";
+}
+
+}  // namespace
+}  // namespace feedsim
