@@ -1,5 +1,6 @@
-// The Bullet world built from our model: the arm holds its pose on its velocity motors, and the
-// spoon's concave bowl really holds food-sized spheres (while a sphere dropped beside it falls).
+// The Bullet world built from our model: the arm holds its pose (gravity compensation and
+// velocity motors, as on the real arm), and the spoon's concave bowl really holds food-sized
+// spheres (while a sphere dropped beside it falls).
 #include <gtest/gtest.h>
 
 #include "feedsim/kinematics.hpp"
@@ -12,7 +13,8 @@ namespace {
 
 struct SpoonWorld : ::testing::Test {
   RobotModel model = loadUrdfFile(test::kOurUrdf).value();
-  PhysicsWorld world;
+  PhysicsDef def;
+  PhysicsWorld world{def};
   int robot = world.addRobot(model, Eigen::Isometry3d::Identity()).value();
   int spoon = model.linkIndex("spoon"), tip = model.linkIndex("spoon_tip");
 
@@ -27,30 +29,36 @@ struct SpoonWorld : ::testing::Test {
     EXPECT_TRUE(q) << q.error().message;
     return q ? q.value() : q0;
   }
-  // Steps at 1 kHz with a 100 Hz joint-space P loop on the velocity motors holding `hold`.
-  void run(double seconds, const Eigen::VectorXd& hold, double dt = 0.001) {
-    for (int k = 0; k < static_cast<int>(seconds / dt + 0.5); ++k) {
-      if (k % 10 == 0) world.setJointVelocityTargets(robot, 5.0 * (hold - world.jointPositions(robot)));
-      world.step(dt);
-    }
+  // Steps at 1 kHz with every joint's velocity target at 0.
+  static void run(PhysicsWorld& w, double seconds, double dt = 0.001) {
+    for (int k = 0; k < static_cast<int>(seconds / dt + 0.5); ++k) w.step(dt);
   }
+  void run(double seconds) { run(world, seconds); }
 };
 
 TEST_F(SpoonWorld, ArmHoldsItsPoseAgainstGravity) {
   const Eigen::VectorXd q = levelSpoonAt({0.5, 0.0, 0.1});
   world.setJointPositions(robot, q);
   const Eigen::Vector3d before = world.linkPose(robot, tip).translation();
-  run(1.0, q);
-  // A plain joint-space P loop on the velocity motors keeps the tip within a centimetre (measured:
-  // about 6 mm after 1 s); tracking to 1 mm is the Cartesian closed loop's job (issue 3).
-  EXPECT_LT((world.linkPose(robot, tip).translation() - before).norm(), 1e-2);
-  EXPECT_LT(world.jointVelocities(robot).norm(), 1e-2);
+  run(1.0);
+  // Gravity compensation plus zero-velocity motors: the tip does not move.
+  EXPECT_LT((world.linkPose(robot, tip).translation() - before).norm(), 1e-4);
+  EXPECT_LT(world.jointVelocities(robot).norm(), 1e-4);
+
+  // Without gravity compensation the motors alone let the wrist sag (the solver's 10
+  // iterations do not converge on the light wrist joints): the check above can fail.
+  PhysicsDef weak;
+  weak.gravity_compensation = false;
+  PhysicsWorld sagging(weak);
+  const int r2 = sagging.addRobot(model, Eigen::Isometry3d::Identity()).value();
+  sagging.setJointPositions(r2, q);
+  run(sagging, 1.0);
+  EXPECT_GT((sagging.linkPose(r2, tip).translation() - before).norm(), 1e-3);
 }
 
 TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
-  const Eigen::VectorXd q = levelSpoonAt({0.5, 0.0, 0.1});
-  world.setJointPositions(robot, q);
-  run(0.2, q);
+  world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
+  run(0.2);
   const Eigen::Isometry3d T_spoon = world.linkPose(robot, spoon);
   const double r = 0.00275, mass = 1000.0 * 4.0 / 3.0 * M_PI * r * r * r;  // 5.5 mm, density of water
   std::vector<int> in_bowl;
@@ -58,7 +66,7 @@ TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
   for (const auto& o : offsets)  // bowl centre at spoon z = 0.124, rim plane y = 0.0015; drop from 15 mm above
     in_bowl.push_back(world.addDynamicSphere("food", r, mass, T_spoon * Eigen::Vector3d(o[0], 0.0165, 0.124 + o[1])));
   const int beside = world.addDynamicSphere("food", r, mass, T_spoon * Eigen::Vector3d(0.05, 0.0165, 0.124));
-  run(1.5, q);
+  run(1.5);
   const Eigen::Isometry3d T_now = world.linkPose(robot, spoon);
   for (int b : in_bowl) {
     const Eigen::Vector3d p = T_now.inverse() * world.bodyPose(b).translation();  // in the spoon frame

@@ -29,6 +29,10 @@ void forwardKinematics(const RobotModel& model, const Eigen::VectorXd& q, Kinema
 Eigen::MatrixXd jacobian(const RobotModel& model, const KinematicsData& data, int link,
                          const Eigen::Vector3d& p_link = Eigen::Vector3d::Zero());
 
+// Joint torques that cancel gravity (size nq, N m or N): -sum over links of J_com^T m g, with
+// g_root the gravity vector in the root frame (m/s^2). Needs data from forwardKinematics.
+Eigen::VectorXd gravityTorques(const RobotModel& model, const KinematicsData& data, const Eigen::Vector3d& g_root);
+
 }  // namespace feedsim
 
 namespace feedsim {

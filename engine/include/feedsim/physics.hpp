@@ -20,6 +20,8 @@ struct PhysicsDef {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, world frame
   double collision_margin = 0.001;           // m; Bullet's 0.04 default is for metre-sized bodies
   int max_hull_vertices = 64;                // convex hulls of meshes are simplified to this
+  int solver_iterations = 10;                // constraint solver iterations per step
+  bool gravity_compensation = true;          // robots' joints get gravity-cancelling torques, as on the real arm
 };
 
 // What was built for one robot, for summaries and tests.

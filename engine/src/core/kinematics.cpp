@@ -48,6 +48,17 @@ Eigen::MatrixXd jacobian(const RobotModel& model, const KinematicsData& data, in
   return J;
 }
 
+Eigen::VectorXd gravityTorques(const RobotModel& model, const KinematicsData& data, const Eigen::Vector3d& g_root) {
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.nq);
+  for (size_t l = 1; l < model.links.size(); ++l) {
+    const Inertial& in = model.links[l].inertial;
+    if (in.mass <= 0.0) continue;
+    const Eigen::MatrixXd J = jacobian(model, data, static_cast<int>(l), in.T_link_inertial.translation());
+    tau -= J.topRows<3>().transpose() * (in.mass * g_root);
+  }
+  return tau;
+}
+
 }  // namespace feedsim
 
 namespace feedsim {

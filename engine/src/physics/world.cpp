@@ -11,6 +11,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "feedsim/kinematics.hpp"
 #include "physics/shapes.hpp"
 
 namespace feedsim {
@@ -65,6 +66,9 @@ struct PhysicsWorld::Impl {
     std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per q index
     std::vector<double> motor_force;                              // max force per q index (N m or N)
     std::vector<ComFrame> com;  // per URDF link
+    std::vector<int> q_link;    // Bullet link index per q index
+    Eigen::Isometry3d T_world_root = Eigen::Isometry3d::Identity();
+    KinematicsData kin;         // scratch for gravity compensation
     RobotBuildInfo info;
   };
   std::vector<Robot> robots;
@@ -87,7 +91,10 @@ struct PhysicsWorld::Impl {
     return static_cast<int>(bodies.size()) - 1;
   }
 
-  explicit Impl(const PhysicsDef& d) : def(d) { world.setGravity(bt(d.gravity)); }
+  explicit Impl(const PhysicsDef& d) : def(d) {
+    world.setGravity(bt(d.gravity));
+    world.getSolverInfo().m_numIterations = d.solver_iterations;
+  }
 
   ~Impl() {
     for (auto& r : robots) {
@@ -199,8 +206,11 @@ Result<int> PhysicsWorld::addRobot(const RobotModel& m, const Eigen::Isometry3d&
     impl_->world.addMultiBodyConstraint(motor.get());
     r.motor_force[static_cast<size_t>(j.q_index)] = j.effort > 0.0 ? j.effort : 100.0;
     r.motors[static_cast<size_t>(j.q_index)] = std::move(motor);
+    r.q_link.resize(static_cast<size_t>(m.nq));
+    r.q_link[static_cast<size_t>(j.q_index)] = i - 1;
   }
   r.info.bullet_links = n;
+  r.T_world_root = T_world_root;
   impl_->updatePoses(r);
   impl_->robots.push_back(std::move(r));
   return static_cast<int>(impl_->robots.size()) - 1;
@@ -291,8 +301,14 @@ int PhysicsWorld::staticBodyCount() const { return impl_->static_count; }
 int PhysicsWorld::bodyCount() const { return static_cast<int>(impl_->bodies.size()); }
 
 void PhysicsWorld::step(double dt) {
-  for (auto& r : impl_->robots)  // motor limits are impulses per step
-    for (size_t k = 0; k < r.motors.size(); ++k) r.motors[k]->setMaxAppliedImpulse(r.motor_force[k] * dt);
+  for (size_t ri = 0; ri < impl_->robots.size(); ++ri) {
+    Impl::Robot& r = impl_->robots[ri];
+    for (size_t k = 0; k < r.motors.size(); ++k) r.motors[k]->setMaxAppliedImpulse(r.motor_force[k] * dt);  // impulse per step
+    if (!impl_->def.gravity_compensation) continue;
+    forwardKinematics(*r.model, jointPositions(static_cast<int>(ri)), r.kin);
+    const Eigen::VectorXd tau = gravityTorques(*r.model, r.kin, r.T_world_root.linear().transpose() * impl_->def.gravity);
+    for (size_t k = 0; k < r.q_link.size(); ++k) r.body->addJointTorque(r.q_link[k], tau[static_cast<Eigen::Index>(k)]);
+  }
   impl_->world.stepSimulation(dt, 0, dt);
 }
 
