@@ -4,9 +4,10 @@ add_library(feedsim_engine STATIC ${FEEDSIM_ENGINE_SOURCES})
 target_include_directories(feedsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Third-party headers are SYSTEM so that -Wall -Wextra stays about our own code.
-target_link_libraries(feedsim_engine PUBLIC Eigen3::Eigen PkgConfig::BULLET
-                                     PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp
-                                             PkgConfig::LUA)
+# Only Eigen is public: no public header includes Bullet, urdfdom, TinyXML, assimp or Lua.
+target_link_libraries(feedsim_engine PUBLIC Eigen3::Eigen
+                                     PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML
+                                             assimp::assimp PkgConfig::LUA)
 get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
 set_target_properties(PkgConfig::BULLET PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_bullet_inc}")
 target_compile_definitions(feedsim_engine PUBLIC FEEDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

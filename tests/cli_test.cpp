@@ -61,6 +61,14 @@ TEST(CliCheck, PackagePathAlsoComesFromRosPackagePath) {
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
+TEST(CliCheck, PackagesAreFoundBelowAPackagePathAsInRos) {
+  FEEDSIM_REQUIRE_KINOVA_FIXTURE();
+  // kinova_description is two levels below ../shared/fixtures.
+  const auto r = run("feedsim", "check " + test::kinovaUrdf() + " --package-path " + test::kinovaFixture() + "/.. --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"meshes_loaded\": 10"), std::string::npos);
+}
+
 TEST(CliCheck, TextOutputListsTreeJointsMeshesAndMass) {
   const auto r = run("feedsim", std::string("check ") + test::kOurUrdf);
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -56,6 +56,18 @@ TEST_F(SpoonWorld, ArmHoldsItsPoseAgainstGravity) {
   EXPECT_GT((sagging.linkPose(r2, tip).translation() - before).norm(), 1e-3);
 }
 
+TEST_F(SpoonWorld, VelocityTargetsAreClampedToTheUrdfLimits) {
+  world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
+  world.setJointVelocityTargets(robot, Eigen::VectorXd::Constant(6, 5.0));  // rad/s, far over the limits
+  run(0.05);
+  const Eigen::VectorXd qd = world.jointVelocities(robot);
+  for (int k = 0; k < 6; ++k) {
+    const double limit = k < 3 ? 0.6283185307179586 : 0.8377580409572781;  // Kinova's, rad/s
+    EXPECT_LE(std::abs(qd[k]), limit * 1.001) << "joint " << k + 1;
+    EXPECT_GT(std::abs(qd[k]), limit * 0.9) << "joint " << k + 1 << " reaches its limit";
+  }
+}
+
 TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
   world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
   run(0.2);

@@ -111,6 +111,15 @@ TEST_F(BadScene, ErrorsNameTheFileAndField) {
   expectError("return { 1, 2 }", "must have only named fields");
 }
 
+TEST_F(BadScene, MathRandomIsReproducibleAndDefaultsAreSensible) {
+  const std::string text = "return { seed = math.random(1, 1000000) }";
+  auto a = load(text), b = load(text);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->seed, b->seed);
+  // Without a head.mouth field the mouth is at the lips of assets/head/head.obj, not inside the skull.
+  EXPECT_TRUE(a->head.mouth.xyz.isApprox(Eigen::Vector3d(0.095, 0.0, -0.045)));
+}
+
 TEST_F(BadScene, LuaErrorsCarryFileAndLine) {
   expectError("return {\n  plate = { inner_radius = 0.1 \n", "s.lua:3:");  // syntax error at end of file
   expectError("local x = nil\nreturn { seed = x.y }", "s.lua:2: attempt to index a nil value");

@@ -24,7 +24,11 @@ void printVec(const char* label, const Eigen::Vector3d& v) { std::printf("%s(%.3
 // Spoon frame for a target: forward axis `z_dir`, bowl opening as close to world up as possible.
 Eigen::Isometry3d spoonFrame(const Eigen::Vector3d& p, const Eigen::Vector3d& z_dir) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d z = z_dir.normalized(), x = Eigen::Vector3d::UnitZ().cross(z).normalized(), y = z.cross(x);
+  const Eigen::Vector3d z = z_dir.normalized();
+  Eigen::Vector3d x = Eigen::Vector3d::UnitZ().cross(z);
+  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();  // straight up or down: any horizontal x
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
   T.linear() << x, y, z;
   T.translation() = p;
   return T;
@@ -79,11 +83,13 @@ int cmdDemo(int argc, const char* const* argv, int first) {
   const Eigen::Isometry3d T_world_root = s.def.arm.mount.transform();
   Eigen::Vector3d heading = plate - T_world_root.translation();
   heading.z() = 0;
+  if (heading.norm() < 1e-9) heading = Eigen::Vector3d::UnitX();  // plate right below the base
   heading.normalize();
   const double pitch = std::atan(0.6);
   const Eigen::Vector3d scoop_dir = heading * std::cos(pitch) - Eigen::Vector3d::UnitZ() * std::sin(pitch);
   Eigen::Vector3d to_mouth = mouth - T_world_root.translation();
   to_mouth.z() = 0;
+  if (to_mouth.norm() < 1e-9) to_mouth = -Eigen::Vector3d::UnitX();  // mouth right above the base
   struct Target { const char* name; Eigen::Isometry3d T; };
   const Target targets[] = {{"scoop start", spoonFrame(plate + Eigen::Vector3d(0, 0, 0.008), scoop_dir)},
                             {"mouth", spoonFrame(mouth, to_mouth)}};

@@ -12,8 +12,8 @@ namespace {
 
 const CommandSpec kSpec{
     "fk", "MODEL.urdf --q q1,q2,...,qn [--link NAME] [--relative-to NAME] [--package-path DIR]... [--json]",
-    "Sets the actuated joints (rad or m; the n joints on the chain from the root to --link in\n"
-    "URDF order, or all actuated joints of the model in URDF order) on the Bullet multibody and\n"
+    "Sets the actuated joints (rad or m; the n joints on the chain from the root to --link, root\n"
+    "first, or all actuated joints of the model in URDF document order) on the Bullet multibody and\n"
     "prints the pose of --link (default: the last link in the URDF) relative to --relative-to\n"
     "(default: the root link): position in metres, unit quaternion x y z w (w >= 0).",
     {{"q", "LIST", "comma-separated joint positions; repeat for several poses (one output line each)", true},
@@ -74,9 +74,10 @@ int cmdFk(int argc, const char* const* argv, int first) {
     } else if (n == static_cast<size_t>(m.nq)) {
       for (size_t k = 0; k < n; ++k) q[static_cast<Eigen::Index>(k)] = (*values)[k];
     } else {
-      return reportError("--q: got " + std::to_string(n) + " values; expected " + std::to_string(chain.size()) +
-                         " (the actuated joints from the root to '" + m.links[static_cast<size_t>(link)].name +
-                         "': " + names(m, chain) + ") or " + std::to_string(m.nq) + " (all actuated joints)");
+      std::string expected = std::to_string(chain.size()) + " (the actuated joints from the root to '" +
+                             m.links[static_cast<size_t>(link)].name + "': " + names(m, chain) + ")";
+      if (static_cast<int>(chain.size()) != m.nq) expected += " or " + std::to_string(m.nq) + " (all actuated joints)";
+      return reportError("--q: got " + std::to_string(n) + " values; expected " + expected);
     }
     qs.push_back(q);
   }
@@ -86,7 +87,8 @@ int cmdFk(int argc, const char* const* argv, int first) {
     Eigen::Quaterniond quat(T.linear());
     quat.normalize();
     if (quat.w() < 0) quat.coeffs() = -quat.coeffs();
-    const Eigen::Vector3d p = T.translation();
+    quat.coeffs() += Eigen::Vector4d::Zero();  // folds -0 to 0
+    const Eigen::Vector3d p = T.translation() + Eigen::Vector3d::Zero();  // + 0 folds -0 to 0
     if (args.has("json")) {
       std::cout << Json::object()
                        .set("link", m.links[static_cast<size_t>(link)].name)

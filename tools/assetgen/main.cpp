@@ -4,9 +4,14 @@
 #include "assetgen.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2 || std::string(argv[1]) == "--help") {
-    std::cerr << "usage: feedsim-assetgen OUTDIR   (writes jaco/, utensils/, plates/, head/, table/)\n";
-    return argc == 2 ? 0 : 2;
+  const char* usage = "usage: feedsim-assetgen OUTDIR   (writes jaco/, utensils/, plates/, head/, table/)\n";
+  if (argc == 2 && std::string(argv[1]) == "--help") {
+    std::cout << usage;
+    return 0;
+  }
+  if (argc != 2) {
+    std::cerr << usage;
+    return 2;
   }
   std::vector<std::string> written;
   for (auto* writer : {feedsim::assetgen::writeJacoAssets, feedsim::assetgen::writeSceneAssets}) {

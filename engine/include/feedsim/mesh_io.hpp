@@ -23,7 +23,8 @@ struct ResolvedUri {
 };
 
 // Resolves a mesh URI as ROS users expect: "package://NAME/rel" -> DIR/NAME/rel (or DIR/rel when
-// DIR itself is named NAME) for each package folder; "file:///abs" and "file://rel"; plain
+// DIR itself is named NAME) for each package folder, then any folder named NAME up to 4 levels
+// below each package folder (sorted order); "file:///abs" and "file://rel"; plain
 // absolute paths; relative paths against `base_dir` (the URDF's folder). Error for other schemes.
 Result<ResolvedUri> resolveMeshUri(const std::string& uri, const std::string& base_dir,
                                    const PackagePaths& paths);

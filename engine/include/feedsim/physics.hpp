@@ -50,7 +50,8 @@ class PhysicsWorld {
   // Pose of a URDF link frame in the world, read from the Bullet multibody.
   Eigen::Isometry3d linkPose(int robot, int link) const;
 
-  // Sets the joint velocity motors' targets (size nq, rad/s or m/s). Every actuated joint has a
+  // Sets the joint velocity motors' targets (size nq, rad/s or m/s), each clamped to its URDF
+  // velocity limit (when the URDF gives one). Every actuated joint has a
   // velocity motor limited by its URDF effort (or 100 N m / N when none is given); targets start
   // at 0, so a robot holds its pose against gravity until told otherwise.
   void setJointVelocityTargets(int robot, const Eigen::VectorXd& qd);

@@ -28,7 +28,7 @@ struct ArmDef {
 };
 
 struct TableDef {
-  Eigen::Vector3d size{1.2, 0.8, 0.03};  // full extents (m)
+  Eigen::Vector3d size{0.8, 1.2, 0.03};  // full extents (m): depth along x, width along y, thickness
   PoseDef top;                           // pose of the centre of the top surface
 };
 
@@ -41,7 +41,7 @@ struct PlateSceneDef {
 struct HeadDef {
   std::string mesh = "assets/head/head.obj";  // regions "head", "face", "mouth"
   PoseDef pose;                               // head frame: head centre, +x where the face looks
-  PoseDef mouth;                              // mouth frame in the head frame (+x out of the mouth)
+  PoseDef mouth{Eigen::Vector3d(0.095, 0.0, -0.045), Eigen::Vector3d::Zero()};  // mouth frame in the head frame (+x out of the mouth); default: assets/head/head.obj's lips
 };
 
 struct SceneDef {

@@ -1,6 +1,7 @@
 // Mesh URIs and mesh files (assimp). The only file that includes assimp.
 #include "feedsim/mesh_io.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -14,6 +15,21 @@ namespace fs = std::filesystem;
 
 namespace feedsim {
 namespace {
+
+// Folders named `name` below `dir` (ROS finds packages anywhere under a package path), depth
+// first in sorted order so the result does not depend on the file system; at most `depth` deep.
+void findPackageDirs(const fs::path& dir, const std::string& name, int depth, std::vector<fs::path>& out) {
+  if (depth <= 0) return;
+  std::error_code ec;
+  std::vector<fs::path> subdirs;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_directory(ec) && !it->is_symlink(ec)) subdirs.push_back(it->path());
+  std::sort(subdirs.begin(), subdirs.end());
+  for (const auto& d : subdirs) {
+    if (d.filename() == name) out.push_back(d);
+    else findPackageDirs(d, name, depth - 1, out);
+  }
+}
 
 bool isFile(const std::string& p) {
   std::error_code ec;
@@ -98,6 +114,13 @@ Result<ResolvedUri> resolveMeshUri(const std::string& uri, const std::string& ba
       if (dir.filename().empty()) dir = dir.parent_path();  // "pkg/" -> "pkg"
       if (dir.filename() == name) tryPath((dir / rel).string());
       tryPath((dir / name / rel).string());
+    }
+    // Not found directly: look for the package deeper below each folder, as ROS does.
+    for (const auto& d : dirs) {
+      if (!r.path.empty()) break;
+      std::vector<fs::path> found;
+      findPackageDirs(fs::path(d), name, 4, found);
+      for (const auto& p : found) tryPath((p / rel).string());
     }
     if (dirs.empty()) r.tried.push_back("(no package folders: give --package-path DIR or set ROS_PACKAGE_PATH)");
     return r;

@@ -27,6 +27,12 @@ LuaState::LuaState() : L_(luaL_newstate()) {
     lua_pushnil(L_);
     lua_setglobal(L_, name);
   }
+  // Lua 5.4 seeds math.random randomly; scripts must be reproducible.
+  lua_getglobal(L_, LUA_MATHLIBNAME);
+  lua_getfield(L_, -1, "randomseed");
+  lua_pushinteger(L_, 0);
+  lua_call(L_, 1, 0);
+  lua_pop(L_, 1);
 }
 
 LuaState::~LuaState() { lua_close(L_); }

@@ -13,7 +13,7 @@ namespace feedsim::lua {
 
 class LuaState {
  public:
-  LuaState();
+  LuaState();  // math.random is seeded with 0: the same script gives the same numbers
   ~LuaState();
   LuaState(const LuaState&) = delete;
   LuaState& operator=(const LuaState&) = delete;

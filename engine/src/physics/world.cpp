@@ -1,6 +1,8 @@
 // PhysicsWorld: robots as btMultiBody, static bodies, stepping.
 #include "feedsim/physics.hpp"
 
+#include <algorithm>
+
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -65,6 +67,7 @@ struct PhysicsWorld::Impl {
     std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
     std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per q index
     std::vector<double> motor_force;                              // max force per q index (N m or N)
+    std::vector<double> velocity_limit;                           // per q index (rad/s or m/s), 0 = none
     std::vector<ComFrame> com;  // per URDF link
     std::vector<int> q_link;    // Bullet link index per q index
     Eigen::Isometry3d T_world_root = Eigen::Isometry3d::Identity();
@@ -199,12 +202,14 @@ Result<int> PhysicsWorld::addRobot(const RobotModel& m, const Eigen::Isometry3d&
   }
   r.motors.resize(static_cast<size_t>(m.nq));
   r.motor_force.resize(static_cast<size_t>(m.nq));
+  r.velocity_limit.resize(static_cast<size_t>(m.nq));
   for (int i = 1; i <= n; ++i) {
     const Joint& j = m.joints[static_cast<size_t>(m.links[static_cast<size_t>(i)].parent_joint)];
     if (j.q_index < 0) continue;
     auto motor = std::make_unique<btMultiBodyJointMotor>(r.body.get(), i - 1, 0.0, 0.0);
     impl_->world.addMultiBodyConstraint(motor.get());
     r.motor_force[static_cast<size_t>(j.q_index)] = j.effort > 0.0 ? j.effort : 100.0;
+    r.velocity_limit[static_cast<size_t>(j.q_index)] = j.velocity;
     r.motors[static_cast<size_t>(j.q_index)] = std::move(motor);
     r.q_link.resize(static_cast<size_t>(m.nq));
     r.q_link[static_cast<size_t>(j.q_index)] = i - 1;
@@ -250,7 +255,11 @@ Eigen::Isometry3d PhysicsWorld::linkPose(int robot, int link) const {
 
 void PhysicsWorld::setJointVelocityTargets(int robot, const Eigen::VectorXd& qd) {
   Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
-  for (size_t k = 0; k < r.motors.size(); ++k) r.motors[k]->setVelocityTarget(qd[static_cast<Eigen::Index>(k)]);
+  for (size_t k = 0; k < r.motors.size(); ++k) {
+    double v = qd[static_cast<Eigen::Index>(k)];
+    if (const double lim = r.velocity_limit[k]; lim > 0.0) v = std::clamp(v, -lim, lim);
+    r.motors[k]->setVelocityTarget(v);
+  }
 }
 
 Eigen::VectorXd PhysicsWorld::jointVelocities(int robot) const {
