@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include "feedsim/geom.hpp"
 
 namespace {
@@ -14,21 +16,6 @@ using feedsim::geom::TriMesh;
 using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 
-// True if every directed edge occurs exactly once and its reverse exactly once (closed, 2-manifold
-// edges, consistently oriented). Describes the first offending edge in `why`.
-bool watertight(const TriMesh& m, std::string* why = nullptr) {
-  std::map<std::pair<int, int>, int> directed;
-  for (const auto& t : m.triangles)
-    for (int i = 0; i < 3; ++i) ++directed[{t[static_cast<size_t>(i)], t[static_cast<size_t>((i + 1) % 3)]}];
-  for (const auto& [e, count] : directed) {
-    const auto rev = directed.find({e.second, e.first});
-    if (count != 1 || rev == directed.end() || rev->second != 1) {
-      if (why) *why = "edge " + std::to_string(e.first) + "->" + std::to_string(e.second);
-      return false;
-    }
-  }
-  return !m.triangles.empty();
-}
 
 // For a convex mesh around `inside`: every triangle's normal points away from `inside`.
 bool facesOutward(const TriMesh& m, const Vector3d& inside) {
@@ -57,7 +44,7 @@ TEST(Geom, CylinderVolumeIsThePrismOfItsPolygon) {
     const TriMesh m = feedsim::geom::cylinder(a, b, 0.05, n);
     EXPECT_NEAR(feedsim::geom::volume(m), polygonArea(n, 0.05) * (b - a).norm(), 1e-15) << n;
     std::string why;
-    EXPECT_TRUE(watertight(m, &why)) << why;
+    EXPECT_TRUE(feedsim::test::watertight(m, &why)) << why;
     EXPECT_TRUE(facesOutward(m, 0.5 * (a + b)));
   }
   const double analytic = kPi * 0.05 * 0.05 * (b - a).norm();
@@ -69,7 +56,7 @@ TEST(Geom, BoxVolumeIsExact) {
   EXPECT_NEAR(feedsim::geom::volume(m), 8 * 0.1 * 0.2 * 0.3, 1e-15);
   EXPECT_EQ(m.vertices.size(), 8u);
   EXPECT_EQ(m.triangles.size(), 12u);
-  EXPECT_TRUE(watertight(m));
+  EXPECT_TRUE(feedsim::test::watertight(m));
   EXPECT_TRUE(facesOutward(m, somePose().translation()));
 }
 
@@ -82,7 +69,7 @@ TEST(Geom, SphereVolumeConvergesToAnalytic) {
   EXPECT_LT(feedsim::geom::volume(coarse), analytic);
   EXPECT_NEAR(feedsim::geom::volume(fine), analytic, analytic * 4e-4);
   for (const TriMesh* m : {&coarse, &fine}) {
-    EXPECT_TRUE(watertight(*m));
+    EXPECT_TRUE(feedsim::test::watertight(*m));
     EXPECT_TRUE(facesOutward(*m, c));
     for (const auto& v : m->vertices) EXPECT_NEAR((v - c).norm(), r, 1e-15);
   }
@@ -96,7 +83,7 @@ TEST(Geom, CapsuleVolumeIsCylinderPlusSphere) {
   const TriMesh fine = feedsim::geom::capsule(a, b, r, 256, 64);
   EXPECT_NEAR(feedsim::geom::volume(coarse), analytic, analytic * 0.03);
   EXPECT_NEAR(feedsim::geom::volume(fine), analytic, analytic * 4e-4);
-  EXPECT_TRUE(watertight(coarse));
+  EXPECT_TRUE(feedsim::test::watertight(coarse));
   EXPECT_TRUE(facesOutward(coarse, 0.5 * (a + b)));
   const auto bb = feedsim::geom::bounds(feedsim::geom::capsule({0, 0, 0}, {0, 0, 0.2}, r));
   EXPECT_NEAR(bb[0].z(), -r, 1e-15);
@@ -108,7 +95,7 @@ TEST(Geom, EllipsoidVolumeAndPose) {
   const double analytic = 4.0 / 3.0 * kPi * radii.prod();
   const TriMesh m = feedsim::geom::ellipsoid(radii, somePose(), 256, 128);
   EXPECT_NEAR(feedsim::geom::volume(m), analytic, analytic * 4e-4);
-  EXPECT_TRUE(watertight(feedsim::geom::ellipsoid(radii, somePose())));
+  EXPECT_TRUE(feedsim::test::watertight(feedsim::geom::ellipsoid(radii, somePose())));
   EXPECT_TRUE(facesOutward(feedsim::geom::ellipsoid(radii, somePose()), somePose().translation()));
   for (const auto& v : m.vertices) {
     const Vector3d l = somePose().inverse() * v;
@@ -147,7 +134,7 @@ TEST(Geom, AppendRebasesIndicesAndKeepsName) {
   ASSERT_EQ(a.triangles.size(), 24u);
   for (size_t i = 0; i < 12; ++i)
     for (size_t k = 0; k < 3; ++k) EXPECT_EQ(a.triangles[12 + i][k], b.triangles[i][k] + 8);
-  EXPECT_TRUE(watertight(a));
+  EXPECT_TRUE(feedsim::test::watertight(a));
   EXPECT_NEAR(feedsim::geom::volume(a), 2 * 0.008, 1e-15);
 }
 

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include "feedsim/plate.hpp"
 
 namespace {
@@ -39,16 +41,6 @@ TriMesh welded(const std::vector<TriMesh>& regions) {
   return out;
 }
 
-bool watertight(const TriMesh& m) {
-  std::map<std::pair<int, int>, int> directed;
-  for (const auto& t : m.triangles)
-    for (size_t i = 0; i < 3; ++i) ++directed[{t[i], t[(i + 1) % 3]}];
-  for (const auto& [e, count] : directed) {
-    const auto rev = directed.find({e.second, e.first});
-    if (count != 1 || rev == directed.end() || rev->second != 1) return false;
-  }
-  return !m.triangles.empty();
-}
 
 Vector3d normalOf(const TriMesh& m, const std::array<int, 3>& t) {
   const Vector3d& a = m.vertices[static_cast<size_t>(t[0])];
@@ -168,7 +160,7 @@ TEST(Plate, ThreeRegionsFormOneClosedSolid) {
       EXPECT_FALSE(region(regions, name)->triangles.empty()) << name;
     }
     const TriMesh solid = welded(regions);
-    EXPECT_TRUE(watertight(solid)) << slope;
+    EXPECT_TRUE(feedsim::test::watertight(solid)) << slope;
     const double v = feedsim::geom::volume(solid);
     const double floor_disc = std::numbers::pi * d.inner_radius * d.inner_radius * d.thickness;
     const auto bb = feedsim::geom::bounds(solid);

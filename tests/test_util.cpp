@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -65,6 +66,20 @@ CommandResult shell(const std::string& command_line) {
   r.out = readFile(out);
   r.err = readFile(err);
   return r;
+}
+
+bool watertight(const geom::TriMesh& m, std::string* why) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& t : m.triangles)
+    for (int i = 0; i < 3; ++i) ++directed[{t[static_cast<size_t>(i)], t[static_cast<size_t>((i + 1) % 3)]}];
+  for (const auto& [e, count] : directed) {
+    const auto rev = directed.find({e.second, e.first});
+    if (count != 1 || rev == directed.end() || rev->second != 1) {
+      if (why) *why = "edge " + std::to_string(e.first) + "->" + std::to_string(e.second);
+      return false;
+    }
+  }
+  return !m.triangles.empty();
 }
 
 std::string kinovaFixture() {

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "feedsim/geom.hpp"
+
 namespace feedsim::test {
 
 struct CommandResult {
@@ -24,6 +26,9 @@ std::string readFile(const std::string& path);
 std::string kinovaFixture();
 // Kinova's URDF inside the fixture.
 std::string kinovaUrdf();
+// True if every directed edge occurs exactly once and its reverse exactly once (closed,
+// 2-manifold, consistently oriented). Describes the first offending edge in `why`.
+bool watertight(const geom::TriMesh& m, std::string* why = nullptr);
 // Our JACO2 URDF (assets/jaco/j2n6s300.urdf).
 inline const char* kOurUrdf = "assets/jaco/j2n6s300.urdf";
 

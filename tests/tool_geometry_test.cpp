@@ -7,6 +7,8 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include "tool_geometry.hpp"
 
 namespace {
@@ -56,16 +58,6 @@ double rayBox(const BoxPiece& b, const Vector3d& o, const Vector3d& d) {
   return t0;
 }
 
-bool watertight(const feedsim::geom::TriMesh& m) {
-  std::map<std::pair<int, int>, int> directed;
-  for (const auto& t : m.triangles)
-    for (size_t i = 0; i < 3; ++i) ++directed[{t[i], t[(i + 1) % 3]}];
-  for (const auto& [e, count] : directed) {
-    const auto rev = directed.find({e.second, e.first});
-    if (count != 1 || rev == directed.end() || rev->second != 1) return false;
-  }
-  return !m.triangles.empty();
-}
 
 // A point in the bowl cavity, spoon frame: on the axis, `height` above the cavity floor.
 Vector3d inBowl(double height) {
@@ -247,7 +239,7 @@ TEST(ToolGeometry, VisualMeshesMatchTheCollisionBoxes) {
   const ToolGeometry tool = feedsim::assetgen::makeTool();
   for (const PartGeometry* p : {&tool.holder, &tool.spoon, &tool.pusher}) {
     EXPECT_FALSE(p->visual.name.empty());
-    EXPECT_TRUE(watertight(p->visual)) << p->visual.name;
+    EXPECT_TRUE(feedsim::test::watertight(p->visual)) << p->visual.name;
     EXPECT_GT(feedsim::geom::volume(p->visual), 0.0) << p->visual.name;
     const auto bb = feedsim::geom::bounds(p->visual);
     Vector3d lo = Vector3d::Constant(kInf), hi = -lo;

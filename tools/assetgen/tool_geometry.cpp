@@ -43,39 +43,6 @@ void setMassFromBoxes(PartGeometry& part, double mass) {
   part.inertia = 0.5 * (part.inertia + part.inertia.transpose());
 }
 
-// A point of an elliptic "lathe" profile: ring semi-axes ex (local x), ey (local y) at height h.
-struct EllipseRing {
-  double ex, ey, h;  // m
-};
-
-// Closed surface swept by elliptic rings about local +z; starts and ends with poles (ex = ey = 0)
-// and runs with the solid on its left (as a counter-clockwise (r, z) profile), so CCW outward.
-geom::TriMesh ellipticLathe(const std::vector<EllipseRing>& p, int segments) {
-  geom::TriMesh m;
-  const int n = static_cast<int>(p.size());
-  m.vertices.emplace_back(0.0, 0.0, p.front().h);
-  for (int k = 1; k < n - 1; ++k) {
-    for (int j = 0; j < segments; ++j) {
-      const double a = 2.0 * std::numbers::pi * j / segments;
-      const EllipseRing& r = p[static_cast<size_t>(k)];
-      m.vertices.emplace_back(r.ex * std::cos(a), r.ey * std::sin(a), r.h);
-    }
-  }
-  const int north = static_cast<int>(m.vertices.size());
-  m.vertices.emplace_back(0.0, 0.0, p.back().h);
-  auto ring = [segments](int k, int j) { return 1 + (k - 1) * segments + (j % segments); };
-  for (int j = 0; j < segments; ++j) m.triangles.push_back({0, ring(1, j + 1), ring(1, j)});
-  for (int k = 1; k < n - 2; ++k) {
-    for (int j = 0; j < segments; ++j) {
-      const int a = ring(k, j), b = ring(k, j + 1), c = ring(k + 1, j + 1), d = ring(k + 1, j);
-      m.triangles.push_back({a, b, c});
-      m.triangles.push_back({a, c, d});
-    }
-  }
-  for (int j = 0; j < segments; ++j) m.triangles.push_back({north, ring(n - 2, j), ring(n - 2, j + 1)});
-  return m;
-}
-
 // The bowl's inner polygon corner i on the rim (top = true) or on the cavity floor, spoon frame.
 // Corners sit on ellipses at angles pi/2 + pi/N + 2 pi i / N, so a flat edge faces +z (the front).
 Eigen::Vector3d bowlCorner(const ToolDims& d, int i, bool top) {
@@ -147,7 +114,7 @@ geom::TriMesh bowlVisual(const ToolDims& d, const Eigen::Vector2d& under_half) {
   const double ax = d.bowl_half_width, az = d.bowl_half_length, s = d.bowl_flare;
   const double bx = ax / s, bz = az / s, t = d.bowl_wall;
   const double rim = d.bowl_rim_y, floor = rim - d.bowl_depth, under = floor - d.bowl_bottom;
-  std::vector<EllipseRing> p;
+  std::vector<geom::LatheRing> p;
   p.push_back({0.0, 0.0, under});
   for (int k = 1; k <= 3; ++k) p.push_back({under_half.x() * k / 3.0, under_half.y() * k / 3.0, under});
   p.push_back({ax + t, az + t, rim});
@@ -158,7 +125,7 @@ geom::TriMesh bowlVisual(const ToolDims& d, const Eigen::Vector2d& under_half) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
   T.translation() = Eigen::Vector3d(0.0, 0.0, d.bowl_centre_z);
-  return geom::transformed(ellipticLathe(p, 48), T);
+  return geom::transformed(geom::lathe(p, 48), T);
 }
 
 PartGeometry makeHolder(const ToolDims& d) {

@@ -27,6 +27,16 @@ std::array<Eigen::Vector3d, 2> bounds(const TriMesh& m);
 // Signed volume enclosed by a closed mesh (m^3); positive for outward-facing triangles.
 double volume(const TriMesh& m);
 
+// One ring of a surface of revolution: an ellipse with semi-axes rx (along x) and ry (along y)
+// at height z (m); a circle when rx == ry.
+struct LatheRing {
+  double rx, ry, z;
+};
+// Closed surface swept by `rings` about +z with `segments` facets (>= 3). The first and last
+// rings are the poles (rx = ry = 0); the profile runs counter-clockwise in the (r, z) plane
+// (solid on its left), which makes every triangle CCW seen from outside.
+TriMesh lathe(const std::vector<LatheRing>& rings, int segments);
+
 // Closed cylinder between points a and b (m), `segments` around (>= 3).
 TriMesh cylinder(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int segments = 24);
 // Closed capsule (cylinder with hemispherical ends) between the centres a and b (m).

@@ -7,17 +7,8 @@
 #include "feedsim/geom.hpp"
 
 namespace feedsim::geom {
-namespace {
 
-struct ProfilePoint {
-  double r;  // distance from the axis (m)
-  double z;  // height along the axis (m)
-};
-
-// Revolves `profile` about +z with `segments` facets. The profile starts and ends on the axis
-// (r = 0: the poles) and runs counter-clockwise in the (r, z) plane, i.e. with the solid on its
-// left, which makes every triangle CCW seen from outside. Interior points must have r > 0.
-TriMesh lathe(const std::vector<ProfilePoint>& profile, int segments) {
+TriMesh lathe(const std::vector<LatheRing>& profile, int segments) {
   TriMesh m;
   const int n = static_cast<int>(profile.size());
   const int seg = std::max(3, segments);
@@ -30,9 +21,9 @@ TriMesh lathe(const std::vector<ProfilePoint>& profile, int segments) {
   }
   m.vertices.emplace_back(0.0, 0.0, profile.front().z);  // south pole: index 0
   for (int k = 1; k < n - 1; ++k) {
-    const ProfilePoint& p = profile[static_cast<size_t>(k)];
+    const LatheRing& p = profile[static_cast<size_t>(k)];
     for (int j = 0; j < seg; ++j)
-      m.vertices.emplace_back(p.r * cs[static_cast<size_t>(j)], p.r * sn[static_cast<size_t>(j)], p.z);
+      m.vertices.emplace_back(p.rx * cs[static_cast<size_t>(j)], p.ry * sn[static_cast<size_t>(j)], p.z);
   }
   const int north = static_cast<int>(m.vertices.size());
   m.vertices.emplace_back(0.0, 0.0, profile.back().z);
@@ -48,6 +39,8 @@ TriMesh lathe(const std::vector<ProfilePoint>& profile, int segments) {
   for (int j = 0; j < seg; ++j) m.triangles.push_back({north, ring(n - 2, j), ring(n - 2, j + 1)});
   return m;
 }
+
+namespace {
 
 // Right-handed frame with origin a and +z along b - a (+z of the world if a == b).
 Eigen::Isometry3d axisFrame(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -66,14 +59,15 @@ Eigen::Isometry3d axisFrame(const Eigen::Vector3d& a, const Eigen::Vector3d& b) 
 }
 
 // Profile of a sphere of radius r centred at height zc, `rings` bands from pole to pole.
-std::vector<ProfilePoint> sphereProfile(double r, double zc, int rings) {
-  std::vector<ProfilePoint> p;
-  p.push_back({0.0, zc - r});
+std::vector<LatheRing> sphereProfile(double r, double zc, int rings) {
+  std::vector<LatheRing> p;
+  p.push_back({0.0, 0.0, zc - r});
   for (int k = 1; k < rings; ++k) {
     const double phi = -0.5 * std::numbers::pi + std::numbers::pi * k / rings;
-    p.push_back({r * std::cos(phi), zc + r * std::sin(phi)});
+    const double rr = r * std::cos(phi);
+    p.push_back({rr, rr, zc + r * std::sin(phi)});
   }
-  p.push_back({0.0, zc + r});
+  p.push_back({0.0, 0.0, zc + r});
   return p;
 }
 
@@ -82,7 +76,7 @@ std::vector<ProfilePoint> sphereProfile(double r, double zc, int rings) {
 TriMesh cylinder(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int segments) {
   const double len = (b - a).norm();
   const double r = std::abs(radius);
-  return transformed(lathe({{0.0, 0.0}, {r, 0.0}, {r, len}, {0.0, len}}, segments), axisFrame(a, b));
+  return transformed(lathe({{0.0, 0.0, 0.0}, {r, r, 0.0}, {r, r, len}, {0.0, 0.0, len}}, segments), axisFrame(a, b));
 }
 
 TriMesh capsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int segments,
@@ -90,17 +84,19 @@ TriMesh capsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radiu
   const double len = (b - a).norm();
   const double r = std::abs(radius);
   const int nr = std::max(1, rings);  // bands per hemisphere
-  std::vector<ProfilePoint> p;
-  p.push_back({0.0, -r});
+  std::vector<LatheRing> p;
+  p.push_back({0.0, 0.0, -r});
   for (int k = 1; k <= nr; ++k) {  // lower hemisphere up to its equator at z = 0
     const double phi = -0.5 * std::numbers::pi + 0.5 * std::numbers::pi * k / nr;
-    p.push_back({r * std::cos(phi), r * std::sin(phi)});
+    const double rr = r * std::cos(phi);
+    p.push_back({rr, rr, r * std::sin(phi)});
   }
   for (int k = 0; k < nr; ++k) {  // upper hemisphere from its equator at z = len
     const double phi = 0.5 * std::numbers::pi * k / nr;
-    p.push_back({r * std::cos(phi), len + r * std::sin(phi)});
+    const double rr = r * std::cos(phi);
+    p.push_back({rr, rr, len + r * std::sin(phi)});
   }
-  p.push_back({0.0, len + r});
+  p.push_back({0.0, 0.0, len + r});
   return transformed(lathe(p, segments), axisFrame(a, b));
 }
 
