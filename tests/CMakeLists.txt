@@ -24,3 +24,4 @@ feedsim_add_test(plate_test SOURCES plate_test.cpp)
 feedsim_add_test(tool_geometry_test SOURCES tool_geometry_test.cpp ${PROJECT_SOURCE_DIR}/tools/assetgen/tool_geometry.cpp
                  INCLUDES ${PROJECT_SOURCE_DIR}/tools/assetgen)
 feedsim_add_test(physics_test SOURCES physics_test.cpp)
+feedsim_add_test(urdf_test SOURCES urdf_test.cpp)

@@ -49,6 +49,9 @@ class PhysicsWorld {
   Eigen::VectorXd jointPositions(int robot) const;
   // Pose of a URDF link frame in the world, read from the Bullet multibody.
   Eigen::Isometry3d linkPose(int robot, int link) const;
+  // World-frame bounding box {min, max} (m) of a link's collision shapes, margins included;
+  // false when the link has no collision shape.
+  bool linkAabb(int robot, int link, Eigen::Vector3d& min, Eigen::Vector3d& max) const;
 
   // Sets the joint velocity motors' targets (size nq, rad/s or m/s), each clamped to its URDF
   // velocity limit (when the URDF gives one). Every actuated joint has a

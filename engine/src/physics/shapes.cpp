@@ -57,6 +57,7 @@ btCollisionShape* makeConvexShape(const Geometry& g, const RobotModel& model, do
         shape = reduced;
       }
       shape->setMargin(margin);
+      shape->recalcLocalAabb();  // the cached AABB includes the margin: recompute after setting it
       shape->initializePolyhedralFeatures();
       hull_vertices += shape->getNumPoints();
       s = store.keep(shape);

@@ -273,6 +273,17 @@ Eigen::VectorXd PhysicsWorld::jointVelocities(int robot) const {
   return qd;
 }
 
+bool PhysicsWorld::linkAabb(int robot, int link, Eigen::Vector3d& min, Eigen::Vector3d& max) const {
+  const Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
+  const btMultiBodyLinkCollider* col = link == 0 ? r.body->getBaseCollider() : r.body->getLink(link - 1).m_collider;
+  if (!col) return false;
+  btVector3 lo, hi;
+  col->getCollisionShape()->getAabb(col->getWorldTransform(), lo, hi);
+  min = Eigen::Vector3d(lo.x(), lo.y(), lo.z());
+  max = Eigen::Vector3d(hi.x(), hi.y(), hi.z());
+  return true;
+}
+
 int PhysicsWorld::addDynamicSphere(const std::string& name, double radius, double mass, const Eigen::Vector3d& p) {
   auto* shape = impl_->shapes.keep(new btSphereShape(radius));
   btVector3 inertia(0, 0, 0);
