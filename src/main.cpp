@@ -17,6 +17,8 @@ const Command kCommands[] = {
     {"check", feedsim::cli::cmdCheck, "load a URDF and its meshes into Bullet and print what was built"},
     {"fk", feedsim::cli::cmdFk, "forward kinematics from the Bullet multibody"},
     {"demo", feedsim::cli::cmdDemo, "load the default scene and print its summary"},
+    {"motion", feedsim::cli::cmdMotion, "run one scoop or one regroup arc headless, with a trace"},
+    {"plot", feedsim::cli::cmdPlot, "plot the scoop curve (paper Fig. 1) with an executed trace, as SVG"},
 };
 
 void usage(std::ostream& os) {

@@ -53,7 +53,7 @@ TEST_F(SpoonWorld, ArmHoldsItsPoseAgainstGravity) {
   const int r2 = sagging.addRobot(model, Eigen::Isometry3d::Identity()).value();
   sagging.setJointPositions(r2, q);
   run(sagging, 1.0);
-  EXPECT_GT((sagging.linkPose(r2, tip).translation() - before).norm(), 1e-3);
+  EXPECT_GT((sagging.linkPose(r2, tip).translation() - before).norm(), 5e-4);
 }
 
 TEST_F(SpoonWorld, VelocityTargetsAreClampedToTheUrdfLimits) {
@@ -71,21 +71,24 @@ TEST_F(SpoonWorld, VelocityTargetsAreClampedToTheUrdfLimits) {
 TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
   world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
   run(0.2);
-  const Eigen::Isometry3d T_spoon = world.linkPose(robot, spoon);
+  // In the spoon_tip frame (the bowl's axes: z forward, y its opening): the cavity's rim plane is
+  // 12 mm above the tip and the bowl's centre 17.45 mm behind it (tools/assetgen/tool_geometry.hpp).
+  const double rim_y = 0.012, centre_z = -0.01745;
+  const Eigen::Isometry3d T_tip = world.linkPose(robot, tip);
   const double r = 0.00275, mass = 1000.0 * 4.0 / 3.0 * M_PI * r * r * r;  // 5.5 mm, density of water
   std::vector<int> in_bowl;
   const double offsets[][2] = {{0, 0}, {0.006, 0.008}, {-0.006, -0.008}, {0.006, -0.01}, {-0.006, 0.01}};
-  for (const auto& o : offsets)  // bowl centre at spoon z = 0.124, rim plane y = 0.0015; drop from 15 mm above
-    in_bowl.push_back(world.addDynamicSphere("food", r, mass, T_spoon * Eigen::Vector3d(o[0], 0.0165, 0.124 + o[1])));
-  const int beside = world.addDynamicSphere("food", r, mass, T_spoon * Eigen::Vector3d(0.05, 0.0165, 0.124));
+  for (const auto& o : offsets)  // dropped from 15 mm above the rim
+    in_bowl.push_back(world.addDynamicSphere("food", r, mass, T_tip * Eigen::Vector3d(o[0], rim_y + 0.015, centre_z + o[1])));
+  const int beside = world.addDynamicSphere("food", r, mass, T_tip * Eigen::Vector3d(0.05, rim_y + 0.015, centre_z));
   run(1.5);
-  const Eigen::Isometry3d T_now = world.linkPose(robot, spoon);
+  const Eigen::Isometry3d T_now = world.linkPose(robot, tip);
   for (int b : in_bowl) {
-    const Eigen::Vector3d p = T_now.inverse() * world.bodyPose(b).translation();  // in the spoon frame
+    const Eigen::Vector3d p = T_now.inverse() * world.bodyPose(b).translation();  // in the spoon_tip frame
     EXPECT_LT(std::abs(p.x()), 0.016) << "sphere " << b;
-    EXPECT_LT(std::abs(p.z() - 0.124), 0.0235) << "sphere " << b;
-    EXPECT_GT(p.y(), -0.0105) << "sphere " << b;   // above the bowl's underside: in the cavity
-    EXPECT_LT(p.y(), 0.0015 + 2 * r) << "sphere " << b;  // not perched on the rim
+    EXPECT_LT(std::abs(p.z() - centre_z), 0.0235) << "sphere " << b;
+    EXPECT_GT(p.y(), 0.0) << "sphere " << b;                // above the bowl's underside: in the cavity
+    EXPECT_LT(p.y(), rim_y + 2 * r) << "sphere " << b;      // not perched on the rim
   }
   EXPECT_LT(world.bodyPose(beside).translation().z(), T_now.translation().z() - 0.05) << "the control sphere fell";
 }

@@ -59,10 +59,21 @@ double rayBox(const BoxPiece& b, const Vector3d& o, const Vector3d& d) {
 }
 
 
-// A point in the bowl cavity, spoon frame: on the axis, `height` above the cavity floor.
+// A point in the bowl cavity, in the bowl's straight frame (before the neck bend): on the axis,
+// `height` above the cavity floor.
 Vector3d inBowl(double height) {
   const ToolDims d;
   return {0.0, d.bowl_rim_y - d.bowl_depth + height, d.bowl_centre_z};
+}
+
+// The spoon's bowl pieces mapped back through the neck bend into the straight frame the bowl
+// was built in (ToolDims' bowl numbers hold there); the shaft (the first box) is left out.
+PartGeometry unbentBowl(const PartGeometry& spoon) {
+  const Eigen::Isometry3d Ninv = feedsim::assetgen::spoonNeck(ToolDims{}).inverse();
+  PartGeometry out = spoon;
+  out.collision.erase(out.collision.begin());
+  for (auto& b : out.collision) b.pose = Ninv * b.pose;
+  return out;
 }
 
 TEST(ToolGeometry, FoodSphereFitsInTheBowlCavity) {
@@ -70,11 +81,12 @@ TEST(ToolGeometry, FoodSphereFitsInTheBowlCavity) {
   const ToolDims d;
   const double r = 0.0055 / 2;
   const Vector3d c = inBowl(r + 1e-4);
-  for (const auto& b : tool.spoon.collision) EXPECT_GT(distanceToBox(b, c), r);
+  const PartGeometry bowl = unbentBowl(tool.spoon);
+  for (const auto& b : bowl.collision) EXPECT_GT(distanceToBox(b, c), r);
   EXPECT_LT(c.y() + r, d.bowl_rim_y);  // below the top of the walls
   // It rests on the bottom plate: moved down by 2e-4 it would touch a box.
   double nearest = kInf;
-  for (const auto& b : tool.spoon.collision) nearest = std::min(nearest, distanceToBox(b, c - Vector3d(0, 2e-4, 0)));
+  for (const auto& b : bowl.collision) nearest = std::min(nearest, distanceToBox(b, c - Vector3d(0, 2e-4, 0)));
   EXPECT_LT(nearest, r);
 }
 
@@ -83,6 +95,7 @@ TEST(ToolGeometry, BowlWallsLeaveNoGap) {
   const ToolGeometry tool = feedsim::assetgen::makeTool();
   const ToolDims d;
   const Vector3d c = inBowl(0.003);
+  const PartGeometry bowl = unbentBowl(tool.spoon);
   int checked = 0;
   for (int i = 0; i < 72; ++i) {
     for (int k = -17; k <= 17; ++k) {
@@ -97,7 +110,7 @@ TEST(ToolGeometry, BowlWallsLeaveNoGap) {
         t_rim = 1.0;
       }
       double hit = kInf;
-      for (const auto& b : tool.spoon.collision) hit = std::min(hit, rayBox(b, c, dir));
+      for (const auto& b : bowl.collision) hit = std::min(hit, rayBox(b, c, dir));
       EXPECT_LT(hit, t_rim) << "azimuth " << az << " elevation " << el;
       ++checked;
     }
@@ -112,7 +125,7 @@ TEST(ToolGeometry, BowlIsACompoundOfThinBoxes) {
   EXPECT_LE(d.bowl_slabs, 12);
   EXPECT_EQ(tool.spoon.collision.size(), static_cast<size_t>(2 + d.bowl_slabs));  // shaft, bottom, walls
   int tilted = 0;
-  for (const auto& b : tool.spoon.collision) {
+  for (const auto& b : unbentBowl(tool.spoon).collision) {
     EXPECT_LE(b.half.minCoeff(), 0.002);  // thin
     if (b.pose.linear().col(2).y() < -0.1) ++tilted;  // wall normal leans outward-down
   }
@@ -165,14 +178,20 @@ TEST(ToolGeometry, FramesAreAsSpecified) {
   EXPECT_TRUE(R.col(1).isApprox(R.col(2).cross(R.col(0))));
   EXPECT_NEAR(R.determinant(), 1.0, 1e-15);
   EXPECT_NEAR(tool.T_holder_pusher.translation().z(), 0.02, 1e-12);
-  EXPECT_TRUE(tool.T_spoon_tip.linear().isIdentity());
+  // The spoon tip takes the bowl's axes: turned by the neck angle about x, towards +y.
+  EXPECT_TRUE(tool.T_spoon_tip.linear().isApprox(feedsim::assetgen::spoonNeck(ToolDims{}).linear()));
+  EXPECT_NEAR(std::asin(tool.T_spoon_tip.linear()(1, 2)), ToolDims{}.neck_angle_deg * std::numbers::pi / 180, 1e-12);
   EXPECT_TRUE(tool.T_pusher_tip.linear().isIdentity());
 }
 
 TEST(ToolGeometry, SpoonTipIsTheBowlsFrontBottom) {
   const ToolGeometry tool = feedsim::assetgen::makeTool();
-  const Vector3d tip = tool.T_spoon_tip.translation();
-  const auto pts = allCorners(tool.spoon);
+  // In the bowl's straight frame, with the shaft included (bent up and back, behind the bowl).
+  const Eigen::Isometry3d Ninv = feedsim::assetgen::spoonNeck(ToolDims{}).inverse();
+  PartGeometry spoon = tool.spoon;
+  for (auto& b : spoon.collision) b.pose = Ninv * b.pose;
+  const Vector3d tip = Ninv * tool.T_spoon_tip.translation();
+  const auto pts = allCorners(spoon);
   double ymin = kInf;
   for (const auto& p : pts) ymin = std::min(ymin, p.y());
   double zfront = -kInf;
@@ -182,7 +201,7 @@ TEST(ToolGeometry, SpoonTipIsTheBowlsFrontBottom) {
   EXPECT_NEAR(tip.y(), ymin, 1e-12);
   EXPECT_NEAR(tip.z(), zfront, 1e-12);
   double on_surface = kInf;
-  for (const auto& b : tool.spoon.collision) on_surface = std::min(on_surface, distanceToBox(b, tip));
+  for (const auto& b : spoon.collision) on_surface = std::min(on_surface, distanceToBox(b, tip));
   EXPECT_LT(on_surface, 1e-12);
   EXPECT_GT(tip.z(), ToolDims{}.bowl_centre_z);  // the front half of the bowl
   // Pitched nose-down by 0..55 deg (bowl opening up), the tip is the lowest point of the spoon.
@@ -191,6 +210,27 @@ TEST(ToolGeometry, SpoonTipIsTheBowlsFrontBottom) {
     const Vector3d down(0, -std::cos(a), std::sin(a));
     for (const auto& p : pts) EXPECT_LE(p.dot(down), tip.dot(down) + 1e-12) << deg;
   }
+}
+
+TEST(ToolGeometry, WithTheBowlLevelOnTheFloorTheShaftClearsTheRim) {
+  // Bowl level on a plate floor (spoon_tip frame: z forward horizontal, y up, origin on the
+  // floor). Every point of the spoon and holder more than 9 cm behind the tip is above a 3.5 cm
+  // rim, so a scoop at the plate's centre does not drag the shaft over the rim.
+  const ToolGeometry tool = feedsim::assetgen::makeTool();
+  const Eigen::Isometry3d T_tip_spoon = tool.T_spoon_tip.inverse();
+  const Eigen::Isometry3d T_tip_holder = T_tip_spoon * tool.T_holder_spoon.inverse();
+  int behind = 0;
+  for (const auto& [part, T] : {std::pair{&tool.spoon, T_tip_spoon}, std::pair{&tool.holder, T_tip_holder}})
+    for (const auto& b : part->collision)
+      for (const auto& c : corners(b)) {
+        const Vector3d p = T * c;
+        EXPECT_GE(p.y(), -1e-12) << "nothing below the floor";
+        if (p.z() < -0.09) {
+          ++behind;
+          EXPECT_GT(p.y(), 0.035) << "at " << -p.z() << " m behind the tip";
+        }
+      }
+  EXPECT_GT(behind, 8);
 }
 
 TEST(ToolGeometry, PusherTipIsTheCentreOfTheBladeFarEdge) {
@@ -219,8 +259,8 @@ TEST(ToolGeometry, PusherTipIsTheCentreOfTheBladeFarEdge) {
 TEST(ToolGeometry, UtensilHeadsFitUnderThePlateRim) {
   const ToolGeometry tool = feedsim::assetgen::makeTool();
   const double rim = 0.035;
-  double ylo = kInf, yhi = -kInf;  // spoon head height: along the bowl opening (spoon y)
-  for (const auto& p : allCorners(tool.spoon)) {
+  double ylo = kInf, yhi = -kInf;  // spoon head height: along the bowl opening (bowl y)
+  for (const auto& p : allCorners(unbentBowl(tool.spoon))) {
     ylo = std::min(ylo, p.y());
     yhi = std::max(yhi, p.y());
   }

@@ -36,4 +36,18 @@ Result<RobotModel> loadModel(const std::string& path, const ParsedArgs& args) {
   return loadUrdfFile(path, opt);
 }
 
+Result<std::unique_ptr<LoadedScene>> loadScene(const std::string& path, const PhysicsDef& physics) {
+  auto def = loadSceneFile(path.empty() ? defaultScenePath() : path);
+  if (!def) return def.error();
+  auto scene = compileScene(def.value());
+  if (!scene) return scene.error();
+  auto out = std::make_unique<LoadedScene>();
+  out->scene = std::move(scene.value());
+  out->world = std::make_unique<PhysicsWorld>(physics);
+  auto bodies = populateWorld(out->scene, *out->world);
+  if (!bodies) return bodies.error();
+  out->bodies = bodies.value();
+  return out;
+}
+
 }  // namespace feedsim::cli

@@ -3,7 +3,10 @@
 
 #include <string>
 
+#include <memory>
+
 #include "cli/args.hpp"
+#include "feedsim/scene_model.hpp"
 #include "feedsim/urdf.hpp"
 
 namespace feedsim::cli {
@@ -20,5 +23,14 @@ bool parseOrExit(const CommandSpec& spec, int argc, const char* const* argv, int
 OptionSpec packagePathOption();
 // Loads a URDF with the --package-path folders from args.
 Result<RobotModel> loadModel(const std::string& path, const ParsedArgs& args);
+
+// A scene loaded and built into a physics world, ready to run.
+struct LoadedScene {
+  SceneModel scene;
+  std::unique_ptr<PhysicsWorld> world;
+  SceneBodies bodies;
+};
+// Loads `path` (default scene when empty), compiles it and populates a world (arm at home).
+Result<std::unique_ptr<LoadedScene>> loadScene(const std::string& path, const PhysicsDef& physics = {});
 
 }  // namespace feedsim::cli

@@ -7,5 +7,7 @@ namespace feedsim::cli {
 int cmdCheck(int argc, const char* const* argv, int first);
 int cmdFk(int argc, const char* const* argv, int first);
 int cmdDemo(int argc, const char* const* argv, int first);
+int cmdPlot(int argc, const char* const* argv, int first);
+int cmdMotion(int argc, const char* const* argv, int first);
 
 }  // namespace feedsim::cli

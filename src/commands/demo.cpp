@@ -40,15 +40,11 @@ int cmdDemo(int argc, const char* const* argv, int first) {
   ParsedArgs args;
   int code = kExitOk;
   if (!parseOrExit(kSpec, argc, argv, first, args, code)) return code;
-  const std::string path = args.positional.empty() ? defaultScenePath() : args.positional[0];
-  auto def = loadSceneFile(path);
-  if (!def) return reportError(def.error().message);
-  auto scene = compileScene(def.value());
-  if (!scene) return reportError(scene.error().message);
-  const SceneModel& s = scene.value();
-  PhysicsWorld world;
-  auto bodies = populateWorld(s, world);
-  if (!bodies) return reportError(bodies.error().message);
+  auto loaded = loadScene(args.positional.empty() ? "" : args.positional[0]);
+  if (!loaded) return reportError(loaded.error().message);
+  const SceneModel& s = loaded.value()->scene;
+  PhysicsWorld& world = *loaded.value()->world;
+  const SceneBodies* bodies = &loaded.value()->bodies;
 
   const RobotModel& m = s.arm;
   const RobotBuildInfo& info = world.robotInfo(bodies->robot);

@@ -147,7 +147,19 @@ PartGeometry makeHolder(const ToolDims& d) {
 struct Spoon {
   PartGeometry part;    // the spoon link
   Eigen::Vector3d tip;  // spoon_tip origin in the spoon frame (m)
+  Eigen::Matrix3d tip_axes;  // spoon_tip axes in the spoon frame: the bowl's
 };
+
+}  // namespace
+
+Eigen::Isometry3d spoonNeck(const ToolDims& d) {
+  Eigen::Isometry3d N = translation(0, 0, d.shaft_length);
+  N.rotate(Eigen::AngleAxisd(-d.neck_angle_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitX()));
+  N.translate(Eigen::Vector3d(0, 0, -d.shaft_length));
+  return N;
+}
+
+namespace {
 
 Spoon makeSpoon(const ToolDims& d) {
   Spoon spoon;
@@ -157,15 +169,19 @@ Spoon makeSpoon(const ToolDims& d) {
   for (int i = 0; i < d.bowl_slabs; ++i) slabs.push_back(wallSlab(d, i));
   const Eigen::Vector2d bh = bottomPlateHalf(d, slabs);
   const double floor = d.bowl_rim_y - d.bowl_depth;
+  // The bowl is built straight along the shaft, then bent at the neck.
+  const Eigen::Isometry3d N = spoonNeck(d);
   part.collision.push_back(alignedBox(shaft_half, 0, 0, 0.5 * d.shaft_length));
   part.collision.push_back(
       alignedBox({bh.x(), 0.5 * d.bowl_bottom, bh.y()}, 0, floor - 0.5 * d.bowl_bottom, d.bowl_centre_z));
   part.collision.insert(part.collision.end(), slabs.begin(), slabs.end());
+  for (size_t i = 1; i < part.collision.size(); ++i) part.collision[i].pose = N * part.collision[i].pose;
   part.visual = geom::box(shaft_half, translation(0, 0, 0.5 * d.shaft_length));
-  geom::append(part.visual, bowlVisual(d, bh));
+  geom::append(part.visual, geom::transformed(bowlVisual(d, bh), N));
   part.visual.name = "spoon";
   setMassFromBoxes(part, d.spoon_mass);
-  spoon.tip = Eigen::Vector3d(0.0, floor - d.bowl_bottom, d.bowl_centre_z + bh.y());  // front edge, underside
+  spoon.tip = N * Eigen::Vector3d(0.0, floor - d.bowl_bottom, d.bowl_centre_z + bh.y());  // front edge, underside
+  spoon.tip_axes = N.linear();
   return spoon;
 }
 
@@ -193,6 +209,7 @@ ToolGeometry makeTool() {
   tool.T_ee_holder = Eigen::Isometry3d::Identity();
   tool.T_holder_spoon = translation(0, 0, d.adapter_z1);
   tool.T_spoon_tip = translation(spoon.tip.x(), spoon.tip.y(), spoon.tip.z());
+  tool.T_spoon_tip.linear() = spoon.tip_axes;
   tool.T_holder_pusher = translation(0, d.stem_root_y, d.stem_z);
   tool.T_holder_pusher.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // columns: x_h, -z_h, y_h
   tool.T_pusher_tip = translation(0, 0, d.stem_length + d.blade_length);

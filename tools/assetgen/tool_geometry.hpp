@@ -6,11 +6,14 @@
 //           along its approach axis.
 //   holder  = EE (T_ee_holder is the identity). The handle is a cylinder about z from z = -0.03 to
 //           +0.05 (held in the fingers); the adapter block spans z = 0.05 .. 0.07.
-//   spoon   at holder (0, 0, 0.07), axes as the holder. The shaft runs along +z, then the bowl;
-//           the bowl opens towards +y (scoop with +y up).
-//   spoon_tip  in the spoon frame, axes = spoon axes: the middle of the front edge of the bowl's
-//           underside, i.e. the point that touches the plate first when the spoon is pitched
-//           nose-down by up to ~55 deg with its bowl opening upwards.
+//   spoon   at holder (0, 0, 0.07), axes as the holder. The shaft runs along +z, then a neck bent
+//           by neck_angle_deg towards +y, then the bowl, which opens towards +y (scoop with +y
+//           up). The bend lets the bowl lie level on the plate floor while the shaft and the hand
+//           rise behind it over the plate's rim (spoonNeck() gives the bowl's frame).
+//   spoon_tip  in the spoon frame, axes = the bowl's (spoonNeck(): z forward along the bowl, y its
+//           opening): the middle of the front edge of the bowl's underside, i.e. the point that
+//           touches the plate first when the bowl is pitched nose-down by up to ~55 deg with its
+//           opening upwards. "The utensil is horizontal" means this frame's z is.
 //   pusher  at holder (0, 0.012, 0.02) (on the handle's surface), axes: z = holder +y (out along the
 //           pusher), x = holder x (the blade normal, the pushing direction), y = z x x = holder -z.
 //           A stem runs along pusher +z, then the blade (0.03 along pusher z, 0.05 along pusher y,
@@ -39,7 +42,8 @@ struct ToolDims {
   double shaft_length = 0.10;         // spoon shaft, spoon z from 0 (m)
   double shaft_width = 0.012;         // spoon shaft width along x (m)
   double shaft_thickness = 0.003;     // spoon shaft thickness along y, centred on y = 0 (m)
-  double bowl_centre_z = 0.124;       // bowl centre along the spoon, spoon z (m)
+  double neck_angle_deg = 40.0;       // bend between the shaft and the bowl at the shaft's end (deg)
+  double bowl_centre_z = 0.124;       // bowl centre along the spoon before the bend, spoon z (m)
   double bowl_rim_y = 0.0015;         // plane of the bowl's rim (top of the walls), spoon y (m)
   double bowl_half_width = 0.016;     // inner rim semi-axis along x (m)
   double bowl_half_length = 0.0235;   // inner rim semi-axis along z (m)
@@ -88,5 +92,8 @@ struct ToolGeometry {
 
 // The default tool: ToolDims{} built as described above (mass properties from uniform-density boxes).
 ToolGeometry makeTool();
+// The neck bend: maps the bowl as built straight along the shaft (bowl_centre_z, bowl_rim_y, ...)
+// to its place in the spoon frame, a rotation by -neck_angle_deg about x through the shaft's end.
+Eigen::Isometry3d spoonNeck(const ToolDims& d);
 
 }  // namespace feedsim::assetgen

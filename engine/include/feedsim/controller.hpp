@@ -1,0 +1,140 @@
+// The Cartesian velocity controller for an arm in the PhysicsWorld: each control tick (100 Hz,
+// as Kinova's Cartesian velocity interface) it turns a tip twist into joint velocities by damped
+// least squares on the model's Jacobian and sends them to the joint velocity motors; the physics
+// steps at a finer rate (1 kHz) in between. Motions (motion.hpp) run in closed loop on the
+// tracked tip frame, can be paused and resumed, and stop with a reason near singularities or
+// joint limits. Frames: world (z up) unless named; m, rad, s.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "feedsim/error.hpp"
+#include "feedsim/kinematics.hpp"
+#include "feedsim/model.hpp"
+#include "feedsim/motion.hpp"
+#include "feedsim/physics.hpp"
+
+namespace feedsim {
+
+// Limits as on the real arm; all configurable, checked by validate().
+struct ControlLimits {
+  double linear_speed = 0.15;      // m/s, in [0.04, 0.20] (JACO: 15 cm/s)
+  double angular_speed = 1.07;     // rad/s, in (0, 1.07]
+  double linear_accel = 0.64;      // m/s^2, in (0, 0.64]
+  double angular_accel = 4.0;      // rad/s^2, > 0
+  double joint_limit_margin = 0.05;  // rad: commands towards a position limit slow down inside this
+  double singular_slow = 0.012;    // smallest singular value of the 6x6 Jacobian (m) below which commands slow down
+  double singular_stop = 0.004;    // ... and at which the arm stops, > 0 and < singular_slow
+};
+Status validate(const ControlLimits& l, const std::string& prefix = "limits");
+
+struct ControllerDef {
+  double control_dt = 0.01;     // s: control rate 100 Hz
+  double physics_dt = 0.001;    // s: physics rate 1 kHz; control_dt must be a multiple of it
+  double damping = 0.02;        // DLS damping at the singular_stop threshold (m); 0 away from singularities
+  double position_gain = 10.0;  // 1/s: tip position error feedback
+  double orientation_gain = 10.0;  // 1/s: tip orientation error feedback
+  ControlLimits limits;
+};
+Status validate(const ControllerDef& d, const std::string& prefix = "controller");
+
+// A twist: linear and angular velocity (m/s, rad/s), in the frame the call names.
+struct Twist {
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+};
+enum class TwistFrame { World, Tool };
+
+// One row of the motion trace (one per control tick).
+struct TraceRow {
+  double t = 0.0;                  // simulated time (s)
+  std::string state;               // current motion segment, "hold" when none runs
+  Eigen::VectorXd q;               // joint positions (rad), model q order
+  Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();  // active tip pose in the world
+  std::string tool;                // "spoon" or "pusher"
+};
+
+class ArmController {
+ public:
+  // Controls robot `robot` of `world` (built from `model` at T_world_root). Both must outlive it.
+  ArmController(PhysicsWorld& world, int robot, const RobotModel& model, const Eigen::Isometry3d& T_world_root,
+                const ControllerDef& def = {});
+
+  // Tool whose tip is tracked: "spoon" (link spoon_tip) or "pusher" (pusher_tip).
+  Status setTool(const std::string& tool);
+  const std::string& tool() const { return tool_; }
+
+  // Queues motions to run one after another. Refused, before anything moves, when the path of
+  // any of them leaves the reachable workspace (IK followed along it), needs a configuration
+  // flip, passes through a singularity (smallest singular value < singular_stop) or the arm is
+  // busy; the message says which motion and why.
+  Status run(std::vector<motion::Motion> motions);
+  // A point-to-point move of the tool's tip to T_world_goal (straight line, slerp), as `state`.
+  Result<motion::Motion> planMove(const std::string& state, const Eigen::Isometry3d& T_world_goal, double speed) const;
+  // Planned start pose of the next motion: where the queue ends, or the current tip pose.
+  Eigen::Isometry3d plannedEndPose() const;
+
+  // Commands a twist directly (jogging) until the next call; ignored while motions run.
+  void commandTwist(const Twist& twist, TwistFrame frame);
+
+  // Pausing decelerates the running motion within the acceleration limit and holds; resuming
+  // continues it on the same path from where it stopped.
+  void pause();
+  void resume();
+  bool paused() const { return pausing_; }
+  bool busy() const { return !queue_.empty(); }
+  // Clears every queued motion and decelerates to rest.
+  void stop(const std::string& reason);
+
+  // One control tick: feedback, limits, DLS, motor targets, then control_dt / physics_dt physics steps.
+  void tick();
+
+  double time() const { return t_; }
+  const std::string& state() const;
+  // Why the last motion stopped early (singularity, joint limit, stop()), if it did.
+  const std::optional<std::string>& stopReason() const { return stop_reason_; }
+  Eigen::Isometry3d tipPose() const;  // active tip in the world (from Bullet)
+  // The pose the tip is steered to in this tick: the running motion's reference, else the held pose.
+  const Eigen::Isometry3d& referencePose() const { return hold_pose_; }
+  TraceRow traceRow() const;
+  const ControllerDef& def() const { return def_; }
+  // How much the last tick's command was scaled down (1 = not at all) and by what.
+  double lastScale() const { return last_scale_; }
+  const std::string& lastLimit() const { return last_limit_; }
+  // Smallest singular value of the tip Jacobian at the current configuration (m).
+  double smallestSingularValue() const;
+
+ private:
+  Status checkPath(const motion::Motion& m, Eigen::VectorXd& q) const;
+  Eigen::VectorXd jointCommand(const Twist& twist_world, double& scale, std::string& limit_reason);
+
+  PhysicsWorld& world_;
+  int robot_;
+  const RobotModel& model_;
+  Eigen::Isometry3d T_world_root_;
+  ControllerDef def_;
+  std::string tool_ = "spoon";
+  int tip_link_ = -1;
+  std::vector<motion::Motion> queue_;
+  double motion_time_ = 0.0;   // time inside the running motion (s), advanced by sigma * dt
+  double sigma_ = 1.0;         // time scaling: 1 running, 0 paused
+  double last_scale_ = 1.0;
+  std::string last_limit_;
+  bool pausing_ = false;
+  Twist jog_;
+  TwistFrame jog_frame_ = TwistFrame::World;
+  Twist last_cmd_;             // last commanded world twist (for the acceleration limit)
+  double t_ = 0.0;
+  Eigen::Isometry3d hold_pose_ = Eigen::Isometry3d::Identity();  // held when nothing runs
+  std::optional<std::string> stop_reason_;
+  std::string hold_ = "hold";
+  mutable KinematicsData kin_;
+};
+
+}  // namespace feedsim

@@ -1,0 +1,37 @@
+// The trace CSV written by `feedsim motion` (and by every later command that runs the arm): a
+// header row, then one row per control tick:
+//   t,state,q1..qN,tip_x,tip_y,tip_z,tip_qx,tip_qy,tip_qz,tip_qw,tool[,extra columns]
+// tip_* is the active utensil tip pose in the world (m, unit quaternion with w >= 0, world z up).
+// Numbers are written as the shortest text that reads back to the same double, so traces are
+// bit-for-bit reproducible and hashable.
+#pragma once
+
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "feedsim/controller.hpp"
+#include "feedsim/error.hpp"
+
+namespace feedsim {
+
+class TraceWriter {
+ public:
+  // Opens `path` and writes the header for `nq` joints plus `extra` column names.
+  static Result<std::unique_ptr<TraceWriter>> open(const std::string& path, int nq,
+                                                   const std::vector<std::string>& extra = {});
+  // Writes one row; `extra` values are appended in the order of the extra columns.
+  void write(const TraceRow& row, const std::vector<std::string>& extra = {});
+  // Flushes and closes; error when anything failed to write.
+  Status close();
+
+ private:
+  std::ofstream out_;
+  std::string path_;
+};
+
+// One number as the shortest round-trip text ("0" for zero; no "-0").
+std::string traceNumber(double v);
+
+}  // namespace feedsim

@@ -1,0 +1,49 @@
+#include <charconv>
+
+#include "feedsim/trace.hpp"
+
+namespace feedsim {
+
+std::string traceNumber(double v) {
+  if (v == 0.0) return "0";
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+Result<std::unique_ptr<TraceWriter>> TraceWriter::open(const std::string& path, int nq,
+                                                        const std::vector<std::string>& extra) {
+  auto w = std::unique_ptr<TraceWriter>(new TraceWriter());
+  w->path_ = path;
+  w->out_.open(path, std::ios::binary | std::ios::trunc);
+  if (!w->out_) return fail(path, "cannot write trace file");
+  std::string header = "t,state";
+  for (int i = 1; i <= nq; ++i) header += ",q" + std::to_string(i);
+  header += ",tip_x,tip_y,tip_z,tip_qx,tip_qy,tip_qz,tip_qw,tool";
+  for (const auto& e : extra) header += "," + e;
+  w->out_ << header << "\n";
+  return w;
+}
+
+void TraceWriter::write(const TraceRow& row, const std::vector<std::string>& extra) {
+  std::string line = traceNumber(row.t) + "," + row.state;
+  for (int i = 0; i < row.q.size(); ++i) line += "," + traceNumber(row.q[i]);
+  const Eigen::Vector3d p = row.tip.translation();
+  Eigen::Quaterniond q(row.tip.linear());
+  q.normalize();
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) line += "," + traceNumber(v);
+  line += "," + row.tool;
+  for (const auto& e : extra) line += "," + e;
+  out_ << line << "\n";
+}
+
+Status TraceWriter::close() {
+  out_.flush();
+  const bool ok = static_cast<bool>(out_);
+  out_.close();
+  if (!ok) return fail(path_, "error while writing the trace");
+  return std::nullopt;
+}
+
+}  // namespace feedsim

@@ -1,0 +1,298 @@
+// ArmController (feedsim/controller.hpp): closed-loop Cartesian velocity control by damped least
+// squares, with the real arm's limits, pausing by time scaling, and reach checks before moving.
+#include "feedsim/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/SVD>
+
+namespace feedsim {
+namespace {
+
+std::string num(double v, const char* fmt = "%.4g") {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+Status rangeCheck(const std::string& field, double v, double lo, double hi, bool lo_open = false) {
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (ok) return std::nullopt;
+  return Error{field + " must be in " + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "] (got " + num(v) + ")"};
+}
+
+Eigen::Vector3d rotationError(const Eigen::Matrix3d& R_ref, const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R_ref * R.transpose());
+  return aa.axis() * aa.angle();
+}
+
+// Scales v so that |v| <= limit.
+Eigen::Vector3d clampNorm(const Eigen::Vector3d& v, double limit) {
+  const double n = v.norm();
+  return n > limit && n > 0.0 ? Eigen::Vector3d(v * (limit / n)) : v;
+}
+
+const char* tipLinkOf(const std::string& tool) {
+  if (tool == "spoon") return "spoon_tip";
+  if (tool == "pusher") return "pusher_tip";
+  return nullptr;
+}
+
+}  // namespace
+
+Status validate(const ControlLimits& l, const std::string& p) {
+  if (Status s = rangeCheck(p + ".linear_speed", l.linear_speed, 0.04, 0.20)) return s;
+  if (Status s = rangeCheck(p + ".angular_speed", l.angular_speed, 0.0, 1.07, true)) return s;
+  if (Status s = rangeCheck(p + ".linear_accel", l.linear_accel, 0.0, 0.64, true)) return s;
+  if (Status s = rangeCheck(p + ".angular_accel", l.angular_accel, 0.0, 100.0, true)) return s;
+  if (Status s = rangeCheck(p + ".joint_limit_margin", l.joint_limit_margin, 0.0, 1.0, true)) return s;
+  if (Status s = rangeCheck(p + ".singular_stop", l.singular_stop, 0.0, 1.0, true)) return s;
+  if (Status s = rangeCheck(p + ".singular_slow", l.singular_slow, l.singular_stop, 1.0, true)) return s;
+  return std::nullopt;
+}
+
+Status validate(const ControllerDef& d, const std::string& p) {
+  if (Status s = rangeCheck(p + ".physics_dt", d.physics_dt, 0.0, 0.01, true)) return s;
+  if (Status s = rangeCheck(p + ".control_dt", d.control_dt, d.physics_dt, 0.1)) return s;
+  const double ratio = d.control_dt / d.physics_dt;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9)
+    return Error{p + ".control_dt must be a multiple of " + p + ".physics_dt (got " + num(d.control_dt) + " and " +
+                 num(d.physics_dt) + ")"};
+  if (Status s = rangeCheck(p + ".damping", d.damping, 0.0, 1.0)) return s;
+  if (Status s = rangeCheck(p + ".position_gain", d.position_gain, 0.0, 100.0)) return s;
+  if (Status s = rangeCheck(p + ".orientation_gain", d.orientation_gain, 0.0, 100.0)) return s;
+  return validate(d.limits, p + ".limits");
+}
+
+ArmController::ArmController(PhysicsWorld& world, int robot, const RobotModel& model, const Eigen::Isometry3d& T_world_root,
+                             const ControllerDef& def)
+    : world_(world), robot_(robot), model_(model), T_world_root_(T_world_root), def_(def) {
+  setTool("spoon");
+  hold_pose_ = tipPose();
+}
+
+Status ArmController::setTool(const std::string& tool) {
+  const char* link = tipLinkOf(tool);
+  if (!link) return Error{"unknown tool '" + tool + "' (expected spoon or pusher)"};
+  const int l = model_.linkIndex(link);
+  if (l < 0) return Error{"the model '" + model_.name + "' has no " + link + " frame for the " + tool};
+  tool_ = tool;
+  tip_link_ = l;
+  return std::nullopt;
+}
+
+const std::string& ArmController::state() const { return queue_.empty() ? hold_ : queue_.front().state; }
+
+Eigen::Isometry3d ArmController::tipPose() const { return world_.linkPose(robot_, tip_link_); }
+
+TraceRow ArmController::traceRow() const {
+  return TraceRow{t_, state(), world_.jointPositions(robot_), tipPose(), tool_};
+}
+
+double ArmController::smallestSingularValue() const {
+  forwardKinematics(model_, world_.jointPositions(robot_), kin_);
+  const Eigen::MatrixXd J = jacobian(model_, kin_, tip_link_);
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+}
+
+Eigen::Isometry3d ArmController::plannedEndPose() const {
+  if (queue_.empty()) return tipPose();
+  Eigen::Isometry3d T;
+  Eigen::Vector3d v, w;
+  queue_.back().reference(queue_.back().duration(), T, v, w);
+  return T;
+}
+
+Result<motion::Motion> ArmController::planMove(const std::string& state, const Eigen::Isometry3d& goal, double speed) const {
+  if (!(speed > 0.0)) return Error{"move '" + state + "': speed must be > 0 (got " + num(speed) + ")"};
+  motion::MotionLimits lim{def_.limits.linear_speed, def_.limits.angular_speed, def_.limits.linear_accel,
+                           def_.limits.angular_accel};
+  const std::string tool = queue_.empty() ? tool_ : queue_.back().tool;
+  return motion::makeMotion(state, tool, motion::linePath(plannedEndPose(), goal), speed, lim);
+}
+
+Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) const {
+  const char* link_name = tipLinkOf(m.tool);
+  const int link = link_name ? model_.linkIndex(link_name) : -1;
+  if (link < 0) return Error{"motion '" + m.state + "': unknown tool '" + m.tool + "'"};
+  const double U = m.path->length();
+  // Follow the path with IK every few millimetres (or degrees), from where the arm will be.
+  double span = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const motion::PathPoint a = m.path->at(U * k / 8.0), b = m.path->at(U * (k + 1) / 8.0);
+    span += (b.T.translation() - a.T.translation()).norm() + 0.05 * Eigen::AngleAxisd(a.T.linear().transpose() * b.T.linear()).angle();
+  }
+  const int n = std::max(4, static_cast<int>(std::ceil(span / 0.004)));
+  IkOptions opt;
+  opt.position_tolerance = 1e-4;
+  opt.orientation_tolerance = 1e-3;
+  opt.max_iterations = 1000;
+  for (int k = 1; k <= n; ++k) {
+    const double frac = static_cast<double>(k) / n;
+    const Eigen::Isometry3d T = T_world_root_.inverse() * m.path->at(U * frac).T;
+    auto sol = solveIk(model_, link, T, q, opt);
+    if (!sol) {
+      const Eigen::Vector3d p = m.path->at(U * frac).T.translation();
+      std::string at_limit;
+      const std::vector<int> actuated = model_.actuatedJoints();
+      for (int j = 0; j < model_.nq; ++j) {
+        const Joint& jt = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(j)])];
+        if (jt.limited && (q[j] - jt.lower < 0.02 || jt.upper - q[j] < 0.02)) at_limit += (at_limit.empty() ? "" : ", ") + jt.name;
+      }
+      return Error{"motion '" + m.state + "' refused: out of reach at " + num(100.0 * frac, "%.0f") + " % of its path, at (" +
+                   num(p.x(), "%.3f") + ", " + num(p.y(), "%.3f") + ", " + num(p.z(), "%.3f") + ") m: " + sol.error().message +
+                   (at_limit.empty() ? "" : " (at its position limit: " + at_limit + ")")};
+    }
+    // Continuity: a step of more than a few degrees on a joint means the path crosses a fold.
+    if ((sol.value() - q).cwiseAbs().maxCoeff() > 0.35)
+      return Error{"motion '" + m.state + "' refused: at " + num(100.0 * frac, "%.0f") +
+                   " % of its path the arm would have to flip its configuration (joint jump of " +
+                   num((sol.value() - q).cwiseAbs().maxCoeff(), "%.2f") + " rad)"};
+    q = sol.value();
+    forwardKinematics(model_, q, kin_);
+    const double smin = Eigen::JacobiSVD<Eigen::MatrixXd>(jacobian(model_, kin_, link)).singularValues().minCoeff();
+    // Between singular_slow and singular_stop the arm slows down (and the path may bend a little
+    // under the damping); at singular_stop it would stop: refuse such a path.
+    if (smin < def_.limits.singular_stop)
+      return Error{"motion '" + m.state + "' refused: it passes through a singularity at " + num(100.0 * frac, "%.0f") +
+                   " % of its path (smallest singular value " + num(smin) + " < " + num(def_.limits.singular_stop) + ")"};
+  }
+  return std::nullopt;
+}
+
+Status ArmController::run(std::vector<motion::Motion> motions) {
+  if (!queue_.empty()) return Error{"the arm is busy with '" + queue_.front().state + "'"};
+  const double smin = smallestSingularValue();
+  if (smin < def_.limits.singular_stop)
+    return Error{"the arm is at a singular configuration (smallest singular value " + num(smin) + " < " +
+                 num(def_.limits.singular_stop) + "): move it away by jogging first"};
+  Eigen::VectorXd q = world_.jointPositions(robot_);
+  for (const motion::Motion& m : motions)
+    if (Status s = checkPath(m, q)) return s;
+  queue_ = std::move(motions);
+  motion_time_ = 0.0;
+  sigma_ = pausing_ ? 0.0 : 1.0;
+  stop_reason_.reset();
+  if (!queue_.empty()) setTool(queue_.front().tool);
+  return std::nullopt;
+}
+
+void ArmController::commandTwist(const Twist& twist, TwistFrame frame) {
+  jog_ = twist;
+  jog_frame_ = frame;
+}
+
+void ArmController::pause() { pausing_ = true; }
+void ArmController::resume() { pausing_ = false; }
+
+void ArmController::stop(const std::string& reason) {
+  queue_.clear();
+  motion_time_ = 0.0;
+  stop_reason_ = reason;
+  hold_pose_ = tipPose();
+}
+
+Eigen::VectorXd ArmController::jointCommand(const Twist& tw, double& scale, std::string& reason) {
+  const Eigen::VectorXd q = world_.jointPositions(robot_);
+  forwardKinematics(model_, q, kin_);
+  const Eigen::MatrixXd J = jacobian(model_, kin_, tip_link_);
+  Eigen::Matrix<double, 6, 1> x;
+  x << T_world_root_.linear().transpose() * tw.v, T_world_root_.linear().transpose() * tw.w;
+  const double smin = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+  const ControlLimits& L = def_.limits;
+  // Near a singularity: damp, and slow down to a stop at singular_stop.
+  scale = std::clamp((smin - L.singular_stop) / (L.singular_slow - L.singular_stop), 0.0, 1.0);
+  if (scale < 1.0) reason = "near a singularity (smallest singular value " + num(smin) + ")";
+  const double lambda = def_.damping * (1.0 - scale);
+  const Eigen::MatrixXd A = J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6);
+  Eigen::VectorXd qd = J.transpose() * A.ldlt().solve(x * scale);
+  // Joint velocity limits: scale the whole command (its direction is kept).
+  const std::vector<int> actuated = model_.actuatedJoints();
+  double s = 1.0;
+  for (int k = 0; k < model_.nq; ++k) {
+    const Joint& j = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(k)])];
+    if (j.velocity > 0.0 && std::abs(qd[k]) > j.velocity && j.velocity / std::abs(qd[k]) < s) {
+      s = j.velocity / std::abs(qd[k]);
+      reason = j.name + " at its velocity limit";
+    }
+  }
+  // Position limits: slow down inside the margin, stop at the limit.
+  for (int k = 0; k < model_.nq; ++k) {
+    const Joint& j = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(k)])];
+    if (!j.limited || qd[k] == 0.0) continue;
+    const double room = qd[k] > 0.0 ? j.upper - q[k] : q[k] - j.lower;
+    if (room < L.joint_limit_margin) {
+      const double f = std::max(0.0, room) / L.joint_limit_margin;
+      if (f < s) {
+        s = f;
+        reason = j.name + " at its position limit";
+      }
+    }
+  }
+  scale *= s;
+  return qd * s;
+}
+
+void ArmController::tick() {
+  const double dt = def_.control_dt;
+  const ControlLimits& L = def_.limits;
+  const Eigen::Isometry3d T = tipPose();
+  Twist cmd;
+  bool running = !queue_.empty();
+  if (running) {
+    const motion::Motion& m = queue_.front();
+    const double dsigma = L.linear_accel * 0.9 * dt / std::max(m.peak_linear_speed, 1e-3);
+    sigma_ = std::clamp(sigma_ + (pausing_ ? -dsigma : dsigma), 0.0, 1.0);
+    Eigen::Isometry3d T_ref;
+    m.reference(motion_time_, T_ref, cmd.v, cmd.w);
+    // The reference slows down as much as the arm must to follow it (joint velocity limits,
+    // singularity), so the tip stays on the path rather than falling behind it.
+    double ff_scale = 1.0;
+    std::string ff_reason;
+    jointCommand(cmd, ff_scale, ff_reason);
+    const double rate = sigma_ * ff_scale;
+    cmd.v = rate * cmd.v + def_.position_gain * (T_ref.translation() - T.translation());
+    cmd.w = rate * cmd.w + def_.orientation_gain * rotationError(T_ref.linear(), T.linear());
+    motion_time_ += rate * dt;
+    hold_pose_ = T_ref;
+  } else if (jog_.v.squaredNorm() + jog_.w.squaredNorm() > 0.0) {
+    cmd = jog_;
+    if (jog_frame_ == TwistFrame::Tool) {
+      cmd.v = T.linear() * jog_.v;  // eq. (2)
+      cmd.w = T.linear() * jog_.w;
+    }
+    hold_pose_ = T;
+  } else {
+    cmd.v = def_.position_gain * (hold_pose_.translation() - T.translation());
+    cmd.w = def_.orientation_gain * rotationError(hold_pose_.linear(), T.linear());
+  }
+  // Speed, then acceleration limits on the commanded tip twist.
+  cmd.v = clampNorm(cmd.v, L.linear_speed);
+  cmd.w = clampNorm(cmd.w, L.angular_speed);
+  cmd.v = last_cmd_.v + clampNorm(cmd.v - last_cmd_.v, L.linear_accel * dt);
+  cmd.w = last_cmd_.w + clampNorm(cmd.w - last_cmd_.w, L.angular_accel * dt);
+
+  double scale = 1.0;
+  std::string reason;
+  const Eigen::VectorXd qd = jointCommand(cmd, scale, reason);
+  last_cmd_.v = cmd.v * scale;
+  last_cmd_.w = cmd.w * scale;
+  last_scale_ = scale;
+  last_limit_ = reason;
+  if (running && scale <= 0.0) stop(reason);
+
+  world_.setJointVelocityTargets(robot_, qd);
+  const int steps = static_cast<int>(std::lround(dt / def_.physics_dt));
+  for (int k = 0; k < steps; ++k) world_.step(def_.physics_dt);
+  t_ += dt;
+
+  if (!queue_.empty() && motion_time_ >= queue_.front().duration()) {
+    queue_.erase(queue_.begin());
+    motion_time_ = 0.0;
+    if (!queue_.empty()) setTool(queue_.front().tool);
+  }
+}
+
+}  // namespace feedsim
