@@ -170,14 +170,16 @@ TEST(ToolGeometry, InertiaIsPhysicallyValid) {
 TEST(ToolGeometry, FramesAreAsSpecified) {
   const ToolGeometry tool = feedsim::assetgen::makeTool();
   EXPECT_TRUE(tool.T_ee_holder.isApprox(Eigen::Isometry3d::Identity()));
-  EXPECT_TRUE(tool.T_holder_spoon.linear().isIdentity());
-  EXPECT_TRUE(tool.T_holder_spoon.translation().isApprox(Vector3d(0, 0, 0.07)));
-  const Eigen::Matrix3d R = tool.T_holder_pusher.linear();
-  EXPECT_TRUE(R.col(2).isApprox(Vector3d::UnitY()));   // along the pusher = holder +y
-  EXPECT_TRUE(R.col(0).isApprox(Vector3d::UnitX()));   // blade normal = holder x
-  EXPECT_TRUE(R.col(1).isApprox(R.col(2).cross(R.col(0))));
-  EXPECT_NEAR(R.determinant(), 1.0, 1e-15);
-  EXPECT_NEAR(tool.T_holder_pusher.translation().z(), 0.02, 1e-12);
+  // The spoon sticks out across the hand's axis (holder +y), its x along the hand's axis.
+  const Eigen::Matrix3d S = tool.T_holder_spoon.linear();
+  EXPECT_TRUE(S.col(2).isApprox(Vector3d::UnitY()));
+  EXPECT_TRUE(S.col(0).isApprox(Vector3d::UnitZ()));
+  EXPECT_NEAR(S.determinant(), 1.0, 1e-15);
+  EXPECT_TRUE(tool.T_holder_spoon.translation().isApprox(Vector3d(0, 0.015, 0.06)));
+  // The pusher sticks out along the hand's axis: the two utensils are orthogonal.
+  EXPECT_TRUE(tool.T_holder_pusher.linear().isIdentity());
+  EXPECT_TRUE(tool.T_holder_pusher.translation().isApprox(Vector3d(0, 0, 0.07)));
+  EXPECT_NEAR(S.col(2).dot(tool.T_holder_pusher.linear().col(2)), 0.0, 1e-15);
   // The spoon tip takes the bowl's axes: turned by the neck angle about x, towards +y.
   EXPECT_TRUE(tool.T_spoon_tip.linear().isApprox(feedsim::assetgen::spoonNeck(ToolDims{}).linear()));
   EXPECT_NEAR(std::asin(tool.T_spoon_tip.linear()(1, 2)), ToolDims{}.neck_angle_deg * std::numbers::pi / 180, 1e-12);
@@ -214,13 +216,15 @@ TEST(ToolGeometry, SpoonTipIsTheBowlsFrontBottom) {
 
 TEST(ToolGeometry, WithTheBowlLevelOnTheFloorTheShaftClearsTheRim) {
   // Bowl level on a plate floor (spoon_tip frame: z forward horizontal, y up, origin on the
-  // floor). Every point of the spoon and holder more than 9 cm behind the tip is above a 3.5 cm
+  // floor). Every point of the spoon, holder and pusher more than 9 cm behind the tip is above a 3.5 cm
   // rim, so a scoop at the plate's centre does not drag the shaft over the rim.
   const ToolGeometry tool = feedsim::assetgen::makeTool();
   const Eigen::Isometry3d T_tip_spoon = tool.T_spoon_tip.inverse();
   const Eigen::Isometry3d T_tip_holder = T_tip_spoon * tool.T_holder_spoon.inverse();
+  const Eigen::Isometry3d T_tip_pusher = T_tip_holder * tool.T_holder_pusher;
   int behind = 0;
-  for (const auto& [part, T] : {std::pair{&tool.spoon, T_tip_spoon}, std::pair{&tool.holder, T_tip_holder}})
+  for (const auto& [part, T] : {std::pair{&tool.spoon, T_tip_spoon}, std::pair{&tool.holder, T_tip_holder},
+                                std::pair{&tool.pusher, T_tip_pusher}})
     for (const auto& b : part->collision)
       for (const auto& c : corners(b)) {
         const Vector3d p = T * c;
@@ -249,11 +253,11 @@ TEST(ToolGeometry, PusherTipIsTheCentreOfTheBladeFarEdge) {
   EXPECT_NEAR(2 * blade->half.x(), 0.002, 1e-15);  // thin along the blade normal (x)
   EXPECT_NEAR(2 * blade->half.y(), 0.05, 1e-15);
   EXPECT_NEAR(2 * blade->half.z(), 0.03, 1e-15);
-  // In the holder frame: out along +y from the handle, near z = 0.02.
+  // In the holder frame: on the hand's axis, 8 cm beyond the adapter.
   const Vector3d h = tool.T_holder_pusher * tip;
   EXPECT_NEAR(h.x(), 0.0, 1e-15);
-  EXPECT_GT(h.y(), 0.013 + 0.06);
-  EXPECT_NEAR(h.z(), 0.02, 1e-12);
+  EXPECT_NEAR(h.y(), 0.0, 1e-15);
+  EXPECT_NEAR(h.z(), 0.15, 1e-12);
 }
 
 TEST(ToolGeometry, UtensilHeadsFitUnderThePlateRim) {

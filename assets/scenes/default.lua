@@ -10,7 +10,7 @@ return {
     urdf = "../jaco/j2n6s300.urdf",
     mount = { xyz = { 0.0, -0.35, 0.72 }, rpy = { 0, 0, 0 } },  -- base on the wheelchair's right side
     -- ready pose: spoon tip 10 cm above the plate centre, pitched 31 deg nose-down as for a scoop
-    home = { 2.7185, 4.0102, 2.4545, 3.5301, -1.4913, 3.7094 },
+    home = { 3.1828, 4.2148, 2.0757, 3.7895, 2.8264, 4.3473 },
   },
 
   table = {
@@ -20,7 +20,7 @@ return {
 
   plate = {
     inner_radius = 0.105, rim_height = 0.035, wall_slope_deg = 15,  -- generated (engine/src/geom/plate.cpp)
-    pose = { xyz = { 0.65, 0.05, 0.746 } },       -- floor top centre: table top + plate thickness
+    pose = { xyz = { 0.50, -0.05, 0.746 } },      -- floor top centre: table top + plate thickness
   },
 
   head = {

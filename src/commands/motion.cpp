@@ -146,20 +146,13 @@ int cmdMotion(int argc, const char* const* argv, int first) {
     }
     auto arc = std::shared_ptr<const motion::Path>(motion::arcPath(centre, def.radius, phi0, def.direction));
     const Eigen::Isometry3d start = arc->at(0.0).T, end = arc->at(arc->length()).T;
-    // Turning the pusher down: first roll the tool half a turn about the hand's axis where it is
-    // (joint 6 alone, the JACO's easy rotation), then go above the start and down to it.
-    const Eigen::Isometry3d T_tip_now = arm.tipPose();
-    Eigen::Isometry3d rolled = T_tip_now;
-    {
-      const int ee = L.scene.arm.linkIndex("j2n6s300_end_effector");
-      const Eigen::Isometry3d T_ee = ee >= 0 ? L.world->linkPose(L.bodies.robot, ee) : T_tip_now;
-      const Eigen::Isometry3d T_ee_tip = T_ee.inverse() * T_tip_now;
-      rolled = T_ee * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()) * T_ee_tip;
-    }
-    motions.push_back(motion::makeMotion("approach", "pusher", motion::linePath(T_tip_now, rolled), approach_speed, lim));
-    motions.push_back(motion::makeMotion("approach", "pusher", motion::linePath(rolled, raised(start, 0.05)), approach_speed, lim));
+    auto above = arm.planMove("approach", raised(start, 0.05), approach_speed);
+    if (!above) return reportError(above.error().message);
+    motions.push_back(above.value());
     motions.push_back(motion::makeMotion("approach", "pusher", motion::linePath(raised(start, 0.05), start), 0.05, lim));
-    motions.push_back(motion::makeMotion("regroup", "pusher", arc, def.speed, lim));
+    auto regroup_motion = motion::makeTimedMotion("regroup", "pusher", arc, motion::regroupDuration(def), lim);
+    if (!regroup_motion) return reportError(regroup_motion.error().message);
+    motions.push_back(regroup_motion.value());
     motions.push_back(motion::makeMotion("lift", "pusher", motion::linePath(end, raised(end, 0.05)), 0.05, lim));
   }
 

@@ -109,10 +109,11 @@ Status writeUtensils(const std::string& root, std::vector<std::string>& written)
       {"utensils/holder.obj", &tool.holder, "holder link frame (= EE frame): handle about z, adapter z 0.05..0.07"},
       {"utensils/spoon.obj", &tool.spoon,
        "spoon link frame: at holder " + xyz(tool.T_holder_spoon.translation()) +
-           ", axes as the holder; bowl opens +y; spoon_tip at " + xyz(tool.T_spoon_tip.translation())},
+           ", z = holder +y (the shaft), x = holder z, y = holder x; bowl bent towards +y, opens +y; spoon_tip at " +
+           xyz(tool.T_spoon_tip.translation())},
       {"utensils/pusher.obj", &tool.pusher,
        "pusher link frame: at holder " + xyz(tool.T_holder_pusher.translation()) +
-           ", z = holder +y, x = holder x (blade normal), y = holder -z; pusher_tip at " +
+           ", axes as the holder: z along the pusher, x the blade normal; pusher_tip at " +
            xyz(tool.T_pusher_tip.translation())},
   };
   for (const Item& it : items) {

@@ -207,11 +207,11 @@ ToolGeometry makeTool() {
   tool.spoon = spoon.part;
   tool.pusher = makePusher(d);
   tool.T_ee_holder = Eigen::Isometry3d::Identity();
-  tool.T_holder_spoon = translation(0, 0, d.adapter_z1);
+  tool.T_holder_spoon = translation(0, d.spoon_root_y, d.spoon_root_z);
+  tool.T_holder_spoon.linear() << 0, 1, 0, 0, 0, 1, 1, 0, 0;  // columns: x = z_h, y = x_h, z = y_h
   tool.T_spoon_tip = translation(spoon.tip.x(), spoon.tip.y(), spoon.tip.z());
   tool.T_spoon_tip.linear() = spoon.tip_axes;
-  tool.T_holder_pusher = translation(0, d.stem_root_y, d.stem_z);
-  tool.T_holder_pusher.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // columns: x_h, -z_h, y_h
+  tool.T_holder_pusher = translation(0, 0, d.adapter_z1);  // axes as the holder
   tool.T_pusher_tip = translation(0, 0, d.stem_length + d.blade_length);
   return tool;
 }

@@ -1,25 +1,30 @@
 // The tool the arm holds: a holder (handle + adapter) carrying two mutually orthogonal utensils,
-// a spoon for scooping and a flat pusher for gathering food on the plate.
+// a spoon for scooping and a flat pusher for gathering food on the plate. As on the paper's JACO
+// (Section V): the JACO turns easily only about its roll axis (the hand's axis, joint 6), so
+// both motions are rolls. The pusher sticks out along the hand's axis: pointing it down, the
+// regroup's yaw (eq. 11) is a roll. The spoon sticks out across the hand's axis: with the hand
+// held horizontal, across the scoop's heading, the scoop's pitch (eq. 5) is a roll.
 //
 // Frames (right-handed, metres):
 //   EE      the arm's end-effector frame: origin between the JACO fingertips, +z out of the hand
 //           along its approach axis.
 //   holder  = EE (T_ee_holder is the identity). The handle is a cylinder about z from z = -0.03 to
 //           +0.05 (held in the fingers); the adapter block spans z = 0.05 .. 0.07.
-//   spoon   at holder (0, 0, 0.07), axes as the holder. The shaft runs along +z, then a neck bent
-//           by neck_angle_deg towards +y, then the bowl, which opens towards +y (scoop with +y
-//           up). The bend lets the bowl lie level on the plate floor while the shaft and the hand
-//           rise behind it over the plate's rim (spoonNeck() gives the bowl's frame).
+//   pusher  at holder (0, 0, 0.07) (the adapter's top), axes as the holder: z out along the pusher,
+//           x the blade normal (the pushing direction), y across the blade. A stem runs along +z,
+//           then the blade (0.03 along z, 0.05 along y, 0.002 thick in x).
+//   pusher_tip in the pusher frame, axes = pusher axes: the centre of the blade's far edge (the
+//           edge that touches the plate floor).
+//   spoon   at holder (0, 0.015, 0.06) (the adapter's +y face), axes: z = holder +y (out along the
+//           shaft), x = holder z (the hand's axis), y = holder x. The shaft runs along +z, then a
+//           neck bent by neck_angle_deg towards +y, then the bowl, which opens towards +y (scoop
+//           with +y up). The bend lets the bowl lie level on the plate floor while the shaft, the
+//           holder and the hand rise beside and behind it, over the plate's rim (spoonNeck()
+//           gives the bowl's frame).
 //   spoon_tip  in the spoon frame, axes = the bowl's (spoonNeck(): z forward along the bowl, y its
 //           opening): the middle of the front edge of the bowl's underside, i.e. the point that
 //           touches the plate first when the bowl is pitched nose-down by up to ~55 deg with its
 //           opening upwards. "The utensil is horizontal" means this frame's z is.
-//   pusher  at holder (0, 0.012, 0.02) (on the handle's surface), axes: z = holder +y (out along the
-//           pusher), x = holder x (the blade normal, the pushing direction), y = z x x = holder -z.
-//           A stem runs along pusher +z, then the blade (0.03 along pusher z, 0.05 along pusher y,
-//           0.002 thick in x). Push with holder +y (pusher +z) pointing down.
-//   pusher_tip in the pusher frame, axes = pusher axes: the centre of the blade's far edge (the
-//           edge that touches the plate floor).
 // Utensil heads are low enough for a plate rim of 0.035 m: bowl 0.012 m deep overall, blade
 // 0.03 m high (along pusher z).
 #pragma once
@@ -37,12 +42,12 @@ struct ToolDims {
   double handle_radius = 0.013;       // handle cylinder radius (m)
   double handle_z0 = -0.03;           // handle bottom, holder z (m)
   double handle_z1 = 0.05;            // handle top = adapter bottom, holder z (m)
-  double adapter_z1 = 0.07;           // adapter top = spoon frame origin, holder z (m)
+  double adapter_z1 = 0.07;           // adapter top = pusher frame origin, holder z (m)
   double adapter_half_xy = 0.015;     // adapter block half width in x and y (m)
   double shaft_length = 0.10;         // spoon shaft, spoon z from 0 (m)
   double shaft_width = 0.012;         // spoon shaft width along x (m)
   double shaft_thickness = 0.003;     // spoon shaft thickness along y, centred on y = 0 (m)
-  double neck_angle_deg = 40.0;       // bend between the shaft and the bowl at the shaft's end (deg)
+  double neck_angle_deg = 45.0;       // bend between the shaft and the bowl at the shaft's end (deg)
   double bowl_centre_z = 0.124;       // bowl centre along the spoon before the bend, spoon z (m)
   double bowl_rim_y = 0.0015;         // plane of the bowl's rim (top of the walls), spoon y (m)
   double bowl_half_width = 0.016;     // inner rim semi-axis along x (m)
@@ -52,13 +57,13 @@ struct ToolDims {
   double bowl_wall = 0.0015;          // side-wall slab thickness (m)
   double bowl_bottom = 0.0015;        // bottom plate thickness (m)
   int bowl_slabs = 12;                // side-wall slabs around the bowl (even, 8..12)
-  double stem_root_y = 0.012;         // pusher frame origin, holder y (m); at holder z = stem_z
-  double stem_z = 0.02;               // pusher frame origin, holder z (m)
-  double stem_length = 0.061;         // stem, pusher z from 0 (m)
+  double spoon_root_y = 0.015;        // spoon frame origin, holder y (m): the adapter's +y face
+  double spoon_root_z = 0.06;         // spoon frame origin, holder z (m): the adapter's middle
+  double stem_length = 0.05;          // stem, pusher z from 0 (m)
   double stem_width = 0.008;          // stem size along pusher y (m)
   double stem_thickness = 0.004;      // stem size along x (m)
   double blade_length = 0.03;         // blade size along pusher z, after the stem (m)
-  double blade_width = 0.05;          // blade size along pusher y (= holder z), centred (m)
+  double blade_width = 0.05;          // blade size along pusher y (= holder y), centred (m)
   double blade_thickness = 0.002;     // blade size along x (the blade normal) (m)
   double holder_mass = 0.06;          // kg
   double spoon_mass = 0.03;           // kg

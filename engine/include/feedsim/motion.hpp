@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "feedsim/error.hpp"
 #include "feedsim/trajectory.hpp"
 
 namespace feedsim::motion {
@@ -77,5 +78,10 @@ struct MotionLimits {
 // (sampled) allow within 90 % of each limit (the rest is for curvature and feedback).
 Motion makeMotion(std::string state, std::string tool, std::shared_ptr<const Path> path, double speed,
                   const MotionLimits& limits);
+// The same, lasting exactly `duration` (s) from rest to rest: the cruise speed is raised above
+// the mean speed length/duration just enough to make up for the acceleration ramps (eq. 10:
+// the regroup takes t = pi R / v). Error when the limits do not allow it in that time.
+Result<Motion> makeTimedMotion(std::string state, std::string tool, std::shared_ptr<const Path> path, double duration,
+                               const MotionLimits& limits);
 
 }  // namespace feedsim::motion

@@ -171,4 +171,23 @@ Motion makeMotion(std::string state, std::string tool, std::shared_ptr<const Pat
   return m;
 }
 
+Result<Motion> makeTimedMotion(std::string state, std::string tool, std::shared_ptr<const Path> path, double duration,
+                               const MotionLimits& lim) {
+  // The fastest motion the limits allow tells the acceleration in u and the largest speed.
+  Motion m = makeMotion(state, tool, path, 1e9, lim);
+  const double U = m.profile.U, a = m.profile.amax, T = duration;
+  if (!(T > 0.0)) return Error{"motion '" + state + "': duration must be > 0"};
+  // U = v (T - v / a)  =>  v = (a T - sqrt(a^2 T^2 - 4 a U)) / 2 (the slower root).
+  const double disc = a * a * T * T - 4.0 * a * U;
+  if (disc < 0.0 || m.duration() > T)
+    return Error{"motion '" + state + "' cannot last " + std::to_string(T) + " s within the speed and acceleration limits (it needs at least " +
+                 std::to_string(m.duration()) + " s)"};
+  const double v = 0.5 * (a * T - std::sqrt(disc));
+  m.profile.vmax = v;
+  double dpmax = 0.0;
+  for (int k = 0; k <= 200; ++k) dpmax = std::max(dpmax, path->at(U * k / 200.0).dp.norm());
+  m.peak_linear_speed = v * dpmax;
+  return m;
+}
+
 }  // namespace feedsim::motion
