@@ -100,6 +100,8 @@ class ArmController {
   // Why the last motion stopped early (singularity, joint limit, stop()), if it did.
   const std::optional<std::string>& stopReason() const { return stop_reason_; }
   Eigen::Isometry3d tipPose() const;  // active tip in the world (from Bullet)
+  // The tip of `tool` ("spoon" or "pusher") in the world now, active or not; error for an unknown tool.
+  Result<Eigen::Isometry3d> toolTipPose(const std::string& tool) const;
   // The pose the tip is steered to in this tick: the running motion's reference, else the held pose.
   const Eigen::Isometry3d& referencePose() const { return hold_pose_; }
   TraceRow traceRow() const;

@@ -87,6 +87,13 @@ const std::string& ArmController::state() const { return queue_.empty() ? hold_ 
 
 Eigen::Isometry3d ArmController::tipPose() const { return world_.linkPose(robot_, tip_link_); }
 
+Result<Eigen::Isometry3d> ArmController::toolTipPose(const std::string& tool) const {
+  const char* link = tipLinkOf(tool);
+  const int l = link ? model_.linkIndex(link) : -1;
+  if (l < 0) return Error{"unknown tool '" + tool + "' (expected spoon or pusher)"};
+  return world_.linkPose(robot_, l);
+}
+
 TraceRow ArmController::traceRow() const {
   return TraceRow{t_, state(), world_.jointPositions(robot_), tipPose(), tool_};
 }

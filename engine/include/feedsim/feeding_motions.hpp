@@ -1,0 +1,58 @@
+// The feeding mode's motion primitives, planned for an ArmController: the scoop (eq. 9, then a
+// straight lift) and the regroup arc (eqs. 10-11), each with its approach. The CLI, the tests and
+// (issue 4) the Lua sequencer build their motions here. Frames: world, z up; m, rad, s.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "feedsim/controller.hpp"
+#include "feedsim/motion.hpp"
+#include "feedsim/trajectory.hpp"
+
+namespace feedsim {
+
+// Where and how to scoop: the spoon tip starts at `at` heading `heading` (horizontal, unit).
+struct ScoopPlan {
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();         // start of the spoon tip (m)
+  Eigen::Vector3d heading = Eigen::Vector3d::UnitX();   // scoop direction, horizontal
+  motion::ScoopDef scoop;                               // curve, speed, lift
+  double approach_speed = 0.15;                         // m/s, for the move to the start
+};
+
+// The scoop's start frame C: origin `at`, z along `heading`, y up.
+Eigen::Isometry3d scoopFrame(const ScoopPlan& plan);
+
+// Default scoop heading: away from the arm base (radial), turned by 40 deg to the side away from
+// the user. Straight away from the base the hand would line up with the forearm: the JACO's wrist
+// singularity (joints 4 and 6 parallel), which the scoop would cross.
+Eigen::Vector3d defaultScoopHeading(const Eigen::Vector3d& at, const Eigen::Vector3d& arm_base,
+                                    const Eigen::Vector3d& mouth);
+
+// Motions "approach" (straight line to the start pose), "scoop" (the curve, interrupted where
+// the spoon is level), "lift" (straight up by scoop.lift, orientation unchanged), for the spoon.
+// Errors name the bad parameter.
+Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const ScoopPlan& plan);
+
+// Where and how to regroup: a half circle of the pusher tip about `centre` (its z is the tip's
+// height) from angle phi0 (rad about world z from +x: the "bottom" of the plate).
+struct RegroupPlan {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double phi0 = M_PI;
+  motion::RegroupDef regroup;          // radius, speed, direction
+  double approach_speed = 0.15;        // m/s
+  double approach_height = 0.05;       // m: the pusher comes down onto the start from this high
+};
+
+// Motions "approach" (above the start, then down), "regroup" (the arc, lasting pi R / v) and
+// "lift" (straight up), for the pusher.
+Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan);
+
+// The regroup direction (+1 counter-clockwise seen from above) that sweeps the user's left half
+// of the plate (left = true) or right half, starting from the bottom (the side towards the user).
+int regroupDirection(const Eigen::Vector3d& plate_centre, const Eigen::Vector3d& mouth, bool left);
+// The angle of the plate's bottom (the point of its edge towards the user) about world z.
+double plateBottomAngle(const Eigen::Vector3d& plate_centre, const Eigen::Vector3d& mouth);
+
+}  // namespace feedsim

@@ -1,0 +1,91 @@
+#include "feedsim/feeding_motions.hpp"
+
+#include <cmath>
+
+namespace feedsim {
+namespace {
+
+Eigen::Vector3d horizontal(Eigen::Vector3d v, const Eigen::Vector3d& fallback) {
+  v.z() = 0.0;
+  return v.norm() < 1e-9 ? fallback : Eigen::Vector3d(v.normalized());
+}
+
+Eigen::Isometry3d raised(Eigen::Isometry3d T, double height) {
+  T.translation().z() += height;
+  return T;
+}
+
+motion::MotionLimits limitsOf(const ArmController& arm) {
+  const ControlLimits& l = arm.def().limits;
+  return {l.linear_speed, l.angular_speed, l.linear_accel, l.angular_accel};
+}
+
+}  // namespace
+
+Eigen::Isometry3d scoopFrame(const ScoopPlan& plan) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d z = horizontal(plan.heading, Eigen::Vector3d::UnitX()), y = Eigen::Vector3d::UnitZ();
+  T.linear() << y.cross(z), y, z;
+  T.translation() = plan.at;
+  return T;
+}
+
+Eigen::Vector3d defaultScoopHeading(const Eigen::Vector3d& at, const Eigen::Vector3d& base, const Eigen::Vector3d& mouth) {
+  const Eigen::Vector3d radial = horizontal(at - base, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d from_user = horizontal(at - mouth, Eigen::Vector3d::UnitX());
+  const Eigen::AngleAxisd ccw(40.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d a = ccw * radial, b = ccw.inverse() * radial;
+  return a.dot(from_user) > b.dot(from_user) ? a : b;
+}
+
+Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const ScoopPlan& plan) {
+  if (Status s = motion::validate(plan.scoop, "scoop")) return *s;
+  if (!plan.at.allFinite()) return Error{"scoop.at must be finite"};
+  const motion::MotionLimits lim = limitsOf(arm);
+  auto path = std::shared_ptr<const motion::Path>(
+      motion::curvePath(motion::scoopCurve(plan.scoop), scoopFrame(plan), Eigen::Matrix3d::Identity()));
+  const Eigen::Isometry3d start = path->at(0.0).T, end = path->at(path->length()).T;
+  if (arm.busy()) return Error{"scoop: plan it while the arm is idle"};
+  const Eigen::Isometry3d from = arm.toolTipPose("spoon").value();
+  std::vector<motion::Motion> out;
+  out.push_back(motion::makeMotion("approach", "spoon", motion::linePath(from, start), plan.approach_speed, lim));
+  out.push_back(motion::makeMotion("scoop", "spoon", path, plan.scoop.speed, lim));
+  out.push_back(motion::makeMotion("lift", "spoon", motion::linePath(end, raised(end, plan.scoop.lift)), 0.05, lim));
+  return out;
+}
+
+int regroupDirection(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth, bool left) {
+  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d users_left = Eigen::Vector3d::UnitZ().cross(-toward_user);
+  const Eigen::Vector3d ccw_start_tangent = Eigen::Vector3d::UnitZ().cross(toward_user);
+  const int ccw_goes_left = ccw_start_tangent.dot(users_left) > 0.0 ? 1 : -1;
+  return left ? ccw_goes_left : -ccw_goes_left;
+}
+
+double plateBottomAngle(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth) {
+  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
+  return std::atan2(toward_user.y(), toward_user.x());
+}
+
+Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan) {
+  if (Status s = motion::validate(plan.regroup, "regroup")) return *s;
+  if (!plan.centre.allFinite() || !std::isfinite(plan.phi0)) return Error{"regroup.centre and phi0 must be finite"};
+  if (!(plan.approach_height >= 0.0)) return Error{"regroup.approach_height must be >= 0"};
+  const motion::MotionLimits lim = limitsOf(arm);
+  auto arc = std::shared_ptr<const motion::Path>(
+      motion::arcPath(plan.centre, plan.regroup.radius, plan.phi0, plan.regroup.direction));
+  const Eigen::Isometry3d start = arc->at(0.0).T, end = arc->at(arc->length()).T;
+  const Eigen::Isometry3d above = raised(start, plan.approach_height);
+  if (arm.busy()) return Error{"regroup: plan it while the arm is idle"};
+  const Eigen::Isometry3d from = arm.toolTipPose("pusher").value();
+  auto timed = motion::makeTimedMotion("regroup", "pusher", arc, motion::regroupDuration(plan.regroup), lim);
+  if (!timed) return timed.error();
+  std::vector<motion::Motion> out;
+  out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(from, above), plan.approach_speed, lim));
+  out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(above, start), 0.05, lim));
+  out.push_back(timed.value());
+  out.push_back(motion::makeMotion("lift", "pusher", motion::linePath(end, raised(end, plan.approach_height)), 0.05, lim));
+  return out;
+}
+
+}  // namespace feedsim

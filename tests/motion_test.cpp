@@ -1,0 +1,330 @@
+// The Cartesian controller executing the paper's motions in Bullet (issue: tool-frame motion):
+// configuration independence of the scoop, the regroup arc, the limits in every trace, refusals
+// before moving, pausing and resuming.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "feedsim/controller.hpp"
+#include "feedsim/feeding_motions.hpp"
+#include "feedsim/kinematics.hpp"
+#include "feedsim/scene_model.hpp"
+#include "test_util.hpp"
+
+namespace feedsim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// The default scene in a fresh world, optionally with the plate moved, with a controller on the arm.
+SceneModel defaultScene(const Eigen::Vector2d* plate_xy = nullptr) {
+  SceneModel s = compileScene(loadSceneFile(defaultScenePath()).value()).value();
+  if (plate_xy) s.def.plate.pose.xyz.head<2>() = *plate_xy;
+  return s;
+}
+
+struct Bench {
+  explicit Bench(const Eigen::Vector2d* plate_xy = nullptr) : scene(defaultScene(plate_xy)) {}
+  SceneModel scene;
+  PhysicsWorld world;
+  SceneBodies bodies = populateWorld(scene, world).value();
+  ArmController arm{world, bodies.robot, scene.arm, scene.def.arm.mount.transform()};
+  std::vector<TraceRow> trace;
+
+  Eigen::Vector3d plate() const { return scene.def.plate.pose.xyz; }
+  Eigen::Vector3d mouth() const { return scene.def.mouthPose().translation(); }
+  Eigen::Vector3d base() const { return scene.def.arm.mount.xyz; }
+  // Ticks until the arm is idle (plus `extra` s), recording one row per tick.
+  void runToEnd(double extra = 0.3, double limit = 60.0) {
+    double idle = 0.0;
+    while (idle < extra && arm.time() < limit) {
+      trace.push_back(arm.traceRow());
+      arm.tick();
+      if (!arm.busy()) idle += arm.def().control_dt;
+    }
+    trace.push_back(arm.traceRow());
+  }
+  std::vector<const TraceRow*> rows(const std::string& state) const {
+    std::vector<const TraceRow*> out;
+    for (const auto& r : trace)
+      if (r.state == state) out.push_back(&r);
+    return out;
+  }
+};
+
+// Largest tip speed and acceleration in a trace, by finite differences at the control rate.
+void expectWithinLimits(const std::vector<TraceRow>& trace, const ControlLimits& lim, const std::string& what) {
+  double vmax = 0.0, amax = 0.0;
+  for (size_t i = 2; i < trace.size(); ++i) {
+    const double dt1 = trace[i].t - trace[i - 1].t, dt0 = trace[i - 1].t - trace[i - 2].t;
+    const Eigen::Vector3d v1 = (trace[i].tip.translation() - trace[i - 1].tip.translation()) / dt1;
+    const Eigen::Vector3d v0 = (trace[i - 1].tip.translation() - trace[i - 2].tip.translation()) / dt0;
+    vmax = std::max(vmax, v1.norm());
+    amax = std::max(amax, (v1 - v0).norm() / dt1);
+  }
+  EXPECT_LE(vmax, lim.linear_speed) << what << ": tip speed (m/s)";
+  EXPECT_LE(amax, lim.linear_accel) << what << ": tip acceleration (m/s^2)";
+  EXPECT_GT(vmax, 0.01) << what << ": the arm moved";
+}
+
+struct ScoopCase {
+  double x, y, heading_offset_deg;  // plate centre on the table; heading relative to the default
+};
+
+// The paper's central claim: the same tool-frame scoop from different plate positions and
+// headings traces the same curve in its own start frame.
+TEST(Motion, ScoopIsConfigurationIndependent) {
+  const ScoopCase cases[] = {{0.50, -0.05, 0}, {0.45, -0.20, 0}, {0.55, 0.08, 0}, {0.40, 0.00, -20}, {0.60, -0.12, 30},
+                             {0.48, 0.12, -40}};
+  int done = 0;
+  for (const ScoopCase& c : cases) {
+    const Eigen::Vector2d plate_xy(c.x, c.y);
+    Bench b(&plate_xy);
+    ScoopPlan plan;
+    // At the plate's centre, 3 mm above the floor at the lowest point: this test is about the
+    // path, not the contact.
+    plan.at = b.plate() + Eigen::Vector3d(0, 0, plan.scoop.depth + 0.003);
+    plan.heading = Eigen::AngleAxisd(c.heading_offset_deg * kDeg, Eigen::Vector3d::UnitZ()) *
+                   defaultScoopHeading(plan.at, b.base(), b.mouth());
+    auto motions = planScoop(b.arm, plan);
+    ASSERT_TRUE(motions) << motions.error().message;
+    Status s = b.arm.run(motions.value());
+    ASSERT_FALSE(s) << "case (" << c.x << ", " << c.y << ", " << c.heading_offset_deg << "): " << s->message;
+    b.runToEnd();
+    ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
+    const std::string name = "scoop at (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+
+    // In the start frame C the executed tip path follows y(z).
+    const Eigen::Isometry3d C = scoopFrame(plan);
+    const motion::ToolCurve curve = motion::scoopCurve(plan.scoop);
+    const auto scoop = b.rows("scoop"), lift = b.rows("lift");
+    ASSERT_GT(scoop.size(), 50u);
+    double worst = 0.0;
+    for (const TraceRow* r : scoop) {
+      const Eigen::Vector3d p = C.inverse() * r->tip.translation();
+      const double z = std::clamp(p.z(), 0.0, curve.z_end);
+      worst = std::max({worst, std::abs(p.y() - curve.y.value(z)), std::abs(p.x())});
+    }
+    EXPECT_LE(worst, 1e-3) << name << ": deviation from y(z) (m)";
+    // Level when the scoop ends: the bowl's forward axis horizontal.
+    const Eigen::Vector3d fwd = lift.front()->tip.linear().col(2);
+    EXPECT_LE(std::abs(std::asin(fwd.z())), 1.0 * kDeg) << name << ": pitch at the end of the scoop";
+    // Then the lift: vertical within 1 mm, orientation unchanged within 0.5 deg.
+    const Eigen::Isometry3d& L0 = lift.front()->tip;
+    for (const TraceRow* r : lift) {
+      const Eigen::Vector3d d = r->tip.translation() - L0.translation();
+      EXPECT_LE(std::hypot(d.x(), d.y()), 1e-3) << name << ": lift drift";
+      EXPECT_LE(Eigen::AngleAxisd(L0.linear().transpose() * r->tip.linear()).angle(), 0.5 * kDeg) << name;
+    }
+    const Eigen::Vector3d rise = b.trace.back().tip.translation() - L0.translation();
+    EXPECT_NEAR(rise.z(), plan.scoop.lift, 1e-3) << name;
+    expectWithinLimits(b.trace, b.arm.def().limits, name);
+    ++done;
+  }
+  EXPECT_GE(done, 5);
+}
+
+TEST(Motion, RegroupArcFollowsTheCircleAndLastsPiROverV) {
+  for (bool left : {true, false}) {
+    Bench b;
+    RegroupPlan plan;
+    plan.regroup.radius = 0.07;  // the 5 cm blade reaches 9.5 cm: inside the 10.5 cm plate
+    plan.regroup.speed = 0.05;
+    plan.centre = b.plate() + Eigen::Vector3d(0, 0, 0.002);
+    plan.phi0 = plateBottomAngle(plan.centre, b.mouth());
+    plan.regroup.direction = regroupDirection(plan.centre, b.mouth(), left);
+    auto motions = planRegroup(b.arm, plan);
+    ASSERT_TRUE(motions) << motions.error().message;
+    Status s = b.arm.run(motions.value());
+    ASSERT_FALSE(s) << s->message;
+    b.runToEnd();
+    ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
+    const auto arc = b.rows("regroup");
+    ASSERT_GT(arc.size(), 100u);
+    double worst = 0.0;
+    for (const TraceRow* r : arc) {
+      const Eigen::Vector3d d = r->tip.translation() - plan.centre;
+      worst = std::max({worst, std::abs(std::hypot(d.x(), d.y()) - plan.regroup.radius), std::abs(d.z())});
+    }
+    EXPECT_LE(worst, 2e-3) << (left ? "left" : "right") << ": distance from the circle (m)";
+    const double duration = arc.back()->t - arc.front()->t + b.arm.def().control_dt;
+    EXPECT_NEAR(duration, M_PI * 0.07 / 0.05, 0.02 * M_PI * 0.07 / 0.05) << "eq. 10";
+    // It swept the requested half: the middle of the arc is on the user's left or right.
+    const Eigen::Vector3d mid = arc[arc.size() / 2]->tip.translation() - plan.centre;
+    const Eigen::Vector3d toward_user = (b.mouth() - plan.centre).cwiseProduct(Eigen::Vector3d(1, 1, 0)).normalized();
+    const Eigen::Vector3d users_left = Eigen::Vector3d::UnitZ().cross(-toward_user);
+    EXPECT_EQ(mid.dot(users_left) > 0.0, left);
+    // The tool yawed by pi: the pusher's x axis reversed.
+    EXPECT_LT(arc.front()->tip.linear().col(0).dot(arc.back()->tip.linear().col(0)), -0.99);
+    expectWithinLimits(b.trace, b.arm.def().limits, left ? "regroup left" : "regroup right");
+  }
+}
+
+TEST(Motion, OutOfReachIsRefusedBeforeAnythingMoves) {
+  Bench b;
+  const Eigen::Isometry3d before = b.arm.tipPose();
+  ScoopPlan plan;
+  plan.at = Eigen::Vector3d(1.4, 0.3, 0.76);  // beyond the arm's reach
+  plan.heading = Eigen::Vector3d::UnitX();
+  auto motions = planScoop(b.arm, plan);
+  ASSERT_TRUE(motions);
+  const Status s = b.arm.run(motions.value());
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->message.find("motion 'approach' refused: out of reach at"), std::string::npos) << s->message;
+  EXPECT_FALSE(b.arm.busy());
+  for (int k = 0; k < 100; ++k) b.arm.tick();
+  EXPECT_LT((b.arm.tipPose().translation() - before.translation()).norm(), 1e-4) << "no motion";
+}
+
+TEST(Motion, SingularConfigurationIsRefusedWithNoMotion) {
+  Bench b;
+  Eigen::VectorXd straight(6);
+  straight << 0.0, M_PI, M_PI, 0.0, 0.0, 0.0;  // arm straight up: rank-deficient Jacobian
+  b.world.setJointPositions(b.bodies.robot, straight);
+  ArmController arm(b.world, b.bodies.robot, b.scene.arm, b.scene.def.arm.mount.transform());
+  EXPECT_LT(arm.smallestSingularValue(), 1e-6);
+  Eigen::Isometry3d goal = arm.tipPose();
+  goal.translation() += Eigen::Vector3d(0.05, 0.0, -0.05);
+  auto move = arm.planMove("approach", goal, 0.1);
+  ASSERT_TRUE(move);
+  const Status s = arm.run({move.value()});
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->message.find("the arm is at a singular configuration (smallest singular value"), std::string::npos)
+      << s->message;
+  const Eigen::Vector3d before = arm.tipPose().translation();
+  for (int k = 0; k < 100; ++k) arm.tick();
+  EXPECT_LT((arm.tipPose().translation() - before).norm(), 1e-4);
+}
+
+// A move of 12 cm, run through once, and once paused half-way for a second.
+struct PausedMove {
+  Bench b;
+  Eigen::Isometry3d goal;
+  explicit PausedMove(double pause_at, double pause_for) {
+    goal = b.arm.tipPose();
+    goal.translation() += Eigen::Vector3d(0.0, 0.12, 0.0);
+    const Status s = b.arm.run({b.arm.planMove("approach", goal, 0.10).value()});
+    EXPECT_FALSE(s) << (s ? s->message : "");
+    while (b.arm.busy() && b.arm.time() < 20.0) {
+      if (pause_at > 0.0 && b.arm.time() >= pause_at && b.arm.time() < pause_at + pause_for) b.arm.pause();
+      else b.arm.resume();
+      b.trace.push_back(b.arm.traceRow());
+      b.arm.tick();
+    }
+    b.runToEnd(0.2);
+  }
+};
+
+TEST(Motion, PauseStopsWithinTheAccelerationLimitAndResumeFinishesTheSamePath) {
+  PausedMove plain(0.0, 0.0), paused(0.8, 1.0);
+  const auto& tr = paused.b.trace;
+  const double dt = paused.b.arm.def().control_dt, a = paused.b.arm.def().limits.linear_accel;
+  // Speed when the pause started, and where the tip came to rest.
+  size_t k0 = 0;
+  while (k0 < tr.size() && tr[k0].t < 0.8) ++k0;
+  ASSERT_GT(k0, 1u);
+  const double v0 = (tr[k0].tip.translation() - tr[k0 - 1].tip.translation()).norm() / dt;
+  EXPECT_GT(v0, 0.05) << "moving when paused";
+  size_t k1 = k0;
+  while (k1 + 1 < tr.size() && tr[k1 + 1].t < 1.75) ++k1;
+  const double v_held = (tr[k1].tip.translation() - tr[k1 - 1].tip.translation()).norm() / dt;
+  EXPECT_LT(v_held, 1e-3) << "tip speed while paused (m/s)";
+  const double travelled = (tr[k1].tip.translation() - tr[k0].tip.translation()).norm();
+  EXPECT_LE(travelled, v0 * v0 / (2 * a) / 0.9 + 2e-3) << "stopping distance (m)";
+  // Resumed, it ends where the uninterrupted move ends.
+  EXPECT_LT((paused.b.trace.back().tip.translation() - plain.b.trace.back().tip.translation()).norm(), 5e-4);
+  EXPECT_LT((paused.b.trace.back().tip.translation() - paused.goal.translation()).norm(), 5e-4);
+  expectWithinLimits(paused.b.trace, paused.b.arm.def().limits, "paused move");
+}
+
+TEST(Motion, JoggingIntoAJointLimitSlowsAndStopsThere) {
+  // Joint 3 0.15 rad from its lower limit; jog the tip with the twist that turns joint 3 alone
+  // towards that limit (J e3, in the world frame).
+  Bench b;
+  Eigen::VectorXd q0 = b.scene.home;
+  const Joint& j3 = b.scene.arm.joints[static_cast<size_t>(b.scene.arm.actuatedJoints()[2])];
+  q0[2] = j3.lower + 0.15;
+  b.world.setJointPositions(b.bodies.robot, q0);
+  ArmController arm(b.world, b.bodies.robot, b.scene.arm, b.scene.def.arm.mount.transform());
+  KinematicsData kin;
+  forwardKinematics(b.scene.arm, q0, kin);
+  const Eigen::MatrixXd J = jacobian(b.scene.arm, kin, b.scene.arm.linkIndex("spoon_tip"));
+  const Eigen::Matrix3d R = b.scene.def.arm.mount.transform().linear();
+  const Eigen::Matrix<double, 6, 1> x = J.col(2) * -0.2;  // joint 3 at -0.2 rad/s
+  arm.commandTwist({R * x.head<3>(), R * x.tail<3>()}, TwistFrame::World);
+  std::string limit;
+  for (int k = 0; k < 300 && limit.empty(); ++k) {
+    arm.tick();
+    if (arm.lastLimit().find("position limit") != std::string::npos) limit = arm.lastLimit();
+  }
+  ASSERT_FALSE(limit.empty()) << "no joint limit reached";
+  EXPECT_NE(limit.find(j3.name), std::string::npos) << limit;
+  for (int k = 0; k < 200; ++k) arm.tick();  // keep pushing
+  const Eigen::VectorXd q = b.world.jointPositions(b.bodies.robot);
+  for (int j : b.scene.arm.actuatedJoints()) {
+    const Joint& J = b.scene.arm.joints[static_cast<size_t>(j)];
+    if (!J.limited) continue;
+    EXPECT_GE(q[J.q_index], J.lower - 2e-3) << J.name << " (" << limit << ")";
+    EXPECT_LE(q[J.q_index], J.upper + 2e-3) << J.name << " (" << limit << ")";
+  }
+  // It slowed from 0.2 rad/s to a crawl right at the limit (the command scales with the room left).
+  EXPECT_LT(q[2] - j3.lower, 0.01);
+  EXPECT_LT(std::abs(b.world.jointVelocities(b.bodies.robot)[2]), 0.05);
+}
+
+TEST(Motion, LimitsAndControllerSettingsAreValidatedByName) {
+  ControllerDef d;
+  EXPECT_FALSE(validate(d));
+  d.limits.linear_speed = 0.25;
+  auto s = validate(d);
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->message.find("controller.limits.linear_speed must be in [0.04, 0.2] (got 0.25)"), std::string::npos)
+      << s->message;
+  d = ControllerDef{};
+  d.limits.linear_accel = 0.9;
+  ASSERT_TRUE(validate(d));
+  EXPECT_NE(validate(d)->message.find("controller.limits.linear_accel"), std::string::npos);
+  d = ControllerDef{};
+  d.control_dt = 0.0125;
+  ASSERT_TRUE(validate(d));
+  EXPECT_NE(validate(d)->message.find("must be a multiple of"), std::string::npos);
+}
+
+TEST(MotionCli, ScoopWritesTheTraceAndOutOfReachExitsNonZero) {
+  const std::string dir = test::tempDir();
+  auto r = test::run("feedsim", "motion --scoop --trace " + dir + "/s.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = test::readFile(dir + "/s.csv");
+  EXPECT_EQ(csv.rfind("t,state,q1,q2,q3,q4,q5,q6,tip_x,tip_y,tip_z,tip_qx,tip_qy,tip_qz,tip_qw,tool,", 0), 0u);
+  for (const char* state : {",approach,", ",scoop,", ",lift,", ",hold,"}) EXPECT_NE(csv.find(state), std::string::npos) << state;
+  // The plot of the same trace reports its deviation from eq. 9.
+  r = test::run("feedsim", "plot scoop --svg " + dir + "/s.svg --trace " + dir + "/s.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const size_t at = r.out.find("max deviation from y(z) ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_LT(std::stod(r.out.substr(at + 24)), 1.0) << r.out;  // mm
+
+  // Deterministic: the same command writes the same trace, byte for byte.
+  ASSERT_EQ(test::run("feedsim", "motion --scoop --trace " + dir + "/s2.csv").exit_code, 0);
+  EXPECT_TRUE(test::readFile(dir + "/s2.csv") == csv) << "traces differ between identical runs";
+
+  r = test::run("feedsim", "motion --scoop --at 1.4,0.3,0.76 --trace " + dir + "/far.csv");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("refused: out of reach"), std::string::npos) << r.err;
+  EXPECT_TRUE(test::readFile(dir + "/far.csv").empty()) << "no trace of a motion that did not happen";
+
+  r = test::run("feedsim", "motion --regroup --radius 0.07 --direction right --trace " + dir + "/r.csv");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(test::readFile(dir + "/r.csv").find(",regroup,"), std::string::npos);
+  EXPECT_EQ(test::run("feedsim", "motion --regroup").exit_code, 2);
+  EXPECT_EQ(test::run("feedsim", "motion --scoop --regroup --radius 0.07").exit_code, 2);
+  r = test::run("feedsim", "motion --regroup --radius 0.07 --direction up");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--direction: expected left or right"), std::string::npos);
+  r = test::run("feedsim", "motion --scoop --speed 0.5");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("scoop.speed must be"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace feedsim
