@@ -272,6 +272,30 @@ TEST(Motion, JoggingIntoAJointLimitSlowsAndStopsThere) {
   EXPECT_LT(std::abs(b.world.jointVelocities(b.bodies.robot)[2]), 0.05);
 }
 
+TEST(Motion, JoggingTowardsASingularitySlowsAndStopsWithAReason) {
+  // Jog the tip straight out, away from the base, until the arm is stretched: the command slows
+  // down as the smallest singular value falls and stops with the reason, without a jump.
+  Bench b;
+  Eigen::Vector3d out = b.arm.tipPose().translation() - b.base();
+  out.z() = 0.0;
+  b.arm.commandTwist({0.08 * out.normalized(), Eigen::Vector3d::Zero()}, TwistFrame::World);
+  std::string reason;
+  double last_speed = 0.0, biggest_step = 0.0;
+  Eigen::Vector3d prev = b.arm.tipPose().translation();
+  for (int k = 0; k < 2000; ++k) {
+    b.arm.tick();
+    const Eigen::Vector3d p = b.arm.tipPose().translation();
+    biggest_step = std::max(biggest_step, (p - prev).norm());
+    last_speed = (p - prev).norm() / b.arm.def().control_dt;
+    prev = p;
+    if (b.arm.lastLimit().find("singularity") != std::string::npos) reason = b.arm.lastLimit();
+  }
+  EXPECT_NE(reason.find("near a singularity (smallest singular value"), std::string::npos) << b.arm.lastLimit();
+  EXPECT_LT(last_speed, 0.005) << "it has come to a stop (m/s)";
+  EXPECT_LE(biggest_step, 0.08 * b.arm.def().control_dt * 1.01) << "no jump";
+  EXPECT_GT(b.arm.smallestSingularValue(), 0.9 * b.arm.def().limits.singular_stop) << "stopped before the singularity";
+}
+
 TEST(Motion, LimitsAndControllerSettingsAreValidatedByName) {
   ControllerDef d;
   EXPECT_FALSE(validate(d));

@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 
+#include "feedsim/motion.hpp"
 #include "feedsim/trajectory.hpp"
 
 namespace feedsim::motion {
@@ -423,6 +424,23 @@ TEST(Validate, CurveMessagesNameTheField) {
   c = scoopCurve();
   c.x.a = {0.0, kInf};
   EXPECT_EQ(message(validate(c)), "curve.x.a[1] must be finite (got inf)");
+}
+
+// Eq. (6)'s integrator on a circle arc, a curve no polynomial is: x(z) = R - sqrt(R^2 - z^2) has
+// slope z / sqrt(R^2 - z^2), and its length from 0 to z is R asin(z / R).
+TEST(Trajectory, ArcLengthOfACircleArc) {
+  for (double R : {0.01, 0.105, 2.0}) {
+    const double zend = R * std::sin(1.2);  // 1.2 rad of arc, away from the vertical tangent
+    const double L = graphLength([R](double z) { return z / std::sqrt(R * R - z * z); }, 0.0, zend);
+    EXPECT_NEAR(L, 1.2 * R, 1e-9 * std::max(1.0, R)) << "R = " << R;
+  }
+  // The regroup's half circle (eq. 10): its path is pi R long.
+  const auto arc = arcPath(Eigen::Vector3d::Zero(), 0.07, 0.0, +1);
+  EXPECT_NEAR(arc->length(), M_PI * 0.07, 1e-15);
+  double polyline = 0.0;  // chords of 10^4 samples: short by pi R dphi^2 / 24, below 1e-9 m
+  for (int k = 0; k < 10000; ++k)
+    polyline += (arc->at(arc->length() * (k + 1) / 1e4).T.translation() - arc->at(arc->length() * k / 1e4).T.translation()).norm();
+  EXPECT_NEAR(polyline, M_PI * 0.07, 1e-9);
 }
 
 }  // namespace

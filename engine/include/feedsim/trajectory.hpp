@@ -6,6 +6,7 @@
 // pitched atan(0.6) = 31 deg nose-down in a level C). See docs/motion.md for the equation map.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,9 @@ Status validate(const ToolCurve& c, const std::string& prefix = "curve");
 // Eq. (6) as it should read: L = integral_0^z_end sqrt(1 + x'^2 + y'^2) dz (m), numerically
 // (adaptive Gauss-Kronrod, relative tolerance 1e-13).
 double curveLength(const ToolCurve& c);
+// Eq. (6) for any planar graph x(z) given its slope dx/dz: integral_a^b sqrt(1 + slope^2) dz (m),
+// with the same integrator (used to check it on curves that are not polynomials, e.g. circles).
+double graphLength(const std::function<double(double)>& slope, double a, double b);
 // Eq. (6) as printed: integral of sqrt(1 + (x' + y')^2); equal to curveLength for one plane.
 double curveLengthAsPrinted(const ToolCurve& c);
 // Arc length from 0 to z (m).

@@ -198,6 +198,10 @@ double zAtLength(const ToolCurve& c, double s) {
   return z;
 }
 
+double graphLength(const std::function<double(double)>& slope, double a, double b) {
+  return integrate([&slope](double z) { const double s = slope(z); return std::sqrt(1.0 + s * s); }, a, b);
+}
+
 double forwardSpeed(double length, double duration) { return length / duration; }
 
 double zRate(const ToolCurve& c, double z, double v) { return v / arcRate(c, z); }
