@@ -76,7 +76,7 @@ TEST(Scene, PlateAndMouthAreReachableFromHome) {
 TEST(Scene, DemoPrintsTheSummaryAndReach) {
   const auto r = test::run("feedsim", "demo");
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  for (const char* s : {"scene 'default'", "6 actuated joints", "3 static bodies", "scoop start  reachable",
+  for (const char* s : {"scene 'default'", "6 actuated joints", "3 static bodies", "scoop        reachable",
                         "mouth        reachable"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
 }

@@ -6,6 +6,8 @@
 
 #include "cli/common.hpp"
 #include "commands/commands.hpp"
+#include "feedsim/controller.hpp"
+#include "feedsim/feeding_motions.hpp"
 #include "feedsim/kinematics.hpp"
 #include "feedsim/scene_model.hpp"
 
@@ -15,7 +17,8 @@ namespace {
 const CommandSpec kSpec{"demo", "[SCENE.lua]",
                         "Loads a scene (default: assets/scenes/default.lua): the arm model and its meshes, the\n"
                         "table, the plate and the user's head into a Bullet world, and prints a summary: the model,\n"
-                        "the bodies, the home pose and whether the plate and the mouth are within reach.",
+                        "the bodies, the home pose, and whether the default scoop (along its whole path) and the\n"
+                        "mouth are within reach.",
                         {},
                         0, 1};
 
@@ -74,27 +77,22 @@ int cmdDemo(int argc, const char* const* argv, int first) {
   std::printf(", %.3f m above the plate floor, %.3f m from the mouth\n", T_world_tip.translation().z() - plate.z(),
               (T_world_tip.translation() - mouth).norm());
 
-  // Reach: the scoop start (tip 8 mm above the plate centre, spoon pitched 31 deg nose-down,
-  // heading away from the base) and the mouth (spoon level, coming from the arm's side).
+  // Reach: the default scoop (as `feedsim motion --scoop` runs it, checked along its whole path
+  // before anything would move) and the mouth (spoon level, coming from the arm's side).
   const Eigen::Isometry3d T_world_root = s.def.arm.mount.transform();
-  Eigen::Vector3d heading = plate - T_world_root.translation();
-  heading.z() = 0;
-  if (heading.norm() < 1e-9) heading = Eigen::Vector3d::UnitX();  // plate right below the base
-  heading.normalize();
-  const double pitch = std::atan(0.6);
-  const Eigen::Vector3d scoop_dir = heading * std::cos(pitch) - Eigen::Vector3d::UnitZ() * std::sin(pitch);
+  ArmController arm(world, bodies->robot, m, T_world_root);
+  ScoopPlan plan;
+  plan.at = plate + Eigen::Vector3d(0, 0, plan.scoop.depth + 0.003);
+  plan.heading = defaultScoopHeading(plan.at, T_world_root.translation(), mouth);
+  auto scoop = planScoop(arm, plan);
+  Status scoop_ok = scoop ? arm.run(scoop.value()) : Status(scoop.error());
+  std::printf("reach    %-12s %s\n", "scoop", scoop_ok ? ("NOT reachable: " + scoop_ok->message).c_str() : "reachable");
   Eigen::Vector3d to_mouth = mouth - T_world_root.translation();
   to_mouth.z() = 0;
   if (to_mouth.norm() < 1e-9) to_mouth = -Eigen::Vector3d::UnitX();  // mouth right above the base
-  struct Target { const char* name; Eigen::Isometry3d T; };
-  const Target targets[] = {{"scoop start", spoonFrame(plate + Eigen::Vector3d(0, 0, 0.008), scoop_dir)},
-                            {"mouth", spoonFrame(mouth, to_mouth)}};
-  bool all = true;
-  for (const Target& t : targets) {
-    auto q = solveIkMultiStart(m, tip, T_world_root.inverse() * t.T, s.home);
-    std::printf("reach    %-12s %s\n", t.name, q ? "reachable" : ("NOT reachable: " + q.error().message).c_str());
-    all = all && q.ok();
-  }
+  auto q = solveIkMultiStart(m, tip, T_world_root.inverse() * spoonFrame(mouth, to_mouth), s.home);
+  std::printf("reach    %-12s %s\n", "mouth", q ? "reachable" : ("NOT reachable: " + q.error().message).c_str());
+  const bool all = !scoop_ok && q.ok();
   return all ? kExitOk : kExitFailure;
 }
 
