@@ -20,7 +20,7 @@ const CommandSpec kSpec{
     "tip goes to --at (world m; default the plate centre, raised by the scoop depth plus 3 mm so\n"
     "that the scoop's lowest point skims the floor), the spoon heading --heading degrees about world z\n"
     "(default: away from the arm base, turned 40 deg away from the user to keep clear of the\n"
-    "wrist singularity) and pitched as the curve starts (atan 0.6 = 31 deg down),\n"
+    "60-deg wrist's singularity) and pitched as the curve starts (atan 0.6 = 31 deg down),\n"
     "then scoops along eq. 9 until the spoon is level and lifts it straight up. --regroup: the\n"
     "pusher tip goes to the bottom of the plate (towards the user) and follows a half circle of\n"
     "radius R about the plate centre, --direction left or right as the user sees the plate.\n"

@@ -40,6 +40,7 @@ struct ControllerDef {
   double damping = 0.02;        // DLS damping at the singular_stop threshold (m); 0 away from singularities
   double position_gain = 10.0;  // 1/s: tip position error feedback
   double orientation_gain = 10.0;  // 1/s: tip orientation error feedback
+  double max_tracking_error = 0.01;  // m: a running motion stops when the tip is farther than this from its reference
   ControlLimits limits;
 };
 Status validate(const ControllerDef& d, const std::string& prefix = "controller");
@@ -63,6 +64,7 @@ struct TraceRow {
 class ArmController {
  public:
   // Controls robot `robot` of `world` (built from `model` at T_world_root). Both must outlive it.
+  // An invalid `def` (validate()) makes every run() fail with its message; the arm holds still.
   ArmController(PhysicsWorld& world, int robot, const RobotModel& model, const Eigen::Isometry3d& T_world_root,
                 const ControllerDef& def = {});
 
@@ -127,6 +129,7 @@ class ArmController {
   double motion_time_ = 0.0;   // time inside the running motion (s), advanced by sigma * dt
   double sigma_ = 1.0;         // time scaling: 1 running, 0 paused
   double last_scale_ = 1.0;
+  Status def_error_;           // the ControllerDef given was invalid: run() refuses with this
   std::string last_limit_;
   bool pausing_ = false;
   Twist jog_;

@@ -25,8 +25,8 @@ struct ScoopPlan {
 Eigen::Isometry3d scoopFrame(const ScoopPlan& plan);
 
 // Default scoop heading: away from the arm base (radial), turned by 40 deg to the side away from
-// the user. Straight away from the base the hand would line up with the forearm: the JACO's wrist
-// singularity (joints 4 and 6 parallel), which the scoop would cross.
+// the user. Near the radial heading the scoop's roll drives joint 5 through pi, where the 60-deg
+// wrist's axes become coplanar (its singularity) and the path cannot be followed.
 Eigen::Vector3d defaultScoopHeading(const Eigen::Vector3d& at, const Eigen::Vector3d& arm_base,
                                     const Eigen::Vector3d& mouth);
 

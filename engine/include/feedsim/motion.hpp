@@ -38,8 +38,8 @@ std::unique_ptr<Path> curvePath(const ToolCurve& curve, const Eigen::Isometry3d&
                                 const Eigen::Matrix3d& R_tangent_tip);
 // Half circle (eqs. 10-11) of radius R about `centre` (world, its z is the tip height), from
 // angle phi0 (rad, about world z from +x), turning by pi in `direction` (+1 CCW seen from above).
-// The tip's z axis points down, its y axis towards the centre (so the hand stays over the plate
-// and the spoon points out over the rim) and its x axis (the blade normal) along the line of
+// The tip's z axis points down, its y axis towards the centre (the spoon, along the holder's +y,
+// sticks out over the plate, above its floor) and its x axis (the blade normal) along the line of
 // motion: the blade is perpendicular to the edge, and the tool yaws at v / R = pi / t. u = arc length (m).
 std::unique_ptr<Path> arcPath(const Eigen::Vector3d& centre, double radius, double phi0, int direction);
 
@@ -59,6 +59,7 @@ struct Motion {
   std::shared_ptr<const Path> path;
   Profile profile;
   double peak_linear_speed = 0.0;   // m/s: largest tip speed of the reference (for pausing)
+  double peak_angular_speed = 0.0;  // rad/s: largest turning rate of the reference (for pausing)
 
   // Reference pose and twist at motion time t (s): T_world_tip, v and w (world).
   void reference(double t, Eigen::Isometry3d& T, Eigen::Vector3d& v, Eigen::Vector3d& w) const;

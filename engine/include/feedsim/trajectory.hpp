@@ -96,7 +96,7 @@ ToolCurve scoopCurve(const ScoopDef& d = {});
 struct RegroupDef {
   double radius = 0.105;   // plate inner radius R (m), > 0
   double speed = 0.05;     // tip speed v along the edge (m/s), in (0, 0.20]
-  int direction = +1;      // +1: counter-clockwise seen from above (left), -1: clockwise (right)
+  int direction = +1;      // +1: counter-clockwise seen from above, -1: clockwise (regroupDirection() maps the user's left/right)
 };
 Status validate(const RegroupDef& d, const std::string& prefix = "regroup");
 // t = pi R / v (s).

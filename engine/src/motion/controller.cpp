@@ -63,12 +63,15 @@ Status validate(const ControllerDef& d, const std::string& p) {
   if (Status s = rangeCheck(p + ".damping", d.damping, 0.0, 1.0)) return s;
   if (Status s = rangeCheck(p + ".position_gain", d.position_gain, 0.0, 100.0)) return s;
   if (Status s = rangeCheck(p + ".orientation_gain", d.orientation_gain, 0.0, 100.0)) return s;
+  if (Status s = rangeCheck(p + ".max_tracking_error", d.max_tracking_error, 0.0, 1.0, true)) return s;
   return validate(d.limits, p + ".limits");
 }
 
 ArmController::ArmController(PhysicsWorld& world, int robot, const RobotModel& model, const Eigen::Isometry3d& T_world_root,
                              const ControllerDef& def)
     : world_(world), robot_(robot), model_(model), T_world_root_(T_world_root), def_(def) {
+  def_error_ = validate(def_);
+  if (def_error_) def_ = ControllerDef{};  // run() refuses; holding still stays safe
   setTool("spoon");
   hold_pose_ = tipPose();
 }
@@ -148,9 +151,14 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
         const Joint& jt = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(j)])];
         if (jt.limited && (q[j] - jt.lower < 0.02 || jt.upper - q[j] < 0.02)) at_limit += (at_limit.empty() ? "" : ", ") + jt.name;
       }
+      forwardKinematics(model_, q, kin_);
+      const double s_last = Eigen::JacobiSVD<Eigen::MatrixXd>(jacobian(model_, kin_, link)).singularValues().minCoeff();
+      const std::string near = s_last < def_.limits.singular_slow
+                                   ? " (close to a singularity: smallest singular value " + num(s_last) + ")"
+                                   : "";
       return Error{"motion '" + m.state + "' refused: out of reach at " + num(100.0 * frac, "%.0f") + " % of its path, at (" +
                    num(p.x(), "%.3f") + ", " + num(p.y(), "%.3f") + ", " + num(p.z(), "%.3f") + ") m: " + sol.error().message +
-                   (at_limit.empty() ? "" : " (at its position limit: " + at_limit + ")")};
+                   (at_limit.empty() ? "" : " (at its position limit: " + at_limit + ")") + near};
     }
     // Continuity: a step of more than a few degrees on a joint means the path crosses a fold.
     if ((sol.value() - q).cwiseAbs().maxCoeff() > 0.35)
@@ -170,6 +178,7 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
 }
 
 Status ArmController::run(std::vector<motion::Motion> motions) {
+  if (def_error_) return def_error_;
   if (!queue_.empty()) return Error{"the arm is busy with '" + queue_.front().state + "'"};
   const double smin = smallestSingularValue();
   if (smin < def_.limits.singular_stop)
@@ -182,7 +191,11 @@ Status ArmController::run(std::vector<motion::Motion> motions) {
   motion_time_ = 0.0;
   sigma_ = pausing_ ? 0.0 : 1.0;
   stop_reason_.reset();
-  if (!queue_.empty()) setTool(queue_.front().tool);
+  if (!queue_.empty()) {
+    setTool(queue_.front().tool);
+    Eigen::Vector3d v, w;
+    queue_.front().reference(0.0, hold_pose_, v, w);
+  }
   return std::nullopt;
 }
 
@@ -250,28 +263,40 @@ void ArmController::tick() {
   bool running = !queue_.empty();
   if (running) {
     const motion::Motion& m = queue_.front();
-    const double dsigma = L.linear_accel * 0.9 * dt / std::max(m.peak_linear_speed, 1e-3);
-    sigma_ = std::clamp(sigma_ + (pausing_ ? -dsigma : dsigma), 0.0, 1.0);
     Eigen::Isometry3d T_ref;
     m.reference(motion_time_, T_ref, cmd.v, cmd.w);
-    // The reference slows down as much as the arm must to follow it (joint velocity limits,
-    // singularity), so the tip stays on the path rather than falling behind it.
-    double ff_scale = 1.0;
-    std::string ff_reason;
-    jointCommand(cmd, ff_scale, ff_reason);
-    const double rate = sigma_ * ff_scale;
-    cmd.v = rate * cmd.v + def_.position_gain * (T_ref.translation() - T.translation());
-    cmd.w = rate * cmd.w + def_.orientation_gain * rotationError(T_ref.linear(), T.linear());
-    motion_time_ += rate * dt;
-    hold_pose_ = T_ref;
-  } else if (jog_.v.squaredNorm() + jog_.w.squaredNorm() > 0.0) {
+    // Far off the path (caught on something, pushed): stop and hold rather than fight it.
+    const double err = (T_ref.translation() - T.translation()).norm();
+    if (err > def_.max_tracking_error) {
+      stop("tracking error " + num(err * 1000.0, "%.1f") + " mm > " + num(def_.max_tracking_error * 1000.0, "%.1f") +
+           " mm during '" + m.state + "' (blocked or pushed?)");  // clears the queue: m is gone
+      running = false;
+      cmd = Twist{};
+    } else {
+      // Pausing and resuming ramp the time scale so that neither the tip's speed nor its turning
+      // rate changes faster than the acceleration limits allow.
+      const double dsigma = 0.9 * dt * std::min(L.linear_accel / std::max(m.peak_linear_speed, 1e-3),
+                                                L.angular_accel / std::max(m.peak_angular_speed, 1e-3));
+      sigma_ = std::clamp(sigma_ + (pausing_ ? -dsigma : dsigma), 0.0, 1.0);
+      // The reference slows down as much as the arm must to follow it (joint velocity limits,
+      // singularity), so the tip stays on the path rather than falling behind it.
+      double ff_scale = 1.0;
+      std::string ff_reason;
+      jointCommand(cmd, ff_scale, ff_reason);
+      const double rate = sigma_ * ff_scale;
+      cmd.v = rate * cmd.v + def_.position_gain * (T_ref.translation() - T.translation());
+      cmd.w = rate * cmd.w + def_.orientation_gain * rotationError(T_ref.linear(), T.linear());
+      motion_time_ += rate * dt;
+    }
+  }
+  if (!running && jog_.v.squaredNorm() + jog_.w.squaredNorm() > 0.0) {
     cmd = jog_;
     if (jog_frame_ == TwistFrame::Tool) {
       cmd.v = T.linear() * jog_.v;  // eq. (2)
       cmd.w = T.linear() * jog_.w;
     }
     hold_pose_ = T;
-  } else {
+  } else if (!running) {
     cmd.v = def_.position_gain * (hold_pose_.translation() - T.translation());
     cmd.w = def_.orientation_gain * rotationError(hold_pose_.linear(), T.linear());
   }
@@ -296,9 +321,16 @@ void ArmController::tick() {
   t_ += dt;
 
   if (!queue_.empty() && motion_time_ >= queue_.front().duration()) {
+    Eigen::Vector3d v, w;
+    queue_.front().reference(queue_.front().duration(), hold_pose_, v, w);  // hold where it ends
     queue_.erase(queue_.begin());
     motion_time_ = 0.0;
     if (!queue_.empty()) setTool(queue_.front().tool);
+  }
+  // The reference for the state the arm is now in (what referencePose() and traces compare with).
+  if (!queue_.empty()) {
+    Eigen::Vector3d v, w;
+    queue_.front().reference(motion_time_, hold_pose_, v, w);
   }
 }
 

@@ -168,6 +168,7 @@ Motion makeMotion(std::string state, std::string tool, std::shared_ptr<const Pat
   m.path = std::move(path);
   m.profile = Profile{U, vmax, amax};
   m.peak_linear_speed = std::min(vmax, std::sqrt(U * amax)) * dp;
+  m.peak_angular_speed = std::min(vmax, std::sqrt(U * amax)) * dw;
   return m;
 }
 
@@ -184,9 +185,14 @@ Result<Motion> makeTimedMotion(std::string state, std::string tool, std::shared_
                  std::to_string(m.duration()) + " s)"};
   const double v = 0.5 * (a * T - std::sqrt(disc));
   m.profile.vmax = v;
-  double dpmax = 0.0;
-  for (int k = 0; k <= 200; ++k) dpmax = std::max(dpmax, path->at(U * k / 200.0).dp.norm());
+  double dpmax = 0.0, dwmax = 0.0;
+  for (int k = 0; k <= 200; ++k) {
+    const PathPoint pt = path->at(U * k / 200.0);
+    dpmax = std::max(dpmax, pt.dp.norm());
+    dwmax = std::max(dwmax, pt.dw.norm());
+  }
   m.peak_linear_speed = v * dpmax;
+  m.peak_angular_speed = v * dwmax;
   return m;
 }
 
