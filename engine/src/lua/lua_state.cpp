@@ -1,61 +1,119 @@
 #include "lua/lua_state.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "lua/budget.hpp"
+#include "lua/message_handler.hpp"
+#include "lua/sandbox.hpp"
+
+namespace fs = std::filesystem;
 
 namespace feedsim::lua {
 namespace {
 
-int traceback(lua_State* L) {
-  const char* msg = lua_tostring(L, 1);
-  luaL_traceback(L, L, msg ? msg : "(error object is not a string)", 1);
-  return 1;
+// The error message on top of the stack (a string once the handler ran).
+std::string topMessage(lua_State* L) {
+  if (lua_type(L, -1) == LUA_TSTRING) return lua_tostring(L, -1);
+  return std::string("(error object is a ") + luaL_typename(L, -1) + " value)";
+}
+
+// setFunction's protected part. Stack: name, &f, context (light userdata all).
+int setGlobalFunction(lua_State* L) {
+  lua_pushglobaltable(L);
+  lua_pushstring(L, static_cast<const char*>(lua_touserdata(L, 1)));
+  lua_pushvalue(L, 3);
+  lua_CFunction f = *static_cast<lua_CFunction*>(lua_touserdata(L, 2));
+  lua_pushcclosure(L, f, 1);
+  lua_rawset(L, -3);
+  return 0;
 }
 
 }  // namespace
 
-LuaState::LuaState() : L_(luaL_newstate()) {
-  // Only the libraries that cannot reach the file system or the process.
-  static const luaL_Reg libs[] = {{LUA_GNAME, luaopen_base},        {LUA_TABLIBNAME, luaopen_table},
-                                  {LUA_STRLIBNAME, luaopen_string}, {LUA_MATHLIBNAME, luaopen_math},
-                                  {LUA_UTF8LIBNAME, luaopen_utf8},  {LUA_COLIBNAME, luaopen_coroutine}};
-  for (const auto& lib : libs) {
-    luaL_requiref(L_, lib.name, lib.func, 1);
-    lua_pop(L_, 1);
+LuaState::LuaState(const SandboxOptions& options) : L_(luaL_newstate()) {
+  rt_.options = options;
+  if (!L_) {
+    init_ = Error{"cannot create a Lua state (out of memory)"};
+    return;
   }
-  for (const char* name : {"dofile", "loadfile", "load", "require", "collectgarbage"}) {
-    lua_pushnil(L_);
-    lua_setglobal(L_, name);
+  attachRuntime(L_, &rt_);
+  lua_pushcfunction(L_, openSandbox);
+  if (lua_pcall(L_, 0, 0, 0) != LUA_OK) {
+    init_ = Error{"cannot build the Lua sandbox: " + topMessage(L_)};
+    lua_settop(L_, 0);
   }
-  // Lua 5.4 seeds math.random randomly; scripts must be reproducible.
-  lua_getglobal(L_, LUA_MATHLIBNAME);
-  lua_getfield(L_, -1, "randomseed");
-  lua_pushinteger(L_, 0);
-  lua_call(L_, 1, 0);
-  lua_pop(L_, 1);
+  installBudgetHook(L_);
 }
 
-LuaState::~LuaState() { lua_close(L_); }
+LuaState::~LuaState() {
+  if (L_) lua_close(L_);
+}
 
-Status LuaState::runFile(const std::string& path, int nresults) {
+Status LuaState::call(int nargs, int nresults, long long budget) {
+  const int base = lua_gettop(L_) - nargs;  // the function
+  if (init_) {
+    lua_settop(L_, base - 1);
+    return init_;
+  }
+  lua_pushcfunction(L_, messageHandler);
+  lua_insert(L_, base);
+  const bool outermost = rt_.depth == 0;
+  if (outermost) startBudget(L_, budget < 0 ? rt_.options.instruction_budget : budget);
+  ++rt_.depth;
+  const int status = lua_pcall(L_, nargs, nresults, base);
+  --rt_.depth;
+  if (outermost) stopBudget(L_);
+  if (status != LUA_OK) {
+    Error e{topMessage(L_)};
+    lua_settop(L_, base - 1);
+    return e;
+  }
+  lua_remove(L_, base);
+  return std::nullopt;
+}
+
+Status LuaState::run(const char* text, size_t size, const std::string& chunkname, int nresults, long long budget) {
+  if (init_) return init_;
+  // lua_load is protected inside Lua: it returns an error instead of raising.
+  if (luaL_loadbufferx(L_, text, size, ("@" + chunkname).c_str(), "t") != LUA_OK) {
+    std::string message = topMessage(L_);
+    lua_pop(L_, 1);
+    if (message.rfind("attempt to load", 0) == 0) message = chunkname + ": " + message;  // binary chunk
+    return Error{message};
+  }
+  return call(0, nresults, budget);
+}
+
+Status LuaState::runFile(const std::string& path, int nresults, long long budget) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail(path, "cannot open file");
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
-  lua_pushcfunction(L_, traceback);
-  const int handler = lua_gettop(L_);
-  if (luaL_loadbufferx(L_, text.data(), text.size(), ("@" + path).c_str(), "t") != LUA_OK) {
-    Error e{lua_tostring(L_, -1)};
-    lua_settop(L_, handler - 1);
+  const std::string dir = fs::path(path).parent_path().string();
+  bool known = false;
+  for (const auto& d : rt_.script_dirs) known = known || d == dir;
+  if (!known) rt_.script_dirs.push_back(dir);
+  return run(text.data(), text.size(), path, nresults, budget);
+}
+
+Status LuaState::runString(const std::string& code, const std::string& chunkname, int nresults, long long budget) {
+  return run(code.data(), code.size(), chunkname, nresults, budget);
+}
+
+Status LuaState::setFunction(const char* name, lua_CFunction f, void* context) {
+  if (init_) return init_;
+  lua_pushcfunction(L_, setGlobalFunction);
+  lua_pushlightuserdata(L_, const_cast<char*>(name));
+  lua_pushlightuserdata(L_, &f);
+  lua_pushlightuserdata(L_, context);
+  if (lua_pcall(L_, 3, 0, 0) != LUA_OK) {
+    Error e{std::string("cannot set global '") + name + "': " + topMessage(L_)};
+    lua_pop(L_, 1);
     return e;
   }
-  if (lua_pcall(L_, 0, nresults, handler) != LUA_OK) {
-    Error e{lua_tostring(L_, -1) ? lua_tostring(L_, -1) : "error"};
-    lua_settop(L_, handler - 1);
-    return e;
-  }
-  lua_remove(L_, handler);
   return std::nullopt;
 }
 

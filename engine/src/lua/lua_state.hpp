@@ -1,6 +1,7 @@
-// A Lua 5.4 state for scripts we did not write (private to the engine): only the safe standard
-// libraries, chunks named after their files so errors read "file.lua:17: message", every call
-// protected with a traceback. Issue 4 grows this into the full sandbox and bindings.
+// A sandboxed Lua 5.4 state for scripts we did not write (private to the engine). Scripts see
+// only safe libraries (lua/sandbox.hpp), unknown globals are errors, `require` loads only from
+// allowed folders, math.random is seeded, and every call into Lua is protected, has a traceback
+// and an instruction budget. Errors read "scripts/x.lua:17: message\nstack traceback:\n...".
 #pragma once
 
 #include <string>
@@ -8,23 +9,44 @@
 #include <lua.hpp>
 
 #include "feedsim/error.hpp"
+#include "lua/runtime.hpp"
+#include "lua/sandbox_options.hpp"
 
 namespace feedsim::lua {
 
 class LuaState {
  public:
-  LuaState();  // math.random is seeded with 0: the same script gives the same numbers
+  // For the budget arguments: use options.instruction_budget.
+  static constexpr long long kDefaultBudget = -1;
+
+  explicit LuaState(const SandboxOptions& options = {});
   ~LuaState();
   LuaState(const LuaState&) = delete;
   LuaState& operator=(const LuaState&) = delete;
 
   lua_State* L() const { return L_; }
-  // Loads and runs a text chunk from `path` (named "@path"), leaving `nresults` values on the
-  // stack. Errors carry "path:line: message" and a traceback.
-  Status runFile(const std::string& path, int nresults);
+  const SandboxOptions& options() const { return rt_.options; }
+
+  // Runs the text file `path` (chunk "@path"; its folder becomes a require root), leaving
+  // `nresults` values on the stack (LUA_MULTRET: all). Errors: "path:line: message" + traceback.
+  Status runFile(const std::string& path, int nresults, long long budget = kDefaultBudget);
+  // Runs `code` as the text chunk "@chunkname" (so errors read "chunkname:line: ...").
+  Status runString(const std::string& code, const std::string& chunkname, int nresults,
+                   long long budget = kDefaultBudget);
+  // lua_pcall of the function below `nargs` arguments with the traceback handler and a budget of
+  // `budget` instructions for this call (0 = unlimited; a nested call shares its caller's).
+  // Success leaves `nresults` values; failure pops the function and arguments.
+  Status call(int nargs, int nresults, long long budget = kDefaultBudget);
+  // Sets global `name` to `f` (raw, so it is a known global); `context` is its upvalue 1 as a
+  // light userdata (lua_touserdata(L, lua_upvalueindex(1))).
+  Status setFunction(const char* name, lua_CFunction f, void* context = nullptr);
 
  private:
+  // Loads a text chunk, then calls it; `chunkname` is without the '@'.
+  Status run(const char* text, size_t size, const std::string& chunkname, int nresults, long long budget);
+  Runtime rt_;
   lua_State* L_;
+  Status init_;  // failure while building the sandbox (out of memory): returned by every run
 };
 
 }  // namespace feedsim::lua

@@ -30,8 +30,9 @@ Eigen::Isometry3d scoopFrame(const ScoopPlan& plan) {
   return T;
 }
 
-// See feeding_motions.hpp: the 40 deg turn keeps the scoop out of the band of headings around the
-// radial one in which joint 5 passes pi (measured: refusals within about -5..+25 deg of radial).
+// See feeding_motions.hpp: the 40 deg turn keeps the scoop out of the band of headings near the
+// radial one in which joint 5 passes pi (where the band lies depends on the plate's place: the
+// measurements are in docs/motion.md, section 3.3).
 Eigen::Vector3d defaultScoopHeading(const Eigen::Vector3d& at, const Eigen::Vector3d& base, const Eigen::Vector3d& mouth) {
   const Eigen::Vector3d radial = horizontal(at - base, Eigen::Vector3d::UnitX());
   const Eigen::Vector3d from_user = horizontal(at - mouth, Eigen::Vector3d::UnitX());

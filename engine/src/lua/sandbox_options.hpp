@@ -1,0 +1,21 @@
+// What a Lua state lets its scripts do (private to the engine): the sandbox's knobs.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace feedsim::lua {
+
+struct SandboxOptions {
+  // math.randomseed(seed) at start: Lua 5.4's xoshiro256**, so the same seed gives the same sequence.
+  std::uint64_t seed = 0;
+  // Lua VM instructions allowed per protected call (runFile, runString, call); 0 = unlimited.
+  long long instruction_budget = 50'000'000;
+  // Trusted scripts (--allow-io): io, the full os, dofile/loadfile, and require from anywhere.
+  bool allow_io = false;
+  // Folders `require` may load modules from, besides the folder of every file run by runFile.
+  std::vector<std::string> require_roots = {FEEDSIM_SOURCE_DIR "/scripts"};
+};
+
+}  // namespace feedsim::lua

@@ -1,0 +1,294 @@
+// The Lua sandbox: forbidden libraries and functions are refused with clear messages, unknown
+// globals are errors, require stays inside the allowed folders, runaway scripts hit the
+// instruction budget, math.random is seeded, allow_io lifts the file restrictions, and every
+// error reads "file:line: message" with a traceback and leaves the stack as it was.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "lua/guarded.hpp"
+#include "lua/lua_state.hpp"
+#include "test_util.hpp"
+
+namespace feedsim::lua {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Sandbox : ::testing::Test {
+  std::string dir = test::tempDir();
+  std::string root = dir + "/root";  // stands in for the project's scripts/ folder
+  SandboxOptions options() const {
+    SandboxOptions o;
+    o.require_roots = {root};
+    return o;
+  }
+  // Writes dir/name and runs it in `lua`, expecting one result.
+  Status run(LuaState& lua, const std::string& text, const std::string& name = "x.lua") {
+    return lua.runFile(test::writeFile(dir + "/" + name, text), 1);
+  }
+  // Runs `text` in a fresh sandbox; expects a failure containing `message`, with a clean stack.
+  void expectError(const std::string& text, const std::string& message, SandboxOptions o) {
+    LuaState lua(o);
+    const Status s = run(lua, text);
+    ASSERT_TRUE(s.has_value()) << "accepted: " << text;
+    EXPECT_NE(s->message.find(message), std::string::npos) << s->message;
+    EXPECT_EQ(lua_gettop(lua.L()), 0) << text;
+  }
+  void expectError(const std::string& text, const std::string& message) { expectError(text, message, options()); }
+  // Runs `text` (which returns true on success) in a fresh sandbox.
+  void expectTrue(const std::string& text, SandboxOptions o) {
+    LuaState lua(o);
+    const Status s = run(lua, text);
+    ASSERT_FALSE(s.has_value()) << s->message;
+    EXPECT_TRUE(lua_toboolean(lua.L(), -1)) << text;
+  }
+  void expectTrue(const std::string& text) { expectTrue(text, options()); }
+  std::string at(const std::string& where) const { return dir + "/" + where; }
+};
+
+TEST_F(Sandbox, ForbiddenLibrariesAndFunctionsAreRefused) {
+  expectError("return io.open('/etc/passwd')",
+              at("x.lua:1: attempt to index a nil value (global 'io'); 'io' is not available in the sandbox"));
+  expectError("return os.execute('true')", at("x.lua:1: 'os.execute' is not available in the sandbox"));
+  expectError("return os.remove('x')", at("x.lua:1: 'os.remove' is not available in the sandbox"));
+  expectError("return os.getenv('HOME')", at("x.lua:1: 'os.getenv' is not available in the sandbox"));
+  expectError("return os.exit()", "'os.exit' is not available in the sandbox (only os.clock and os.time");
+  expectError("return dofile('x.lua')", at("x.lua:1: attempt to call a nil value (global 'dofile'); 'dofile' is not"));
+  expectError("return loadfile('x.lua')", at("x.lua:1: attempt to call a nil value (global 'loadfile')"));
+  expectError("\nreturn debug.getinfo(1)", at("x.lua:2: attempt to index a nil value (global 'debug'); 'debug' is not"));
+  expectError("return package.loadlib('x', 'y')", "(global 'package'); 'package' is not available in the sandbox");
+  expectError("return string.dump(function() end)", at("x.lua:1: 'string.dump' is not available in the sandbox"));
+  expectError("return ('x'):dump()", "'string.dump' is not available in the sandbox");
+  expectError("local f, err = load(string.char(27) .. 'Lua', 'bin', 'b')\nerror(err, 0)",
+              "attempt to load a binary chunk (mode is 't')");
+  expectError("return collectgarbage('stop')", at("x.lua:1: collectgarbage('stop') is not available in the sandbox"));
+  expectError("io = {}", at("x.lua:1: 'io' is not available in the sandbox"));
+  // A binary file is not run either.
+  expectError(std::string("\x1bLua") + std::string(40, '\0'), at("x.lua: attempt to load a binary chunk"));
+}
+
+TEST_F(Sandbox, WhatIsAllowedWorks) {
+  expectTrue("return type(os.clock()) == 'number' and math.type(os.time()) == 'integer' and os.time() > 1e9");
+  expectTrue("local n = 0; for k in pairs(os) do n = n + 1 end; return n == 2");
+  expectTrue("return io == nil and debug == nil and package == nil and dofile == nil");  // feature tests work
+  expectTrue("return type(collectgarbage('count')) == 'number' and collectgarbage() == 0");
+  expectTrue("return string.format('%d', 42) == '42' and table.concat({1, 2}, ',') == '1,2' and utf8.char(65) == 'A'");
+  expectTrue("local co = coroutine.wrap(function() coroutine.yield(1) end); return co() == 1");
+  // load of text chunks: with an explicit env, or in the sandbox itself.
+  expectTrue("return load('return x', '=c', 't', { x = 7 })() == 7 and load('return 1 + 1')() == 2");
+  expectError("return load('return nope', '@inner.lua')()", "inner.lua:1: unknown global 'nope'");
+  expectError("setmetatable(_G, nil)", "cannot change a protected metatable");
+  expectTrue("return os.nothing == nil and string.nothing == nil");  // only withheld names raise
+}
+
+TEST_F(Sandbox, RunawayScriptsHitTheBudget) {
+  SandboxOptions o = options();
+  o.instruction_budget = 100000;
+  expectError("local n = 0\nwhile true do\n  n = n + 1\nend", at("x.lua:3: instruction budget of 100000 exceeded (runaway script?)"), o);
+  expectError("while true do end", at("x.lua:1: instruction budget of 100000 exceeded (runaway script?)"), o);
+  // The script's own pcall cannot swallow it, nor can a coroutine hide the loop.
+  expectError("while true do pcall(function() while true do end end) end", "instruction budget of 100000 exceeded", o);
+  expectError("while true do coroutine.resume(coroutine.create(function() while true do end end)) end",
+              "instruction budget of 100000 exceeded", o);
+  expectError("local co = coroutine.wrap(function() while true do end end)\nco()", "instruction budget of 100000 exceeded", o);
+}
+
+TEST_F(Sandbox, TheBudgetCountsPerCall) {
+  LuaState lua(options());
+  const Status load = lua.runString("local function tick(n) local s = 0 for i = 1, n do s = s + i end return s end\n"
+                                    "return tick",
+                                    "scripts/tick.lua", 1);
+  ASSERT_FALSE(load.has_value()) << load->message;
+  lua_setfield(lua.L(), LUA_REGISTRYINDEX, "tick");
+  auto tick = [&](int n, long long budget) {
+    lua_getfield(lua.L(), LUA_REGISTRYINDEX, "tick");
+    lua_pushinteger(lua.L(), n);
+    Status s = lua.call(1, 1, budget);
+    if (!s) lua_pop(lua.L(), 1);
+    return s;
+  };
+  // Each call gets the whole budget: many small ticks pass, one big tick fails, then small ones pass again.
+  for (int i = 0; i < 100; ++i) ASSERT_FALSE(tick(1000, 20000).has_value());
+  const Status big = tick(100000, 20000);
+  ASSERT_TRUE(big.has_value());
+  EXPECT_EQ(big->message.rfind("scripts/tick.lua:1: instruction budget of 20000 exceeded (runaway script?)\n", 0), 0u)
+      << big->message;
+  EXPECT_FALSE(tick(1000, 20000).has_value());
+  EXPECT_FALSE(tick(100000, 0).has_value());  // 0 = unlimited
+  EXPECT_EQ(lua_gettop(lua.L()), 0);
+}
+
+TEST_F(Sandbox, SyntaxAndRuntimeErrorsCarryFileAndLine) {
+  LuaState lua(options());
+  Status s = run(lua, "local t = {\n  a = 1,\n  b = = 2 }\nreturn t");
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->message.rfind(at("x.lua:3: unexpected symbol near '='"), 0), 0u) << s->message;
+  EXPECT_EQ(lua_gettop(lua.L()), 0);
+  s = run(lua, "local function f()\n  error('boom')\nend\nf()\nreturn 1");
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->message.rfind(at("x.lua:2: boom\nstack traceback:\n"), 0), 0u) << s->message;
+  EXPECT_NE(s->message.find(at("x.lua:4:")), std::string::npos) << s->message;  // the caller, in the traceback
+  EXPECT_EQ(lua_gettop(lua.L()), 0);
+  s = lua.runString("local x = nil\nreturn x.y", "scripts/y.lua", 1);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->message.rfind("scripts/y.lua:2: attempt to index a nil value (local 'x')\nstack traceback:", 0), 0u)
+      << s->message;
+  expectError("error({})", "(error object is a table value)");
+  EXPECT_EQ(lua.runFile(at("missing.lua"), 1)->message, at("missing.lua") + ": cannot open file");
+}
+
+TEST_F(Sandbox, UnknownGlobalsAreErrors) {
+  expectError("local a = 1\nlocal b = 2\nreturn foo", at("x.lua:3: unknown global 'foo'"));
+  expectError("local a = 1\nbar = 2", at("x.lua:2: unknown global 'bar'"));
+  expectError("_G.baz = 1", at("x.lua:1: unknown global 'baz'"));
+  expectTrue("local count = 0\nlocal function inc() count = count + 1 end\ninc() inc()\nreturn count == 2");
+  expectTrue("print = print; return true");  // existing globals can be reassigned
+}
+
+TEST_F(Sandbox, RequireLoadsFromTheScriptsFolderAndTheRoots) {
+  test::writeFile(at("util.lua"), "local M = { n = 0 }\nfunction M.twice(x) return 2 * x end\nreturn M");
+  test::writeFile(root + "/feeding/states.lua", "local util = require 'util'\nreturn { name = ..., scoop = util.twice(21) }");
+  test::writeFile(root + "/feeding/plain.lua", "local x = 1");  // no value: require gives true
+  expectTrue("local s = require 'feeding.states'\nreturn s.name == 'feeding.states' and s.scoop == 42");
+  expectTrue("local a = require 'util'\na.n = 5\nreturn require('util').n == 5");  // cached
+  expectTrue("return require 'feeding/states' .scoop == 42 and require 'feeding.plain' == true");
+}
+
+TEST_F(Sandbox, RequireRefusesModulesOutsideTheRoots) {
+  test::writeFile(dir + "/outside/secret.lua", "return 'secret'");
+  const std::string elsewhere = test::writeFile(test::tempDir() + "/secret.lua", "return 'secret'");
+  fs::create_directories(root);
+  fs::create_symlink(elsewhere, root + "/link.lua");
+  expectError("return require '../outside/secret'",
+              at("x.lua:1: module '../outside/secret' is refused: '..' is not allowed in module names"));
+  expectError("return require '" + dir + "/outside/secret'",
+              "module '" + dir + "/outside/secret' is refused: absolute paths are not allowed in the sandbox");
+  expectError("return require '..outside'", "module '..outside' is refused");
+  expectError("return require 'a..b'", "module 'a..b' is refused");
+  expectError("\nreturn require 'nothere'", at("x.lua:2: module 'nothere' not found (tried "));
+  expectError("return require 'link'", "module 'link' is refused: " + root + "/link.lua resolves outside the allowed folders");
+}
+
+TEST_F(Sandbox, ErrorsInModulesCarryTheirOwnFileAndLine) {
+  test::writeFile(root + "/bad.lua", "local x = 1\nerror('bad module')");
+  test::writeFile(root + "/broken.lua", "local x = = 1");
+  test::writeFile(root + "/loop_a.lua", "return require 'loop_b'");
+  test::writeFile(root + "/loop_b.lua", "return require 'loop_a'");
+  test::writeFile(root + "/unknown.lua", "\n\nreturn nope");
+  expectError("local m = require 'bad'", root + "/bad.lua:2: bad module\nstack traceback:");
+  expectError("local m = require 'broken'", root + "/broken.lua:1: unexpected symbol near '='");
+  expectError("local m = require 'unknown'", root + "/unknown.lua:3: unknown global 'nope'");
+  expectError("local m = require 'loop_a'", "module 'loop_a' is required while it loads (a require loop)");
+  // A failed module is not cached: it fails again the same way.
+  LuaState lua(options());
+  const Status caught = run(lua, "return pcall(require, 'bad')");
+  ASSERT_FALSE(caught.has_value()) << caught->message;
+  EXPECT_FALSE(lua_toboolean(lua.L(), -1));
+  lua_pop(lua.L(), 1);
+  const Status again = run(lua, "return require 'bad'");
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->message.rfind(root + "/bad.lua:2: bad module\n", 0), 0u) << again->message;
+  // The traceback appears once.
+  EXPECT_EQ(again->message.find("stack traceback:"), again->message.rfind("stack traceback:")) << again->message;
+}
+
+TEST_F(Sandbox, MathRandomIsSeeded) {
+  auto sequence = [&](std::uint64_t seed) {
+    SandboxOptions o = options();
+    o.seed = seed;
+    LuaState lua(o);
+    const Status s = run(lua, "local t = {}\nfor i = 1, 8 do t[i] = math.random(1, 1000000) end\nreturn table.concat(t, ' ')");
+    EXPECT_FALSE(s.has_value()) << s->message;
+    return std::string(lua_tostring(lua.L(), -1));
+  };
+  EXPECT_EQ(sequence(7), sequence(7));
+  EXPECT_NE(sequence(7), sequence(8));
+  expectError("math.randomseed()", at("x.lua:1: math.randomseed needs a seed in the sandbox"));
+  expectTrue("math.randomseed(3); local a = math.random(); math.randomseed(3); return a == math.random()");
+}
+
+TEST_F(Sandbox, AllowIoLiftsTheFileRestrictions) {
+  SandboxOptions o = options();
+  o.allow_io = true;
+  test::writeFile(at("data.txt"), "hello");
+  test::writeFile(dir + "/elsewhere/mod.lua", "return 'far'");
+  test::writeFile(at("done.lua"), "return 'done'");
+  expectTrue("local f = assert(io.open('" + at("data.txt") + "'))\nlocal s = f:read('a')\nf:close()\nreturn s == 'hello'", o);
+  expectTrue("return type(os.getenv('PATH')) == 'string' and type(os.date()) == 'string'", o);
+  expectTrue("return dofile('" + at("done.lua") + "') == 'done' and loadfile('" + at("done.lua") + "')() == 'done'", o);
+  expectTrue("return require('" + dir + "/elsewhere/mod') == 'far' and require('../" + fs::path(dir).filename().string() +
+                 "/elsewhere/mod') == 'far'",
+             o);
+  // Still no debug, and unknown globals stay errors.
+  expectError("return debug.traceback()", "(global 'debug'); 'debug' is not available in the sandbox", o);
+  expectError("return nope", at("x.lua:1: unknown global 'nope'"), o);
+}
+
+int plainCError(lua_State* L) { return luaL_error(L, "plain C error %d", 42); }
+Result<int> bindingError(lua_State*) { return Error{"the arm is not homed"}; }
+Result<int> bindingThrows(lua_State*) { throw std::runtime_error("a C++ exception"); }
+Result<int> bindingAdds(lua_State* L) {
+  if (!lua_isnumber(L, 1) || !lua_isnumber(L, 2)) return Error{"add(a, b) needs two numbers"};
+  const int* offset = static_cast<const int*>(lua_touserdata(L, lua_upvalueindex(1)));
+  lua_pushnumber(L, lua_tonumber(L, 1) + lua_tonumber(L, 2) + *offset);
+  return 1;
+}
+
+TEST_F(Sandbox, ErrorsFromRegisteredFunctionsReachTheCaller) {
+  LuaState lua(options());
+  int offset = 100;
+  ASSERT_FALSE(lua.setFunction("plain", plainCError).has_value());
+  ASSERT_FALSE(lua.setFunction("refuse", guarded<&bindingError>).has_value());
+  ASSERT_FALSE(lua.setFunction("throws", guarded<&bindingThrows>).has_value());
+  ASSERT_FALSE(lua.setFunction("add", guarded<&bindingAdds>, &offset).has_value());
+  Status s = run(lua, "local a = 1\nreturn plain()");
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->message.rfind(at("x.lua:2: plain C error 42\nstack traceback:"), 0), 0u) << s->message;
+  s = run(lua, "return refuse()");
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->message.rfind(at("x.lua:1: the arm is not homed\n"), 0), 0u) << s->message;
+  s = run(lua, "\nreturn throws()");
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->message.rfind(at("x.lua:2: a C++ exception\n"), 0), 0u) << s->message;
+  s = run(lua, "return add(1, 'x')");
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->message.rfind(at("x.lua:1: add(a, b) needs two numbers\n"), 0), 0u) << s->message;
+  EXPECT_EQ(lua_gettop(lua.L()), 0);
+  // Scripts can catch them, and a successful binding returns its values.
+  s = run(lua, "local ok, err = pcall(refuse)\nreturn not ok and err:find('not homed') and add(1, 2) == 103");
+  ASSERT_FALSE(s.has_value()) << s->message;
+  EXPECT_TRUE(lua_toboolean(lua.L(), -1));
+  lua_pop(lua.L(), 1);
+  EXPECT_EQ(lua_gettop(lua.L()), 0);
+}
+
+TEST_F(Sandbox, TheStackIsLeftAsItWas) {
+  LuaState lua(options());
+  lua_pushinteger(lua.L(), 1);  // something of the caller's
+  for (const char* text : {"error('x')", "return nope", "while true do end", "local = 1", "return require '../x'"}) {
+    Status s = lua.runString(text, "s.lua", 1, 10000);
+    EXPECT_TRUE(s.has_value()) << text;
+    EXPECT_EQ(lua_gettop(lua.L()), 1) << text;
+  }
+  ASSERT_FALSE(lua.runString("return 1, 2, 3", "s.lua", LUA_MULTRET).has_value());
+  EXPECT_EQ(lua_gettop(lua.L()), 4);
+}
+
+TEST_F(Sandbox, DefaultsSuitScenes) {
+  const SandboxOptions o;
+  ASSERT_EQ(o.require_roots.size(), 1u);
+  EXPECT_EQ(o.require_roots[0], std::string(FEEDSIM_SOURCE_DIR) + "/scripts");
+  EXPECT_FALSE(o.allow_io);
+  // The scene's own folder is a require root.
+  test::writeFile(at("scene_part.lua"), "return { name = 'part' }");
+  LuaState lua;
+  const Status s = run(lua, "return require('scene_part')");
+  ASSERT_FALSE(s.has_value()) << s->message;
+  lua_getfield(lua.L(), -1, "name");
+  EXPECT_STREQ(lua_tostring(lua.L(), -1), "part");
+}
+
+}  // namespace
+}  // namespace feedsim::lua
