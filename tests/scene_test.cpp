@@ -120,6 +120,26 @@ TEST_F(BadScene, MathRandomIsReproducibleAndDefaultsAreSensible) {
   EXPECT_TRUE(a->head.mouth.xyz.isApprox(Eigen::Vector3d(0.095, 0.0, -0.045)));
 }
 
+TEST_F(BadScene, LimitsAndUserSettingsAreReadAndChecked) {
+  auto r = load("return { limits = { linear_speed = 0.10 }, user = { mode = 'toggle', mouth_height = 0.3 } }");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->limits.linear_speed, 0.10);
+  EXPECT_EQ(r->limits.linear_accel, ControlLimits{}.linear_accel);
+  EXPECT_EQ(r->user.mode, "toggle");
+  EXPECT_EQ(r->user.mouth_height, 0.3);
+  expectError("return { limits = { linear_speed = 0.3 } }", "s.lua: limits.linear_speed must be in [0.04, 0.2] (got 0.3)");
+  expectError("return { limits = { linear_accel = 1 } }", "s.lua: limits.linear_accel must be in (0, 0.64]");
+  expectError("return { limits = { top_speed = 1 } }", "s.lua: unknown field 'limits.top_speed'");
+  expectError("return { user = { mode = 'press' } }", "s.lua: user.mode must be \"hold\" or \"toggle\" (got \"press\")");
+  expectError("return { user = { vertical_tolerance_deg = 95 } }", "s.lua: user.vertical_tolerance_deg must be in (0, 90)");
+  expectError("return { user = { mouth_height = -1 } }", "s.lua: user.mouth_height must be > 0");
+  // The default scene says what the defaults are.
+  auto d = loadSceneFile(defaultScenePath());
+  ASSERT_TRUE(d) << d.error().message;
+  EXPECT_EQ(d->user.mode, "hold");
+  EXPECT_EQ(d->limits.linear_speed, 0.15);
+}
+
 TEST_F(BadScene, LuaErrorsCarryFileAndLine) {
   expectError("return {\n  plate = { inner_radius = 0.1 \n", "s.lua:3:");  // syntax error at end of file
   expectError("local x = nil\nreturn { seed = x.y }", "s.lua:2: attempt to index a nil value");

@@ -23,6 +23,18 @@ return {
     pose = { xyz = { 0.50, -0.05, 0.746 } },      -- floor top centre: table top + plate thickness
   },
 
+  -- The arm's Cartesian limits, as on the real JACO2 (docs/motion.md lists the ranges).
+  limits = { linear_speed = 0.15, angular_speed = 1.07, linear_accel = 0.64, angular_accel = 4.0 },
+
+  -- How the user works the buttons (paper Section IV): "hold" moves only while a button is held,
+  -- "toggle" starts a step on one press and stops it on the next (Section VII.B).
+  user = {
+    mode = "hold",
+    mouth_height = 0.25,            -- Record higher than this above the plate floor: the mouth
+    vertical_tolerance_deg = 20,    -- Record with the pusher pointing down within this: the plate centre
+    mouth_slow_speed = 0.06, mouth_slow_radius = 0.10,  -- slower on the last 10 cm to the mouth
+  },
+
   head = {
     mesh = "../head/head.obj",
     pose = { xyz = { -0.10, 0.0, 1.20 } },        -- head centre of the seated user, facing +x

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "feedsim/error.hpp"
+#include "feedsim/limits.hpp"
 #include "feedsim/plate.hpp"
 
 namespace feedsim {
@@ -44,6 +45,16 @@ struct HeadDef {
   PoseDef mouth{Eigen::Vector3d(0.095, 0.0, -0.045), Eigen::Vector3d::Zero()};  // mouth frame in the head frame (+x out of the mouth); default: assets/head/head.obj's lips
 };
 
+// How the user works the three buttons, and the thresholds of the feeding mode (paper Section IV).
+struct UserDef {
+  std::string mode = "hold";          // "hold": the arm moves only while a button is held; "toggle": a press starts a step, another stops it (Section VII.B)
+  double mouth_height = 0.25;         // m above the plate floor: Record higher than this registers the mouth
+  double vertical_tolerance_deg = 20.0;  // Record with the pusher (the hand's axis) within this of straight down registers the plate centre
+  double mouth_slow_speed = 0.06;     // m/s: speed on the last mouth_slow_radius of the way to the mouth
+  double mouth_slow_radius = 0.10;    // m
+  std::string profile;                // user profile file (the recorded mouth is saved and reused); empty = none
+};
+
 struct SceneDef {
   std::string name = "scene";
   std::string source;                    // file it was read from
@@ -53,6 +64,8 @@ struct SceneDef {
   TableDef table;
   PlateSceneDef plate;
   HeadDef head;
+  ControlLimits limits;                  // the arm's Cartesian limits (limits.hpp)
+  UserDef user;
 
   // Resolves a path written in the scene: absolute as is; else relative to the scene's folder
   // when that file exists, else relative to the project root (FEEDSIM_SOURCE_DIR).

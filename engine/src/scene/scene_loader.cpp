@@ -67,6 +67,32 @@ Status readScene(TableReader& t, SceneDef& s) {
         return readPose(a, "pose", s.plate.pose);
       }))
     return e;
+  if (Status e = t.table("limits", [&](TableReader& a) -> Status {
+        ControlLimits& l = s.limits;
+        for (auto [key, field] : {std::pair{"linear_speed", &l.linear_speed}, std::pair{"angular_speed", &l.angular_speed},
+                                  std::pair{"linear_accel", &l.linear_accel}, std::pair{"angular_accel", &l.angular_accel},
+                                  std::pair{"joint_limit_margin", &l.joint_limit_margin}})
+          if (Status e2 = a.number(key, *field)) return e2;
+        return std::nullopt;
+      }))
+    return e;
+  if (Status e = t.table("user", [&](TableReader& a) -> Status {
+        UserDef& u = s.user;
+        if (Status e2 = a.string("mode", u.mode)) return e2;
+        if (u.mode != "hold" && u.mode != "toggle") return a.invalid("mode", "must be \"hold\" or \"toggle\" (got \"" + u.mode + "\")");
+        for (auto [key, field] : {std::pair{"mouth_height", &u.mouth_height},
+                                  std::pair{"vertical_tolerance_deg", &u.vertical_tolerance_deg},
+                                  std::pair{"mouth_slow_speed", &u.mouth_slow_speed},
+                                  std::pair{"mouth_slow_radius", &u.mouth_slow_radius}})
+          if (Status e2 = a.number(key, *field)) return e2;
+        if (!(u.mouth_height > 0.0)) return a.invalid("mouth_height", "must be > 0 (m)");
+        if (!(u.vertical_tolerance_deg > 0.0 && u.vertical_tolerance_deg < 90.0))
+          return a.invalid("vertical_tolerance_deg", "must be in (0, 90)");
+        if (!(u.mouth_slow_speed > 0.0)) return a.invalid("mouth_slow_speed", "must be > 0 (m/s)");
+        if (!(u.mouth_slow_radius >= 0.0)) return a.invalid("mouth_slow_radius", "must be >= 0 (m)");
+        return a.string("profile", u.profile);
+      }))
+    return e;
   if (Status e = t.table("head", [&](TableReader& a) -> Status {
         if (Status e2 = a.string("mesh", s.head.mesh)) return e2;
         if (Status e2 = readPose(a, "pose", s.head.pose)) return e2;
@@ -91,6 +117,7 @@ Result<SceneDef> loadSceneFile(const std::string& path) {
   if (t.status()) return *t.status();
   if (Status s = readScene(t, def)) return *s;
   if (Status s = validate(def.plate.shape, "plate")) return fail(path, s->message);
+  if (Status s = validate(def.limits, "limits")) return fail(path, s->message);
   for (const auto& [field, file] : {std::pair{"arm.urdf", def.arm.urdf}, std::pair{"plate.mesh", def.plate.mesh},
                                     std::pair{"head.mesh", def.head.mesh}}) {
     if (file.empty()) continue;

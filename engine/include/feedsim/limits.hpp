@@ -1,0 +1,22 @@
+// The arm's Cartesian limits, as on the real JACO2 (a scene's `limits` table sets them).
+#pragma once
+
+#include <string>
+
+#include "feedsim/error.hpp"
+
+namespace feedsim {
+
+// Limits as on the real arm; all configurable, checked by validate().
+struct ControlLimits {
+  double linear_speed = 0.15;      // m/s, in [0.04, 0.20] (JACO: 15 cm/s)
+  double angular_speed = 1.07;     // rad/s, in (0, 1.07]
+  double linear_accel = 0.64;      // m/s^2, in (0, 0.64]
+  double angular_accel = 4.0;      // rad/s^2, > 0
+  double joint_limit_margin = 0.05;  // rad: commands towards a position limit slow down inside this
+  double singular_slow = 0.012;    // smallest singular value of the 6x6 Jacobian (m) below which commands slow down
+  double singular_stop = 0.004;    // ... and at which the arm stops, > 0 and < singular_slow
+};
+Status validate(const ControlLimits& l, const std::string& prefix = "limits");
+
+}  // namespace feedsim
