@@ -1,0 +1,58 @@
+// The one small arm interface the feeding sequencer (Lua) drives: moves, the paper's motions,
+// pause/resume, jogging and the arm's state. The simulator implements it with an ArmController
+// (SimArm); a real arm could implement it too. Frames: world, z up; m, rad, s.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "feedsim/controller.hpp"
+#include "feedsim/error.hpp"
+#include "feedsim/feeding_motions.hpp"
+
+namespace feedsim {
+
+class ArmInterface {
+ public:
+  virtual ~ArmInterface() = default;
+  // Straight-line move of `tool`'s tip ("spoon" or "pusher") to T_world_tip at `speed` (m/s).
+  // Refused, before anything moves, when out of reach or the arm is busy.
+  virtual Status moveTo(const std::string& tool, const Eigen::Isometry3d& T_world_tip, double speed) = 0;
+  // The scoop (approach, scoop, lift) and the regroup arc (approach, arc, lift): feeding_motions.hpp.
+  virtual Status scoop(const ScoopPlan& plan) = 0;
+  virtual Status regroup(const RegroupPlan& plan) = 0;
+  // Decelerate within the acceleration limit and hold / go on along the same path.
+  virtual void pause() = 0;
+  virtual void resume() = 0;
+  // Drop every queued motion and hold; `reason` is kept as the stop reason.
+  virtual void stop(const std::string& reason) = 0;
+  // Jog: a twist (m/s, rad/s) in the tool's or the world frame until the next call; zero = hold.
+  virtual void jog(const Twist& twist, TwistFrame frame) = 0;
+  virtual bool busy() const = 0;                // a motion is queued or running
+  virtual bool paused() const = 0;
+  virtual std::string state() const = 0;        // running segment ("approach", "scoop", ...) or "hold"
+  virtual Result<Eigen::Isometry3d> tipPose(const std::string& tool) const = 0;  // T_world_tip now
+};
+
+// The simulated arm: the interface on an ArmController.
+class SimArm : public ArmInterface {
+ public:
+  explicit SimArm(ArmController& controller) : c_(controller) {}
+  Status moveTo(const std::string& tool, const Eigen::Isometry3d& T_world_tip, double speed) override;
+  Status scoop(const ScoopPlan& plan) override;
+  Status regroup(const RegroupPlan& plan) override;
+  void pause() override { c_.pause(); }
+  void resume() override { c_.resume(); }
+  void stop(const std::string& reason) override { c_.stop(reason); }
+  void jog(const Twist& twist, TwistFrame frame) override { c_.commandTwist(twist, frame); }
+  bool busy() const override { return c_.busy(); }
+  bool paused() const override { return c_.paused(); }
+  std::string state() const override { return c_.state(); }
+  Result<Eigen::Isometry3d> tipPose(const std::string& tool) const override { return c_.toolTipPose(tool); }
+
+ private:
+  ArmController& c_;
+};
+
+}  // namespace feedsim

@@ -1,0 +1,227 @@
+// Each binding checks its arguments without raising, calls the arm once and pushes its results
+// (LÖVE's wrap_* style); errors go through guarded<> so no Lua error crosses a C++ frame.
+#include "lua/arm_bindings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "lua/guarded.hpp"
+
+namespace feedsim::lua {
+namespace {
+
+ArmInterface& armOf(lua_State* L) { return *static_cast<ArmInterface*>(lua_touserdata(L, lua_upvalueindex(1))); }
+
+// Pushes t[key] (raw) and returns its type; the caller pops.
+int rawField(lua_State* L, int t, const char* key) {
+  lua_pushstring(L, key);
+  return lua_rawget(L, t);
+}
+
+Status needTable(lua_State* L, const char* fn) {
+  if (lua_type(L, 1) != LUA_TTABLE) return Error{std::string(fn) + ": expected a table of fields"};
+  return std::nullopt;
+}
+
+Result<double> number(lua_State* L, const char* fn, const char* key, std::optional<double> fallback) {
+  const int t = rawField(L, 1, key);
+  const double v = lua_tonumber(L, -1);
+  lua_pop(L, 1);
+  if (t == LUA_TNIL && fallback) return *fallback;
+  if (t != LUA_TNUMBER || !std::isfinite(v))
+    return Error{std::string(fn) + ": field '" + key + "' must be a finite number" + (t == LUA_TNIL ? " (missing)" : "")};
+  return v;
+}
+
+Result<std::string> text(lua_State* L, const char* fn, const char* key, const std::string& fallback) {
+  const int t = rawField(L, 1, key);
+  std::string v = t == LUA_TSTRING ? lua_tostring(L, -1) : fallback;
+  lua_pop(L, 1);
+  if (t != LUA_TNIL && t != LUA_TSTRING) return Error{std::string(fn) + ": field '" + key + "' must be a string"};
+  return v;
+}
+
+Result<Eigen::Vector3d> vec3(lua_State* L, const char* fn, const char* key, std::optional<Eigen::Vector3d> fallback) {
+  const int t = rawField(L, 1, key);
+  if (t == LUA_TNIL && fallback) {
+    lua_pop(L, 1);
+    return *fallback;
+  }
+  Eigen::Vector3d v;
+  bool ok = t == LUA_TTABLE && lua_rawlen(L, -1) == 3;
+  for (int i = 0; ok && i < 3; ++i) {
+    ok = lua_rawgeti(L, -1, i + 1) == LUA_TNUMBER;
+    v[i] = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  if (!ok || !v.allFinite()) return Error{std::string(fn) + ": field '" + key + "' must be {x, y, z} (3 finite numbers)"};
+  return v;
+}
+
+Eigen::Matrix3d fromRpy(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+// true, or false and the message: a refused motion is an answer, not a script error.
+int pushStatus(lua_State* L, const Status& s) {
+  lua_pushboolean(L, !s);
+  if (!s) return 1;
+  lua_pushstring(L, s->message.c_str());
+  return 2;
+}
+
+void pushVec(lua_State* L, const Eigen::Vector3d& v) {
+  lua_createtable(L, 3, 0);
+  for (int i = 0; i < 3; ++i) {
+    lua_pushnumber(L, v[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+}
+
+Result<int> moveTo(lua_State* L) {
+  const char* fn = "arm.move_to";
+  if (Status s = needTable(L, fn)) return *s;
+  auto tool = text(L, fn, "tool", "spoon");
+  if (!tool) return tool.error();
+  auto now = armOf(L).tipPose(tool.value());
+  if (!now) return Error{std::string(fn) + ": " + now.error().message};
+  auto xyz = vec3(L, fn, "xyz", std::nullopt);
+  if (!xyz) return xyz.error();
+  auto speed = number(L, fn, "speed", 0.10);
+  if (!speed) return speed.error();
+  Eigen::Isometry3d goal = now.value();
+  goal.translation() = xyz.value();
+  const int t = rawField(L, 1, "rpy");
+  lua_pop(L, 1);
+  if (t != LUA_TNIL) {
+    auto rpy = vec3(L, fn, "rpy", std::nullopt);
+    if (!rpy) return rpy.error();
+    goal.linear() = fromRpy(rpy.value());
+  }
+  return pushStatus(L, armOf(L).moveTo(tool.value(), goal, speed.value()));
+}
+
+Result<int> scoop(lua_State* L) {
+  const char* fn = "arm.scoop";
+  if (Status s = needTable(L, fn)) return *s;
+  ScoopPlan plan;
+  auto at = vec3(L, fn, "at", std::nullopt);
+  if (!at) return at.error();
+  auto heading = number(L, fn, "heading_deg", std::nullopt);
+  if (!heading) return heading.error();
+  auto speed = number(L, fn, "speed", plan.scoop.speed);
+  if (!speed) return speed.error();
+  plan.at = at.value();
+  plan.heading = Eigen::Vector3d(std::cos(heading.value() * M_PI / 180.0), std::sin(heading.value() * M_PI / 180.0), 0.0);
+  plan.scoop.speed = speed.value();
+  return pushStatus(L, armOf(L).scoop(plan));
+}
+
+Result<int> regroup(lua_State* L) {
+  const char* fn = "arm.regroup";
+  if (Status s = needTable(L, fn)) return *s;
+  RegroupPlan plan;
+  auto centre = vec3(L, fn, "centre", std::nullopt);
+  if (!centre) return centre.error();
+  auto radius = number(L, fn, "radius", std::nullopt);
+  if (!radius) return radius.error();
+  auto start = number(L, fn, "start_deg", std::nullopt);
+  if (!start) return start.error();
+  auto dir = text(L, fn, "direction", "");
+  if (!dir) return dir.error();
+  if (dir.value() != "ccw" && dir.value() != "cw")
+    return Error{std::string(fn) + ": field 'direction' must be \"ccw\" or \"cw\" (seen from above)"};
+  auto speed = number(L, fn, "speed", plan.regroup.speed);
+  if (!speed) return speed.error();
+  plan.centre = centre.value();
+  plan.regroup.radius = radius.value();
+  plan.phi0 = start.value() * M_PI / 180.0;
+  plan.regroup.direction = dir.value() == "ccw" ? 1 : -1;
+  plan.regroup.speed = speed.value();
+  return pushStatus(L, armOf(L).regroup(plan));
+}
+
+Result<int> jog(lua_State* L) {
+  const char* fn = "arm.jog";
+  if (Status s = needTable(L, fn)) return *s;
+  auto v = vec3(L, fn, "v", Eigen::Vector3d::Zero());
+  if (!v) return v.error();
+  auto w = vec3(L, fn, "w", Eigen::Vector3d::Zero());
+  if (!w) return w.error();
+  auto frame = text(L, fn, "frame", "tool");
+  if (!frame) return frame.error();
+  if (frame.value() != "tool" && frame.value() != "world")
+    return Error{std::string(fn) + ": field 'frame' must be \"tool\" or \"world\""};
+  armOf(L).jog({v.value(), w.value()}, frame.value() == "tool" ? TwistFrame::Tool : TwistFrame::World);
+  return 0;
+}
+
+Result<int> pause(lua_State* L) {
+  armOf(L).pause();
+  return 0;
+}
+
+Result<int> resume(lua_State* L) {
+  armOf(L).resume();
+  return 0;
+}
+
+Result<int> stop(lua_State* L) {
+  const char* reason = lua_type(L, 1) == LUA_TSTRING ? lua_tostring(L, 1) : "stopped by the script";
+  armOf(L).stop(reason);
+  return 0;
+}
+
+Result<int> busy(lua_State* L) {
+  lua_pushboolean(L, armOf(L).busy());
+  return 1;
+}
+
+Result<int> paused(lua_State* L) {
+  lua_pushboolean(L, armOf(L).paused());
+  return 1;
+}
+
+Result<int> state(lua_State* L) {
+  lua_pushstring(L, armOf(L).state().c_str());
+  return 1;
+}
+
+// arm.tip(tool) -> { xyz = {..}, forward = {..} (tip z), up = {..} (tip y), rpy = {..} }
+Result<int> tip(lua_State* L) {
+  const std::string tool = lua_type(L, 1) == LUA_TSTRING ? lua_tostring(L, 1) : "spoon";
+  auto T = armOf(L).tipPose(tool);
+  if (!T) return Error{"arm.tip: " + T.error().message};
+  const Eigen::Matrix3d& R = T->linear();
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  const Eigen::Vector3d rpy(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
+  lua_createtable(L, 0, 4);
+  pushVec(L, T->translation());
+  lua_setfield(L, -2, "xyz");
+  pushVec(L, R.col(2));
+  lua_setfield(L, -2, "forward");
+  pushVec(L, R.col(1));
+  lua_setfield(L, -2, "up");
+  pushVec(L, rpy);
+  lua_setfield(L, -2, "rpy");
+  return 1;
+}
+
+}  // namespace
+
+Status bindArm(LuaState& lua, ArmInterface& arm) {
+  const std::pair<const char*, lua_CFunction> fns[] = {
+      {"arm_move_to", guarded<&moveTo>}, {"arm_scoop", guarded<&scoop>},   {"arm_regroup", guarded<&regroup>},
+      {"arm_jog", guarded<&jog>},        {"arm_pause", guarded<&pause>},   {"arm_resume", guarded<&resume>},
+      {"arm_stop", guarded<&stop>},      {"arm_busy", guarded<&busy>},     {"arm_paused", guarded<&paused>},
+      {"arm_state", guarded<&state>},    {"arm_tip", guarded<&tip>}};
+  for (const auto& [name, f] : fns)
+    if (Status s = lua.setFunction(name, f, &arm)) return s;
+  return std::nullopt;
+}
+
+}  // namespace feedsim::lua

@@ -1,0 +1,22 @@
+-- The arm interface of the feeding sequencer: the engine's arm_* bindings gathered in one table
+-- (engine/src/lua/arm_bindings.cpp). Motions answer true, or false and the refusal message.
+--   arm.move_to{tool = "spoon"|"pusher", xyz = {x, y, z}, rpy = {r, p, y}?, speed = m/s?}
+--   arm.scoop{at = {x, y, z}, heading_deg = deg, speed = m/s?}       -- eq. 9, then a straight lift
+--   arm.regroup{centre = {x, y, z}, radius = m, start_deg = deg, direction = "ccw"|"cw", speed = m/s?}
+--   arm.jog{v = {..}?, w = {..}?, frame = "tool"|"world"?}            -- zero twist: hold
+--   arm.pause(), arm.resume(), arm.stop(reason?)
+--   arm.busy(), arm.paused(), arm.state()                              -- "approach", "scoop", ..., "hold"
+--   arm.tip(tool?) -> {xyz = {..}, forward = {..}, up = {..}, rpy = {..}}  (world frame, m, rad)
+return {
+  move_to = arm_move_to,
+  scoop = arm_scoop,
+  regroup = arm_regroup,
+  jog = arm_jog,
+  pause = arm_pause,
+  resume = arm_resume,
+  stop = arm_stop,
+  busy = arm_busy,
+  paused = arm_paused,
+  state = arm_state,
+  tip = arm_tip,
+}

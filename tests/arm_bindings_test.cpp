@@ -1,0 +1,86 @@
+// The arm interface from Lua (scripts/feeding/arm.lua over engine/src/lua/arm_bindings.cpp):
+// motions run in the simulator, refusals come back as answers, bad arguments as errors with file:line.
+#include <gtest/gtest.h>
+
+#include "feedsim/arm_interface.hpp"
+#include "feedsim/scene_model.hpp"
+#include "lua/arm_bindings.hpp"
+#include "lua/lua_state.hpp"
+
+namespace feedsim {
+namespace {
+
+struct LuaArm : ::testing::Test {
+  SceneModel scene = compileScene(loadSceneFile(defaultScenePath()).value()).value();
+  PhysicsWorld world;
+  SceneBodies bodies = populateWorld(scene, world).value();
+  ArmController controller{world, bodies.robot, scene.arm, scene.def.arm.mount.transform()};
+  SimArm arm{controller};
+  lua::LuaState lua;
+  void SetUp() override { ASSERT_FALSE(lua::bindArm(lua, arm)); }
+  // Runs `code` as chunk "test.lua" with the arm table as local `arm`; returns the error, if any.
+  Status run(const std::string& code, int nresults = 0) {
+    return lua.runString("local arm = require('feeding.arm')\n" + code, "test.lua", nresults);
+  }
+  void runToIdle() {
+    for (int k = 0; k < 2000 && controller.busy(); ++k) controller.tick();
+  }
+};
+
+TEST_F(LuaArm, ScoopFromLuaRunsInTheSimulator) {
+  ASSERT_FALSE(run("local ok, why = arm.scoop{at = {0.50, -0.05, 0.754}, heading_deg = -9}\n"
+                   "assert(ok, why)\n"
+                   "assert(arm.busy() and arm.state() == 'approach')"));
+  std::vector<std::string> states;
+  while (controller.busy()) {
+    if (states.empty() || states.back() != controller.state()) states.push_back(controller.state());
+    controller.tick();
+  }
+  EXPECT_EQ(states, (std::vector<std::string>{"approach", "scoop", "lift"}));
+  ASSERT_FALSE(run("local t = arm.tip('spoon')\n"
+                   "assert(math.abs(t.xyz[3] - 0.799) < 0.002, 'lifted 5 cm: ' .. t.xyz[3])\n"
+                   "assert(math.abs(t.forward[3]) < 0.02, 'level')\n"
+                   "assert(not arm.busy() and arm.state() == 'hold')"));
+}
+
+TEST_F(LuaArm, RefusalsAreAnswersAndBadArgumentsAreErrors) {
+  ASSERT_FALSE(run("local ok, why = arm.scoop{at = {1.4, 0.3, 0.76}, heading_deg = 0}\n"
+                   "assert(ok == false)\n"
+                   "assert(why:find('refused: out of reach'), why)"));
+  EXPECT_FALSE(controller.busy());
+  Status s = run("arm.scoop{at = {1, 2}, heading_deg = 0}");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->message.rfind("test.lua:2: arm.scoop: field 'at' must be {x, y, z} (3 finite numbers)", 0), 0u) << s->message;
+  s = run("arm.regroup{centre = {0.5, 0, 0.75}, radius = 0.07, start_deg = 180, direction = 'left'}");
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->message.find("arm.regroup: field 'direction' must be \"ccw\" or \"cw\""), std::string::npos) << s->message;
+  s = run("arm.move_to{tool = 'fork', xyz = {0.5, 0, 0.9}}");
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->message.find("unknown tool 'fork'"), std::string::npos) << s->message;
+  s = run("arm.scoop('here')");
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->message.find("test.lua:2: arm.scoop: expected a table of fields"), std::string::npos) << s->message;
+}
+
+TEST_F(LuaArm, MovePauseResumeAndJog) {
+  ASSERT_FALSE(run("local t = arm.tip('pusher')\n"
+                   "local ok, why = arm.move_to{tool = 'pusher', xyz = {t.xyz[1], t.xyz[2] + 0.08, t.xyz[3]}, speed = 0.08}\n"
+                   "assert(ok, why)"));
+  for (int k = 0; k < 40; ++k) controller.tick();
+  ASSERT_FALSE(run("arm.pause()\nassert(arm.paused())"));
+  for (int k = 0; k < 60; ++k) controller.tick();
+  const Eigen::Vector3d held = controller.tipPose().translation();
+  controller.tick();
+  EXPECT_LT((controller.tipPose().translation() - held).norm(), 1e-5) << "paused";
+  ASSERT_FALSE(run("arm.resume()"));
+  runToIdle();
+  EXPECT_EQ(controller.tool(), "pusher");
+  ASSERT_FALSE(run("arm.jog{v = {0, 0, 0.03}, frame = 'world'}"));
+  const double z0 = controller.tipPose().translation().z();
+  for (int k = 0; k < 100; ++k) controller.tick();
+  EXPECT_GT(controller.tipPose().translation().z() - z0, 0.02) << "jogged up ~3 cm";
+  ASSERT_FALSE(run("arm.jog{}"));  // zero twist: hold
+}
+
+}  // namespace
+}  // namespace feedsim
