@@ -12,6 +12,7 @@
 
 #include "assetgen.hpp"
 #include "feedsim/dh.hpp"
+#include "feedsim/rpy.hpp"
 #include "tool_geometry.hpp"
 
 namespace feedsim::assetgen {
@@ -30,22 +31,8 @@ std::string num(double v) {
 
 std::string vec(const Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
-// URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
-Vector3d rpy(const Matrix3d& R) {
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  double roll, yaw;
-  if (std::abs(std::cos(pitch)) > 1e-9) {
-    roll = std::atan2(R(2, 1), R(2, 2));
-    yaw = std::atan2(R(1, 0), R(0, 0));
-  } else {  // gimbal lock: put everything in yaw
-    roll = 0.0;
-    yaw = std::atan2(-R(0, 1), R(1, 1));
-  }
-  return {roll, pitch, yaw};
-}
-
 std::string origin(const Isometry3d& T) {
-  return "<origin xyz=\"" + vec(T.translation()) + "\" rpy=\"" + vec(rpy(T.linear())) + "\"/>";
+  return "<origin xyz=\"" + vec(T.translation()) + "\" rpy=\"" + vec(rpyFromRotation(T.linear())) + "\"/>";
 }
 
 Isometry3d dhSegment(const DhJoint& j) {  // Tz(d) Tx(a) Rx(alpha)

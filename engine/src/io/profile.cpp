@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "feedsim/profile.hpp"
+#include "feedsim/rpy.hpp"
 #include "feedsim/trace.hpp"
 
 namespace fs = std::filesystem;
@@ -62,18 +63,6 @@ std::string parseNumbers(std::string_view value, const FieldInfo& f, std::vector
 bool isRotation(const Eigen::Matrix3d& R) {
   return R.allFinite() && (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-6 &&
          R.determinant() > 0.0;
-}
-
-Eigen::Matrix3d fromRpy(double roll, double pitch, double yaw) {
-  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (for the human-readable comment only).
-Eigen::Vector3d toRpy(const Eigen::Matrix3d& R) {
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
 }
 
 std::string numbers(const double* v, int n) {
@@ -136,7 +125,7 @@ Result<UserProfile> loadProfile(const std::string& path) {
   if (seen[kMouthXyz]) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = Eigen::Map<const Eigen::Vector3d>(value[kMouthXyz].data());
-    if (seen[kMouthRpy]) T.linear() = fromRpy(value[kMouthRpy][0], value[kMouthRpy][1], value[kMouthRpy][2]);
+    if (seen[kMouthRpy]) T.linear() = rotationFromRpy(Eigen::Vector3d(value[kMouthRpy][0], value[kMouthRpy][1], value[kMouthRpy][2]));
     if (seen[kMouthRotation])
       T.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(value[kMouthRotation].data());
     p.mouth = T;
@@ -154,7 +143,7 @@ Status saveProfile(const std::string& path, const UserProfile& profile) {
     if (!xyz.allFinite()) return fail(path, "cannot save profile: mouth.xyz is not finite");
     if (!isRotation(R)) return fail(path, "cannot save profile: the mouth rotation is not a rotation matrix");
     const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rows = R;
-    const Eigen::Vector3d rpy = toRpy(R);
+    const Eigen::Vector3d rpy = rpyFromRotation(R);  // for the human-readable comment only
     text += "mouth.xyz = " + numbers(xyz.data(), 3) + "\n";
     text += "# mouth orientation as roll pitch yaw (rad): " + numbers(rpy.data(), 3) + "\n";
     text += "mouth.rotation = " + numbers(rows.data(), 9) + "\n";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "feedsim/rpy.hpp"
 #include "lua/guarded.hpp"
 
 namespace feedsim::lua {
@@ -60,12 +61,6 @@ Result<Eigen::Vector3d> vec3(lua_State* L, const char* fn, const char* key, std:
   return v;
 }
 
-Eigen::Matrix3d fromRpy(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
 // true, or false and the message: a refused motion is an answer, not a script error.
 int pushStatus(lua_State* L, const Status& s) {
   lua_pushboolean(L, !s);
@@ -100,7 +95,7 @@ Result<int> moveTo(lua_State* L) {
   if (t != LUA_TNIL) {
     auto rpy = vec3(L, fn, "rpy", std::nullopt);
     if (!rpy) return rpy.error();
-    goal.linear() = fromRpy(rpy.value());
+    goal.linear() = rotationFromRpy(rpy.value());
   }
   return pushStatus(L, armOf(L).moveTo(tool.value(), goal, speed.value()));
 }
@@ -197,8 +192,7 @@ Result<int> tip(lua_State* L) {
   auto T = armOf(L).tipPose(tool);
   if (!T) return Error{"arm.tip: " + T.error().message};
   const Eigen::Matrix3d& R = T->linear();
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  const Eigen::Vector3d rpy(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
+  const Eigen::Vector3d rpy = rpyFromRotation(R);
   lua_createtable(L, 0, 4);
   pushVec(L, T->translation());
   lua_setfield(L, -2, "xyz");

@@ -1,6 +1,7 @@
 // Scene files (Lua) -> SceneDef.
 #include <filesystem>
 
+#include "feedsim/rpy.hpp"
 #include "feedsim/scene.hpp"
 #include "lua/lua_state.hpp"
 #include "lua/table_reader.hpp"
@@ -14,9 +15,7 @@ using lua::TableReader;
 Eigen::Isometry3d PoseDef::transform() const {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = xyz;
-  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
+  T.linear() = rotationFromRpy(rpy);
   return T;
 }
 
