@@ -2,6 +2,7 @@
 // scale and origin honoured all the way into the Bullet collision shapes.
 #include <gtest/gtest.h>
 
+#include "feedsim/kinematics.hpp"
 #include "feedsim/physics.hpp"
 #include "feedsim/urdf.hpp"
 #include "test_util.hpp"
@@ -109,6 +110,47 @@ TEST(Urdf, JointsAndLinksInTopologicalAndDocumentOrder) {
   ASSERT_EQ(q.size(), 6u);
   for (int k = 0; k < 6; ++k) EXPECT_EQ(m->joints[static_cast<size_t>(q[static_cast<size_t>(k)])].name, "j2n6s300_joint_" + std::to_string(k + 1));
   EXPECT_EQ(m->chainJoints(m->linkIndex("pusher_tip")), q);
+}
+
+TEST(Urdf, PrismaticJointsMoveAlongTheirAxisInBulletAndInOurFk) {
+  const std::string dir = test::tempDir();
+  const std::string path = test::writeFile(dir + "/slide.urdf",
+      "<robot name=\"slide\">\n"
+      "  <link name=\"base\"/>\n"
+      "  <link name=\"carriage\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>\n"
+      "  <joint name=\"rail\" type=\"prismatic\"><parent link=\"base\"/><child link=\"carriage\"/>\n"
+      "    <origin xyz=\"0 0 0.5\" rpy=\"0 0 1.5707963267948966\"/><axis xyz=\"1 0 0\"/>\n"
+      "    <limit lower=\"-0.2\" upper=\"0.3\" effort=\"10\" velocity=\"0.1\"/></joint>\n"
+      "</robot>\n");
+  auto m = loadUrdfFile(path);
+  ASSERT_TRUE(m) << m.error().message;
+  ASSERT_EQ(m->nq, 1);
+  EXPECT_EQ(m->joints[0].type, JointType::Prismatic);
+  PhysicsWorld world;
+  const int r = world.addRobot(m.value(), Eigen::Isometry3d::Identity()).value();
+  world.setJointPositions(r, Eigen::VectorXd::Constant(1, 0.25));
+  // The axis is x of the joint frame, which is turned 90 deg about z: the carriage moves along world y.
+  EXPECT_TRUE(world.linkPose(r, 1).translation().isApprox(Eigen::Vector3d(0.0, 0.25, 0.5), 1e-12))
+      << world.linkPose(r, 1).translation().transpose();
+  KinematicsData d;
+  forwardKinematics(m.value(), Eigen::VectorXd::Constant(1, 0.25), d);
+  EXPECT_TRUE(d.T_root_link[1].translation().isApprox(Eigen::Vector3d(0.0, 0.25, 0.5), 1e-12));
+  const Eigen::MatrixXd J = jacobian(m.value(), d, 1);
+  EXPECT_TRUE(J.col(0).isApprox((Eigen::Matrix<double, 6, 1>() << 0, 1, 0, 0, 0, 0).finished(), 1e-12));
+}
+
+TEST(Urdf, FloatingAndPlanarJointsAreRefusedByName) {
+  const std::string dir = test::tempDir();
+  for (const char* type : {"floating", "planar"}) {
+    const std::string path = test::writeFile(dir + "/" + type + ".urdf",
+        std::string("<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
+                    "  <joint name=\"free\" type=\"") + type + "\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>\n");
+    auto m = loadUrdfFile(path);
+    ASSERT_FALSE(m.ok()) << type;
+    EXPECT_NE(m.error().message.find(std::string(":4: <joint name=\"free\">: joint type '") + type + "' is not supported"),
+              std::string::npos)
+        << m.error().message;
+  }
 }
 
 }  // namespace
