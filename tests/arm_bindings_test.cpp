@@ -82,5 +82,27 @@ TEST_F(LuaArm, MovePauseResumeAndJog) {
   ASSERT_FALSE(run("arm.jog{}"));  // zero twist: hold
 }
 
+TEST_F(LuaArm, RecordClassifiesMouthPlateAndEdgeByConfiguration) {
+  // Synthetic tips: a high spoon is the mouth; a pusher pointing down is the plate; else an edge.
+  ASSERT_FALSE(run(
+      "local record = require('feeding.record')\n"
+      "local user = {mouth_height = 0.25, vertical_tolerance_deg = 20}\n"
+      "local level = {0, 0, 1}\n"
+      "local function tip(x, y, z, f) return {xyz = {x, y, z}, forward = f} end\n"
+      "local k, p = record.classify(tip(0, 0, 1.15, level), tip(0, 0, 1.2, level), user, 0.746)\n"
+      "assert(k == 'mouth' and p[3] == 1.15, k)\n"
+      "local tilted = {math.sin(math.rad(15)), 0, -math.cos(math.rad(15))}\n"
+      "k, p = record.classify(tip(0.5, 0, 0.80, level), tip(0.5, -0.05, 0.76, tilted), user, 0.746)\n"
+      "assert(k == 'plate' and p[2] == -0.05, k)\n"
+      "local steep = {math.sin(math.rad(25)), 0, -math.cos(math.rad(25))}\n"
+      "k, p = record.classify(tip(0.6, 0, 0.75, level), tip(0.5, 0, 0.8, steep), user, 0.746)\n"
+      "assert(k == 'edge' and p[1] == 0.6, k)"));
+  // With the real arm at home: the tips classify (the home pose is over the plate, not at the mouth).
+  ASSERT_FALSE(run("local record = require('feeding.record')\n"
+                   "local k = record.classify(arm.tip('spoon'), arm.tip('pusher'),\n"
+                   "                          {mouth_height = 0.25, vertical_tolerance_deg = 20}, 0.746)\n"
+                   "assert(k ~= 'mouth', k)"));
+}
+
 }  // namespace
 }  // namespace feedsim
