@@ -1,6 +1,7 @@
 #include "cli/json.hpp"
 
-#include <charconv>
+#include "feedsim/number_text.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -55,13 +56,7 @@ std::string jsonQuote(const std::string& s) {
   return out + "\"";
 }
 
-std::string jsonNumber(double d) {
-  if (!std::isfinite(d)) return "null";
-  if (d == 0.0) return "0";  // also folds -0
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, d);
-  return std::string(buf, r.ptr);
-}
+std::string jsonNumber(double d) { return std::isfinite(d) ? shortestNumber(d) : "null"; }
 
 void Json::write(std::string& out, int indent, int depth) const {
   const auto newline = [&](int d) {

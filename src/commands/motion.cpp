@@ -107,9 +107,9 @@ int cmdMotion(int argc, const char* const* argv, int first) {
   // Extra trace columns: distance and angle from the reference pose, and the command scale.
   auto extras = [&arm] {
     const Eigen::Isometry3d T = arm.tipPose(), R = arm.referencePose();
-    return std::vector<std::string>{traceNumber((R.translation() - T.translation()).norm()),
-                                    traceNumber(Eigen::AngleAxisd(R.linear().transpose() * T.linear()).angle()),
-                                    traceNumber(arm.lastScale())};
+    return std::vector<std::string>{shortestNumber((R.translation() - T.translation()).norm()),
+                                    shortestNumber(Eigen::AngleAxisd(R.linear().transpose() * T.linear()).angle()),
+                                    shortestNumber(arm.lastScale())};
   };
   while (idle < hold) {
     if (trace) trace->write(arm.traceRow(), extras());

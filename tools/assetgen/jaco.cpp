@@ -6,12 +6,12 @@
 // Tz(d_{i-1}) Tx(a_{i-1}) Rx(alpha_{i-1}) Rz(offset_i) and its axis is (0, 0, sign_i); the end
 // effector is DH_6 = F_6 * Tz(d_6) Tx(a_6) Rx(alpha_6). The segment from DH origin i-1 (F_i's
 // origin) to DH origin i, (a_i, 0, d_i) in F_i, is rigid in link i: it carries link i's body.
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "assetgen.hpp"
 #include "feedsim/dh.hpp"
+#include "feedsim/number_text.hpp"
 #include "feedsim/rpy.hpp"
 #include "tool_geometry.hpp"
 
@@ -22,12 +22,8 @@ using Eigen::Isometry3d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-std::string num(double v) {
-  if (std::abs(v) < 1e-15) return "0";
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+// Round-off below 1e-15 (m or rad) is written as 0.
+std::string num(double v) { return shortestNumber(std::abs(v) < 1e-15 ? 0.0 : v); }
 
 std::string vec(const Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 

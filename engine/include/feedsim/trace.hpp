@@ -13,6 +13,7 @@
 
 #include "feedsim/controller.hpp"
 #include "feedsim/error.hpp"
+#include "feedsim/number_text.hpp"
 
 namespace feedsim {
 
@@ -31,7 +32,5 @@ class TraceWriter {
   std::string path_;
 };
 
-// One number as the shortest round-trip text ("0" for zero; no "-0").
-std::string traceNumber(double v);
 
 }  // namespace feedsim

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "feedsim/keys.hpp"
-#include "feedsim/trace.hpp"
+#include "feedsim/number_text.hpp"
 
 namespace feedsim {
 
@@ -170,8 +170,8 @@ Result<KeyLog> parseKeys(const std::string& text, const std::string& source) {
       return fail(source, line, "unknown action '" + std::string(f[2]) + "' (expected down or up)");
     const bool down = f[2] == "down";
     if (!log.events.empty() && *t < log.events.back().t)
-      return fail(source, line, "time " + traceNumber(*t) + " is before the previous event's " +
-                                    traceNumber(log.events.back().t));
+      return fail(source, line, "time " + shortestNumber(*t) + " is before the previous event's " +
+                                    shortestNumber(log.events.back().t));
     bool& is_down = held[static_cast<std::size_t>(*key)];
     const std::string name = keyName(*key);
     if (down && is_down) return fail(source, line, "'" + name + " down' while " + name + " is already down");
@@ -197,7 +197,7 @@ std::string formatKeys(const KeyLog& log) {
   if (log.scene) out += "# scene: " + *log.scene + "\n";
   if (log.seed) out += "# seed: " + std::to_string(*log.seed) + "\n";
   for (const KeyEvent& e : log.events)
-    out += traceNumber(e.t) + " " + keyName(e.key) + (e.down ? " down\n" : " up\n");
+    out += shortestNumber(e.t) + " " + keyName(e.key) + (e.down ? " down\n" : " up\n");
   return out;
 }
 

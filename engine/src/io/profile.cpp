@@ -10,7 +10,7 @@
 
 #include "feedsim/profile.hpp"
 #include "feedsim/rpy.hpp"
-#include "feedsim/trace.hpp"
+#include "feedsim/number_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -67,7 +67,7 @@ bool isRotation(const Eigen::Matrix3d& R) {
 
 std::string numbers(const double* v, int n) {
   std::string s;
-  for (int i = 0; i < n; ++i) s += (i ? " " : "") + traceNumber(v[i]);
+  for (int i = 0; i < n; ++i) s += (i ? " " : "") + shortestNumber(v[i]);
   return s;
 }
 
@@ -108,7 +108,7 @@ Result<UserProfile> loadProfile(const std::string& path) {
     if (const std::string msg = parseNumbers(s.substr(eq + 1), kFields[fi], value[fi]); !msg.empty())
       return fail(path, line, msg);
     if (field == kPlateRadius && !(value[fi][0] > 0.0))
-      return fail(path, line, "plate.radius must be > 0 (got " + traceNumber(value[fi][0]) + ")");
+      return fail(path, line, "plate.radius must be > 0 (got " + shortestNumber(value[fi][0]) + ")");
     if (field == kMouthRotation &&
         !isRotation(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(value[fi].data())))
       return fail(path, line, "mouth.rotation is not a rotation matrix (orthonormal rows, determinant +1)");
@@ -155,8 +155,8 @@ Status saveProfile(const std::string& path, const UserProfile& profile) {
   if (profile.plate_radius) {
     const double r = *profile.plate_radius;
     if (!(r > 0.0) || !std::isfinite(r))
-      return fail(path, "cannot save profile: plate.radius must be > 0 (got " + traceNumber(r) + ")");
-    text += "plate.radius = " + traceNumber(r) + "\n";
+      return fail(path, "cannot save profile: plate.radius must be > 0 (got " + shortestNumber(r) + ")");
+    text += "plate.radius = " + shortestNumber(r) + "\n";
   }
 
   const std::string tmp = path + ".tmp";

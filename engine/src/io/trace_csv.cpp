@@ -1,15 +1,6 @@
-#include <charconv>
-
 #include "feedsim/trace.hpp"
 
 namespace feedsim {
-
-std::string traceNumber(double v) {
-  if (v == 0.0) return "0";
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 Result<std::unique_ptr<TraceWriter>> TraceWriter::open(const std::string& path, int nq,
                                                         const std::vector<std::string>& extra) {
@@ -26,13 +17,13 @@ Result<std::unique_ptr<TraceWriter>> TraceWriter::open(const std::string& path, 
 }
 
 void TraceWriter::write(const TraceRow& row, const std::vector<std::string>& extra) {
-  std::string line = traceNumber(row.t) + "," + row.state;
-  for (int i = 0; i < row.q.size(); ++i) line += "," + traceNumber(row.q[i]);
+  std::string line = shortestNumber(row.t) + "," + row.state;
+  for (int i = 0; i < row.q.size(); ++i) line += "," + shortestNumber(row.q[i]);
   const Eigen::Vector3d p = row.tip.translation();
   Eigen::Quaterniond q(row.tip.linear());
   q.normalize();
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) line += "," + traceNumber(v);
+  for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) line += "," + shortestNumber(v);
   line += "," + row.tool;
   for (const auto& e : extra) line += "," + e;
   out_ << line << "\n";
