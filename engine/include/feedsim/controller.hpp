@@ -105,7 +105,15 @@ class ArmController {
 
  private:
   Status checkPath(const motion::Motion& m, Eigen::VectorXd& q) const;
-  Eigen::VectorXd jointCommand(const Twist& twist_world, double& scale, std::string& limit_reason);
+  // The arm's state one tick works from: joint positions, tip Jacobian (root frame) and its
+  // smallest singular value, computed once per tick.
+  struct Sample {
+    Eigen::VectorXd q;
+    Eigen::MatrixXd J;
+    double smin = 0.0;
+  };
+  Sample sample() const;
+  Eigen::VectorXd jointCommand(const Sample& s, const Twist& twist_world, double& scale, std::string& limit_reason) const;
 
   PhysicsWorld& world_;
   int robot_;

@@ -101,11 +101,7 @@ TraceRow ArmController::traceRow() const {
   return TraceRow{t_, state(), world_.jointPositions(robot_), tipPose(), tool_};
 }
 
-double ArmController::smallestSingularValue() const {
-  forwardKinematics(model_, world_.jointPositions(robot_), kin_);
-  const Eigen::MatrixXd J = jacobian(model_, kin_, tip_link_);
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
-}
+double ArmController::smallestSingularValue() const { return sample().smin; }
 
 Eigen::Isometry3d ArmController::plannedEndPose() const {
   if (queue_.empty()) return tipPose();
@@ -214,13 +210,21 @@ void ArmController::stop(const std::string& reason) {
   hold_pose_ = tipPose();
 }
 
-Eigen::VectorXd ArmController::jointCommand(const Twist& tw, double& scale, std::string& reason) {
-  const Eigen::VectorXd q = world_.jointPositions(robot_);
-  forwardKinematics(model_, q, kin_);
-  const Eigen::MatrixXd J = jacobian(model_, kin_, tip_link_);
+ArmController::Sample ArmController::sample() const {
+  Sample s;
+  s.q = world_.jointPositions(robot_);
+  forwardKinematics(model_, s.q, kin_);
+  s.J = jacobian(model_, kin_, tip_link_);
+  s.smin = Eigen::JacobiSVD<Eigen::MatrixXd>(s.J).singularValues().minCoeff();
+  return s;
+}
+
+Eigen::VectorXd ArmController::jointCommand(const Sample& arm, const Twist& tw, double& scale, std::string& reason) const {
+  const Eigen::VectorXd& q = arm.q;
+  const Eigen::MatrixXd& J = arm.J;
+  const double smin = arm.smin;
   Eigen::Matrix<double, 6, 1> x;
   x << T_world_root_.linear().transpose() * tw.v, T_world_root_.linear().transpose() * tw.w;
-  const double smin = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
   const ControlLimits& L = def_.limits;
   // Near a singularity: damp, and slow down to a stop at singular_stop.
   scale = std::clamp((smin - L.singular_stop) / (L.singular_slow - L.singular_stop), 0.0, 1.0);
@@ -259,6 +263,7 @@ void ArmController::tick() {
   const double dt = def_.control_dt;
   const ControlLimits& L = def_.limits;
   const Eigen::Isometry3d T = tipPose();
+  const Sample arm = sample();  // q, Jacobian and singular value: the same for both uses below
   Twist cmd;
   bool running = !queue_.empty();
   if (running) {
@@ -282,7 +287,7 @@ void ArmController::tick() {
       // singularity), so the tip stays on the path rather than falling behind it.
       double ff_scale = 1.0;
       std::string ff_reason;
-      jointCommand(cmd, ff_scale, ff_reason);
+      jointCommand(arm, cmd, ff_scale, ff_reason);
       const double rate = sigma_ * ff_scale;
       cmd.v = rate * cmd.v + def_.position_gain * (T_ref.translation() - T.translation());
       cmd.w = rate * cmd.w + def_.orientation_gain * rotationError(T_ref.linear(), T.linear());
@@ -308,7 +313,7 @@ void ArmController::tick() {
 
   double scale = 1.0;
   std::string reason;
-  const Eigen::VectorXd qd = jointCommand(cmd, scale, reason);
+  const Eigen::VectorXd qd = jointCommand(arm, cmd, scale, reason);
   last_cmd_.v = cmd.v * scale;
   last_cmd_.w = cmd.w * scale;
   last_scale_ = scale;
