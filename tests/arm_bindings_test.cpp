@@ -28,7 +28,7 @@ struct LuaArm : ::testing::Test {
 };
 
 TEST_F(LuaArm, ScoopFromLuaRunsInTheSimulator) {
-  ASSERT_FALSE(run("local ok, why = arm.scoop{at = {0.50, -0.05, 0.754}, heading_deg = -9}\n"
+  ASSERT_FALSE(run("local ok, why = arm.scoop{at = {0.50, -0.05, 0.754}, heading_deg = 21}\n"
                    "assert(ok, why)\n"
                    "assert(arm.busy() and arm.state() == 'approach')"));
   std::vector<std::string> states;

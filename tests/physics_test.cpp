@@ -93,5 +93,21 @@ TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
   EXPECT_LT(world.bodyPose(beside).translation().z(), T_now.translation().z() - 0.05) << "the control sphere fell";
 }
 
+TEST_F(SpoonWorld, ContactsNameTheTouchingBodiesAndLinks) {
+  world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
+  EXPECT_TRUE(world.contacts().empty());
+  // A sphere resting in the bowl touches the spoon; a box under the floor of the world touches nothing.
+  const Eigen::Isometry3d T_tip = world.linkPose(robot, tip);
+  world.addStaticBox("slab", {0.2, 0.2, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.6, -0.5)));
+  const int food = world.addDynamicSphere("food", 0.00275, 9e-5, T_tip * Eigen::Vector3d(0, 0.015, -0.01745));
+  run(0.5);
+  const std::vector<Contact> c = world.contacts();
+  ASSERT_EQ(c.size(), 1u);
+  const bool spoon_food = (c[0].a == "spoon" && c[0].b == "food") || (c[0].a == "food" && c[0].b == "spoon");
+  EXPECT_TRUE(spoon_food) << c[0].a << " / " << c[0].b;
+  EXPECT_LT((c[0].point - world.bodyPose(food).translation()).norm(), 0.004);
+  EXPECT_LT(c[0].depth, 0.001);
+}
+
 }  // namespace
 }  // namespace feedsim

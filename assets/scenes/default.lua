@@ -8,14 +8,14 @@ return {
 
   arm = {
     urdf = "../jaco/j2n6s300.urdf",
-    mount = { xyz = { 0.0, -0.35, 0.72 }, rpy = { 0, 0, 0 } },  -- base on the wheelchair's right side
+    mount = { xyz = { 0.25, -0.50, 0.72 }, rpy = { 0, 0, 0 } },  -- base on the wheelchair's right side
     -- ready pose: spoon tip 10 cm above the plate centre, pitched 31 deg nose-down as for a scoop
-    home = { 3.1828, 4.2148, 2.0757, 3.7895, 2.8264, 4.3473 },
+    home = { 2.73, 4.08, 0.95, 4.05, 1.91, 0.16 },
   },
 
   table = {
     size = { 0.80, 1.20, 0.03 },                  -- depth (x), width (y), thickness (m)
-    top = { xyz = { 0.55, 0.0, 0.74 } },          -- centre of the top surface
+    top = { xyz = { 0.72, 0.0, 0.74 } },          -- centre of the top surface: front edge at x = 0.32
   },
 
   plate = {

@@ -71,7 +71,9 @@ class ArmController {
   // Planned start pose of the next motion: where the queue ends, or the current tip pose.
   Eigen::Isometry3d plannedEndPose() const;
 
-  // Commands a twist directly (jogging) until the next call; ignored while motions run.
+  // Jogging: moves the held pose with `twist` (ramped within the acceleration limits) until the
+  // next call, the tip tracking it with the motions' feedback; zero decelerates to a hold.
+  // Ignored while motions run.
   void commandTwist(const Twist& twist, TwistFrame frame);
 
   // Pausing decelerates the running motion within the acceleration limit and holds; resuming
@@ -79,6 +81,9 @@ class ArmController {
   void pause();
   void resume();
   bool paused() const { return pausing_; }
+  // Nothing moves: no motion runs (none queued, or paused and slowed to a stop) and the last
+  // command was below 0.1 mm/s and 1 mrad/s.
+  bool atRest() const;
   bool busy() const { return !queue_.empty(); }
   // Clears every queued motion and decelerates to rest.
   void stop(const std::string& reason);
@@ -97,6 +102,7 @@ class ArmController {
   const Eigen::Isometry3d& referencePose() const { return hold_pose_; }
   TraceRow traceRow() const;
   const ControllerDef& def() const { return def_; }
+  const Eigen::Isometry3d& rootPose() const { return T_world_root_; }  // T_world_root of the arm
   // How much the last tick's command was scaled down (1 = not at all) and by what.
   double lastScale() const { return last_scale_; }
   const std::string& lastLimit() const { return last_limit_; }
@@ -131,6 +137,7 @@ class ArmController {
   bool pausing_ = false;
   Twist jog_;
   TwistFrame jog_frame_ = TwistFrame::World;
+  Twist jog_ff_;               // jog twist being executed (world), ramped within the acceleration limits
   Twist last_cmd_;             // last commanded world twist (for the acceleration limit)
   double t_ = 0.0;
   Eigen::Isometry3d hold_pose_ = Eigen::Isometry3d::Identity();  // held when nothing runs

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -29,6 +30,13 @@ struct RobotBuildInfo {
   int bullet_links = 0;         // btMultiBody links (all non-root URDF links)
   int collision_shapes = 0;     // primitive or hull shapes across all links
   int hull_vertices = 0;        // total vertices of the simplified convex hulls
+};
+
+// Two bodies touching after the last step: the deepest point of their contact manifold.
+struct Contact {
+  std::string a, b;        // "ROBOT_LINK" (a robot link's URDF name) or a body's name ("head", "plate", ...)
+  Eigen::Vector3d point;   // on a, world frame (m)
+  double depth = 0.0;      // penetration (m): > 0 overlapping, down to -0.1 mm for bodies just touching
 };
 
 class PhysicsWorld {
@@ -76,6 +84,10 @@ class PhysicsWorld {
   int staticBodyCount() const;
   // Number of bodies (static and dynamic); body ids are 0 .. bodyCount()-1.
   int bodyCount() const;
+
+  // The pairs touching after the last step (closest points within 0.1 mm, or overlapping), in
+  // Bullet's manifold order; links of one robot never collide with each other.
+  std::vector<Contact> contacts() const;
 
   // Advances the simulation by dt seconds (one fixed physics step).
   void step(double dt);

@@ -185,6 +185,7 @@ Status ArmController::run(std::vector<motion::Motion> motions) {
     if (Status s = checkPath(m, q)) return s;
   queue_ = std::move(motions);
   motion_time_ = 0.0;
+  jog_ff_ = Twist{};
   sigma_ = pausing_ ? 0.0 : 1.0;
   stop_reason_.reset();
   if (!queue_.empty()) {
@@ -201,6 +202,10 @@ void ArmController::commandTwist(const Twist& twist, TwistFrame frame) {
 }
 
 void ArmController::pause() { pausing_ = true; }
+
+bool ArmController::atRest() const {
+  return (queue_.empty() || sigma_ == 0.0) && last_cmd_.v.norm() < 1e-4 && last_cmd_.w.norm() < 1e-3;
+}
 void ArmController::resume() { pausing_ = false; }
 
 void ArmController::stop(const std::string& reason) {
@@ -294,13 +299,24 @@ void ArmController::tick() {
       motion_time_ += rate * dt;
     }
   }
-  if (!running && jog_.v.squaredNorm() + jog_.w.squaredNorm() > 0.0) {
-    cmd = jog_;
+  const bool jogging = !running && (jog_.v.squaredNorm() + jog_.w.squaredNorm() > 0.0 ||
+                                    jog_ff_.v.squaredNorm() + jog_ff_.w.squaredNorm() > 0.0);
+  if (jogging) {
+    // Jogging steers a reference pose that moves with the jog twist (ramped within the
+    // acceleration limits), with the same feedback as motions: a linear jog does not turn the
+    // tool, an angular one does not move its tip, whatever the damping near singularities does.
+    Twist target = jog_;
     if (jog_frame_ == TwistFrame::Tool) {
-      cmd.v = T.linear() * jog_.v;  // eq. (2)
-      cmd.w = T.linear() * jog_.w;
+      target.v = hold_pose_.linear() * jog_.v;  // eq. (2)
+      target.w = hold_pose_.linear() * jog_.w;
     }
-    hold_pose_ = T;
+    target.v = clampNorm(target.v, L.linear_speed);
+    target.w = clampNorm(target.w, L.angular_speed);
+    jog_ff_.v += clampNorm(target.v - jog_ff_.v, L.linear_accel * dt);
+    jog_ff_.w += clampNorm(target.w - jog_ff_.w, L.angular_accel * dt);
+    if (jog_ff_.v.norm() < 1e-9 && jog_ff_.w.norm() < 1e-9) jog_ff_ = Twist{};
+    cmd.v = jog_ff_.v + def_.position_gain * (hold_pose_.translation() - T.translation());
+    cmd.w = jog_ff_.w + def_.orientation_gain * rotationError(hold_pose_.linear(), T.linear());
   } else if (!running) {
     cmd.v = def_.position_gain * (hold_pose_.translation() - T.translation());
     cmd.w = def_.orientation_gain * rotationError(hold_pose_.linear(), T.linear());
@@ -319,6 +335,15 @@ void ArmController::tick() {
   last_scale_ = scale;
   last_limit_ = reason;
   if (running && scale <= 0.0) stop(reason);
+  if (jogging) {
+    // The reference goes on only as far as the arm can follow (slowed by the same scale), so it
+    // never runs away from a tip held back by a limit.
+    const Eigen::Vector3d w = jog_ff_.w * scale;
+    hold_pose_.translation() += jog_ff_.v * scale * dt;
+    if (w.norm() > 0.0) hold_pose_.linear() = (Eigen::AngleAxisd(w.norm() * dt, w.normalized()) * hold_pose_.linear()).eval();
+    jog_ff_.v *= scale;  // what was executed: the next tick ramps on from there
+    jog_ff_.w *= scale;
+  }
 
   world_.setJointVelocityTargets(robot_, qd);
   const int steps = static_cast<int>(std::lround(dt / def_.physics_dt));

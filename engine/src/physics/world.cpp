@@ -320,6 +320,35 @@ int PhysicsWorld::addStaticBox(const std::string& name, const Eigen::Vector3d& s
 int PhysicsWorld::staticBodyCount() const { return impl_->static_count; }
 int PhysicsWorld::bodyCount() const { return static_cast<int>(impl_->bodies.size()); }
 
+std::vector<Contact> PhysicsWorld::contacts() const {
+  constexpr double kTouching = 1e-4;  // m: closest points this near count as touching
+  auto nameOf = [&](const btCollisionObject* o) -> std::string {
+    if (const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(o)) {
+      for (const Impl::Robot& r : impl_->robots)
+        if (r.body.get() == col->m_multiBody) return r.model->links[static_cast<size_t>(col->m_link + 1)].name;
+      return "robot";
+    }
+    for (size_t i = 0; i < impl_->bodies.size(); ++i)
+      if (impl_->bodies[i].get() == o) return impl_->body_names[i];
+    return "?";
+  };
+  std::vector<Contact> out;
+  btCollisionDispatcher& d = impl_->dispatcher;
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+    int deepest = -1;
+    for (int k = 0; k < m->getNumContacts(); ++k)
+      if (m->getContactPoint(k).getDistance() < kTouching &&
+          (deepest < 0 || m->getContactPoint(k).getDistance() < m->getContactPoint(deepest).getDistance()))
+        deepest = k;
+    if (deepest < 0) continue;
+    const btManifoldPoint& p = m->getContactPoint(deepest);
+    const btVector3 a = p.getPositionWorldOnA();
+    out.push_back({nameOf(m->getBody0()), nameOf(m->getBody1()), Eigen::Vector3d(a.x(), a.y(), a.z()), -p.getDistance()});
+  }
+  return out;
+}
+
 void PhysicsWorld::step(double dt) {
   for (size_t ri = 0; ri < impl_->robots.size(); ++ri) {
     Impl::Robot& r = impl_->robots[ri];
