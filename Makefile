@@ -17,10 +17,13 @@ configure: $(BUILD)/CMakeCache.txt
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Set-up, Release build, default headless session and its summary.
+# Set-up, Release build, the default scene's summary, then the default headless meal
+# (scripts/scenarios/lunch.lua) with its summary; its report, trace and key log go to build/.
 demo: setup
 	@$(MAKE) --no-print-directory build
 	@$(BUILD)/bin/feedsim demo
+	@echo
+	@$(BUILD)/bin/feedsim run scripts/scenarios/lunch.lua --report $(BUILD)/lunch.json --trace $(BUILD)/lunch.csv --keys-out $(BUILD)/lunch.keys
 
 # Set-up, build, every test through CTest.
 test: setup

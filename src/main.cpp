@@ -18,6 +18,8 @@ const Command kCommands[] = {
     {"fk", feedsim::cli::cmdFk, "forward kinematics from the Bullet multibody"},
     {"demo", feedsim::cli::cmdDemo, "load the default scene and print its summary"},
     {"motion", feedsim::cli::cmdMotion, "run one scoop or one regroup arc headless, with a trace"},
+    {"run", feedsim::cli::cmdRun, "run a scenario script (a simulated user) headless: report, trace, key log"},
+    {"replay", feedsim::cli::cmdReplay, "replay a key log (.keys) headless, with the same outputs as run"},
     {"plot", feedsim::cli::cmdPlot, "plot the scoop curve (paper Fig. 1) with an executed trace, as SVG"},
 };
 

@@ -133,6 +133,10 @@ TEST_F(BadScene, LimitsAndUserSettingsAreReadAndChecked) {
   expectError("return { user = { mode = 'press' } }", "s.lua: user.mode must be \"hold\" or \"toggle\" (got \"press\")");
   expectError("return { user = { vertical_tolerance_deg = 95 } }", "s.lua: user.vertical_tolerance_deg must be in (0, 90)");
   expectError("return { user = { mouth_height = -1 } }", "s.lua: user.mouth_height must be > 0");
+  expectError("return { user = { jog_frame = 'base' } }", "s.lua: user.jog_frame must be \"tool\" or \"world\" (got \"base\")");
+  expectError("return { user = { regroup_passes = 0 } }", "s.lua: user.regroup_passes must be in 1..5");
+  expectError("return { user = { scoop_spacing = 0 } }", "s.lua: user.scoop_spacing must be > 0");
+  expectError("return { user = { regroup_clearance = -0.01 } }", "s.lua: user.regroup_clearance must be >= 0 (m)");
   // The default scene says what the defaults are.
   auto d = loadSceneFile(defaultScenePath());
   ASSERT_TRUE(d) << d.error().message;

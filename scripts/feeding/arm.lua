@@ -1,11 +1,15 @@
 -- The arm interface of the feeding sequencer: the engine's arm_* bindings gathered in one table
 -- (engine/src/lua/arm_bindings.cpp). Motions answer true, or false and the refusal message.
 --   arm.move_to{tool = "spoon"|"pusher", xyz = {x, y, z}, rpy = {r, p, y}?, speed = m/s?}
---   arm.scoop{at = {x, y, z}, heading_deg = deg, speed = m/s?}       -- eq. 9, then a straight lift
---   arm.regroup{centre = {x, y, z}, radius = m, start_deg = deg, direction = "ccw"|"cw", speed = m/s?}
+--   arm.scoop{at = {x, y, z}, heading_deg = deg, speed = m/s?, approach_speed = m/s?, approach_only = bool?}
+--                                                                     -- eq. 9, then a straight lift
+--   arm.regroup{centre = {x, y, z}, radius = m, start_deg = deg, direction = "ccw"|"cw", speed = m/s?,
+--               approach_speed = m/s?, approach_only = bool?}                                -- eqs. 10-11 (no approach when already at the start)
 --   arm.jog{v = {..}?, w = {..}?, frame = "tool"|"world"?}            -- zero twist: hold
 --   arm.pause(), arm.resume(), arm.stop(reason?)
 --   arm.busy(), arm.paused(), arm.state()                              -- "approach", "scoop", ..., "hold"
+--   arm.at_rest()                                                      -- nothing moves (idle, or paused and stopped)
+--   arm.stop_reason() -> why the last motion ended early, or nil;  arm.base() -> {x, y, z} of the arm's base
 --   arm.tip(tool?) -> {xyz = {..}, forward = {..}, up = {..}, rpy = {..}}  (world frame, m, rad)
 return {
   move_to = arm_move_to,
@@ -19,4 +23,7 @@ return {
   paused = arm_paused,
   state = arm_state,
   tip = arm_tip,
+  stop_reason = arm_stop_reason,
+  base = arm_base,
+  at_rest = arm_at_rest,
 }

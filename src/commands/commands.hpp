@@ -9,5 +9,7 @@ int cmdFk(int argc, const char* const* argv, int first);
 int cmdDemo(int argc, const char* const* argv, int first);
 int cmdPlot(int argc, const char* const* argv, int first);
 int cmdMotion(int argc, const char* const* argv, int first);
+int cmdRun(int argc, const char* const* argv, int first);
+int cmdReplay(int argc, const char* const* argv, int first);
 
 }  // namespace feedsim::cli

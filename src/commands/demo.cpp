@@ -1,5 +1,5 @@
 // feedsim demo [SCENE.lua]: loads a scene (default: assets/scenes/default.lua) into Bullet and
-// prints its summary. Until the feeding mode exists (issue 4) this is what `make demo` runs.
+// prints its summary; `make demo` runs it before the default meal (scripts/scenarios/lunch.lua).
 #include <cmath>
 #include <cstdio>
 #include <iostream>

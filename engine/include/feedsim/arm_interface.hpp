@@ -3,6 +3,7 @@
 // (SimArm); a real arm could implement it too. Frames: world, z up; m, rad, s.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -31,8 +32,12 @@ class ArmInterface {
   virtual void jog(const Twist& twist, TwistFrame frame) = 0;
   virtual bool busy() const = 0;                // a motion is queued or running
   virtual bool paused() const = 0;
+  virtual bool atRest() const = 0;              // nothing moves (idle, or paused and stopped)
   virtual std::string state() const = 0;        // running segment ("approach", "scoop", ...) or "hold"
   virtual Result<Eigen::Isometry3d> tipPose(const std::string& tool) const = 0;  // T_world_tip now
+  // Why the last motion ended early (singularity, joint limit, tracking error, stop()), if it did.
+  virtual std::optional<std::string> stopReason() const = 0;
+  virtual Eigen::Vector3d basePosition() const = 0;  // the arm's base (root) in the world (m)
 };
 
 // The simulated arm: the interface on an ArmController.
@@ -48,8 +53,11 @@ class SimArm : public ArmInterface {
   void jog(const Twist& twist, TwistFrame frame) override { c_.commandTwist(twist, frame); }
   bool busy() const override { return c_.busy(); }
   bool paused() const override { return c_.paused(); }
+  bool atRest() const override { return c_.atRest(); }
   std::string state() const override { return c_.state(); }
   Result<Eigen::Isometry3d> tipPose(const std::string& tool) const override { return c_.toolTipPose(tool); }
+  std::optional<std::string> stopReason() const override { return c_.stopReason(); }
+  Eigen::Vector3d basePosition() const override { return c_.rootPose().translation(); }
 
  private:
   ArmController& c_;

@@ -19,6 +19,7 @@ struct ScoopPlan {
   Eigen::Vector3d heading = Eigen::Vector3d::UnitX();   // scoop direction, horizontal
   motion::ScoopDef scoop;                               // curve, speed, lift
   double approach_speed = 0.15;                         // m/s, for the move to the start
+  bool approach_only = false;                           // plan only the approach (the eating cycle's step 1)
 };
 
 // The scoop's start frame C: origin `at`, z along `heading`, y up.
@@ -30,8 +31,9 @@ Eigen::Isometry3d scoopFrame(const ScoopPlan& plan);
 Eigen::Vector3d defaultScoopHeading(const Eigen::Vector3d& at, const Eigen::Vector3d& arm_base,
                                     const Eigen::Vector3d& mouth);
 
-// Motions "approach" (straight line to the start pose), "scoop" (the curve, interrupted where
-// the spoon is level), "lift" (straight up by scoop.lift, orientation unchanged), for the spoon.
+// Motions "approach" (straight line to the start pose; none when the spoon is already there,
+// within 2 mm and 2 deg), "scoop" (the curve, interrupted where the spoon is level), "lift"
+// (straight up by scoop.lift, orientation unchanged), for the spoon.
 // Errors name the bad parameter.
 Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const ScoopPlan& plan);
 
@@ -43,10 +45,11 @@ struct RegroupPlan {
   motion::RegroupDef regroup;          // radius, speed, direction
   double approach_speed = 0.15;        // m/s
   double approach_height = 0.05;       // m: the pusher comes down onto the start from this high
+  bool approach_only = false;          // plan only the approach (Gather's "go to the bottom of the plate")
 };
 
-// Motions "approach" (above the start, then down), "regroup" (the arc, lasting pi R / v) and
-// "lift" (straight up), for the pusher.
+// Motions "approach" (above the start, then down; none when the pusher is already there),
+// "regroup" (the arc, lasting pi R / v) and "lift" (straight up), for the pusher.
 Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan);
 
 // The regroup direction (+1 counter-clockwise seen from above) that sweeps the user's left half

@@ -9,8 +9,11 @@
 //   # feedsim keys
 //   # scene: assets/scenes/default.lua
 //   # seed: 1
-// `# scene: ` and `# seed: ` lines among the comments before the first event are read into the
-// log (seed: a non-negative integer); later comments are plain comments.
+//   # set: user.mode = "toggle"       (scene settings the run used, in order; any number)
+//   # duration: 42.5                   (simulated seconds the run lasted)
+// `# scene: `, `# seed: `, `# set: ` and `# duration: ` lines among the comments before the
+// first event are read into the log (seed: a non-negative integer; duration: a time >= 0);
+// later comments are plain comments.
 // Errors read "FILE:LINE: message", e.g. "lunch.keys:3: unknown key 'eta' (did you mean 'eat'?)".
 #pragma once
 
@@ -44,6 +47,8 @@ inline constexpr Key kAllKeys[] = {Key::Eat,      Key::Gather,   Key::Record,   
 const char* keyName(Key key);
 // The key named `name` (exact, case-sensitive), or nullopt.
 std::optional<Key> keyFromName(std::string_view name);
+// "unknown key 'eta' (did you mean 'eat'?)": the message for a name that is no key.
+std::string unknownKeyMessage(std::string_view name);
 // True for the 12 jog keys.
 bool isJog(Key key);
 // Unit twist of a jog key in the world frame: (vx, vy, vz, wx, wy, wz), one entry +-1 with the
@@ -65,15 +70,21 @@ struct KeyLog {
   std::vector<KeyEvent> events;       // non-decreasing t
   std::optional<std::string> scene;   // "# scene: " header: scene file as written (one line, trimmed)
   std::optional<std::uint64_t> seed;  // "# seed: " header
-  // Same events (see KeyEvent::operator==), scene and seed.
-  bool operator==(const KeyLog& o) const = default;
+  std::vector<std::string> settings;  // "# set: " headers, as written ("FIELD = VALUE", trimmed)
+  std::vector<int> setting_lines;     // their 1-based lines (0 if not read); not compared by ==
+  std::optional<double> duration;     // "# duration: " header (s)
+  // Same events (see KeyEvent::operator==), scene, seed, settings and duration.
+  bool operator==(const KeyLog& o) const {
+    return events == o.events && scene == o.scene && seed == o.seed && settings == o.settings && duration == o.duration;
+  }
 };
 
 // Parses .keys text; `source` names it in errors ("source:LINE: message").
 Result<KeyLog> parseKeys(const std::string& text, const std::string& source);
 // Reads and parses a .keys file; a missing/unreadable file is "PATH: cannot read key log".
 Result<KeyLog> loadKeysFile(const std::string& path);
-// Writes `log` as .keys text: "# feedsim keys", "# scene: ..." and "# seed: ..." when set, then
+// Writes `log` as .keys text: "# feedsim keys", "# scene: ...", "# seed: ...", "# set: ..." and
+// "# duration: ..." when set, then
 // one "TIME KEY ACTION" line per event, times as shortest round-trip text, so that
 // parseKeys(formatKeys(log)) == log bit for bit. Precondition: `log` is valid (what parseKeys
 // accepts: finite non-decreasing times >= 0, no double press or stray release, scene a

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -53,6 +55,16 @@ struct UserDef {
   double mouth_slow_speed = 0.06;     // m/s: speed on the last mouth_slow_radius of the way to the mouth
   double mouth_slow_radius = 0.10;    // m
   std::string profile;                // user profile file (the recorded mouth is saved and reused); empty = none
+  std::string jog_frame = "tool";     // jog keys move along the "tool" frame's axes (as Kinova's joystick) or the "world" axes
+  double jog_speed = 0.05;            // m/s of a linear jog key
+  double jog_angular_speed = 0.35;    // rad/s of an angular jog key
+  double move_speed = 0.15;           // m/s cap of the sequencer's moves (to the plate, to the mouth, to the bottom); the limits still apply
+  double scoop_spacing = 0.02;        // m between successive scoop targets (the sideways pattern of Fig. 2)
+  double scoop_margin = 0.035;        // m: scoop targets stay this far inside the plate's inner radius
+  double regroup_clearance = 0.03;    // m: the regroup arc's radius is the plate's inner radius minus this
+  double regroup_speed = 0.05;        // m/s along the regroup arc
+  int regroup_passes = 1;             // regroup sequences per third Gather press; extra passes shrink the radius (Section VII.A)
+  double regroup_pass_step = 0.015;   // m: radius decrease of each extra pass
 };
 
 struct SceneDef {
@@ -74,10 +86,27 @@ struct SceneDef {
   Eigen::Isometry3d mouthPose() const { return head.pose.transform() * head.mouth.transform(); }
 };
 
+// One scene field set from outside the scene file: a scenario's set_scene(), a key log's
+// "# set:" header. `field` is the dotted path of the scene table ("user.mode", "plate.pose.xyz").
+struct SceneSetting {
+  using Value = std::variant<double, bool, std::string, std::vector<double>>;
+  std::string field;
+  Value value;
+  bool operator==(const SceneSetting&) const = default;
+};
+// "FIELD = LITERAL" with LITERAL as Lua text: 0.13, true, "toggle", {0.5, 0, 0.75} (numbers
+// shortest round-trip, so parseSceneSetting(formatSceneSetting(s)) == s bit for bit).
+std::string formatSceneSetting(const SceneSetting& setting);
+// Parses "FIELD = LITERAL"; errors say what is wrong ("expected FIELD = VALUE", "bad value ...").
+Result<SceneSetting> parseSceneSetting(std::string_view text);
+
 // Reads a scene file. Errors: "scene.lua:12: syntax error ..." for Lua errors,
 // "scene.lua: plate.inner_radius must be > 0 (got -1)" for bad fields, and unknown fields are
 // errors ("scene.lua: unknown field 'plate.raduis'").
 Result<SceneDef> loadSceneFile(const std::string& path);
+// The same with `settings` applied, in order, to the file's table before it is checked; a
+// setting through a field that is not a table is an error naming it.
+Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneSetting>& settings);
 
 // The project's default scene, assets/scenes/default.lua.
 std::string defaultScenePath();

@@ -17,6 +17,11 @@
 
 namespace feedsim {
 
+// The header line for `nq` joints plus `extra` column names, with its newline.
+std::string traceHeader(int nq, const std::vector<std::string>& extra = {});
+// One row as a CSV line with its newline; `extra` values follow the standard columns.
+std::string traceLine(const TraceRow& row, const std::vector<std::string>& extra = {});
+
 class TraceWriter {
  public:
   // Opens `path` and writes the header for `nq` joints plus `extra` column names.
@@ -31,6 +36,5 @@ class TraceWriter {
   std::ofstream out_;
   std::string path_;
 };
-
 
 }  // namespace feedsim

@@ -99,7 +99,7 @@ std::optional<double> parseTime(std::string_view s) {
   return v + 0.0;
 }
 
-// Header comments: "# scene: X" and "# seed: N" before the first event. Returns an error
+// Header comments: "# scene: X", "# seed: N", "# set: F = V", "# duration: T" before the first event. Returns an error
 // message, or "" (also for ordinary comments).
 std::string readHeader(std::string_view comment, KeyLog& log, int line, int& scene_line, int& seed_line) {
   auto value = [&](std::string_view prefix) -> std::optional<std::string_view> {
@@ -121,6 +121,15 @@ std::string readHeader(std::string_view comment, KeyLog& log, int line, int& sce
       return "bad seed '" + std::string(*seed) + "' (expected a non-negative integer)";
     log.seed = v;
     seed_line = line;
+  } else if (const auto set = value("# set:")) {
+    if (set->empty() || set->find('=') == std::string_view::npos) return "expected '# set: FIELD = VALUE'";
+    log.settings.emplace_back(*set);
+    log.setting_lines.push_back(line);
+  } else if (const auto duration = value("# duration:")) {
+    if (log.duration) return "second '# duration:' header";
+    const auto d = parseTime(*duration);
+    if (!d || *d < 0.0) return "bad duration '" + std::string(*duration) + "' (expected seconds >= 0)";
+    log.duration = *d;
   }
   return "";
 }
@@ -134,6 +143,8 @@ std::optional<Key> keyFromName(std::string_view name) {
     if (name == k.name) return k.key;
   return std::nullopt;
 }
+
+std::string unknownKeyMessage(std::string_view name) { return unknownKey(name); }
 
 bool isJog(Key key) { return info(key).axis >= 0; }
 
@@ -196,6 +207,8 @@ std::string formatKeys(const KeyLog& log) {
   std::string out = "# feedsim keys\n";
   if (log.scene) out += "# scene: " + *log.scene + "\n";
   if (log.seed) out += "# seed: " + std::to_string(*log.seed) + "\n";
+  for (const std::string& setting : log.settings) out += "# set: " + setting + "\n";
+  if (log.duration) out += "# duration: " + shortestNumber(*log.duration) + "\n";
   for (const KeyEvent& e : log.events)
     out += shortestNumber(e.t) + " " + keyName(e.key) + (e.down ? " down\n" : " up\n");
   return out;

@@ -2,21 +2,15 @@
 
 namespace feedsim {
 
-Result<std::unique_ptr<TraceWriter>> TraceWriter::open(const std::string& path, int nq,
-                                                        const std::vector<std::string>& extra) {
-  auto w = std::unique_ptr<TraceWriter>(new TraceWriter());
-  w->path_ = path;
-  w->out_.open(path, std::ios::binary | std::ios::trunc);
-  if (!w->out_) return fail(path, "cannot write trace file");
+std::string traceHeader(int nq, const std::vector<std::string>& extra) {
   std::string header = "t,state";
   for (int i = 1; i <= nq; ++i) header += ",q" + std::to_string(i);
   header += ",tip_x,tip_y,tip_z,tip_qx,tip_qy,tip_qz,tip_qw,tool";
   for (const auto& e : extra) header += "," + e;
-  w->out_ << header << "\n";
-  return w;
+  return header + "\n";
 }
 
-void TraceWriter::write(const TraceRow& row, const std::vector<std::string>& extra) {
+std::string traceLine(const TraceRow& row, const std::vector<std::string>& extra) {
   std::string line = shortestNumber(row.t) + "," + row.state;
   for (int i = 0; i < row.q.size(); ++i) line += "," + shortestNumber(row.q[i]);
   const Eigen::Vector3d p = row.tip.translation();
@@ -26,8 +20,20 @@ void TraceWriter::write(const TraceRow& row, const std::vector<std::string>& ext
   for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) line += "," + shortestNumber(v);
   line += "," + row.tool;
   for (const auto& e : extra) line += "," + e;
-  out_ << line << "\n";
+  return line + "\n";
 }
+
+Result<std::unique_ptr<TraceWriter>> TraceWriter::open(const std::string& path, int nq,
+                                                        const std::vector<std::string>& extra) {
+  auto w = std::unique_ptr<TraceWriter>(new TraceWriter());
+  w->path_ = path;
+  w->out_.open(path, std::ios::binary | std::ios::trunc);
+  if (!w->out_) return fail(path, "cannot write trace file");
+  w->out_ << traceHeader(nq, extra);
+  return w;
+}
+
+void TraceWriter::write(const TraceRow& row, const std::vector<std::string>& extra) { out_ << traceLine(row, extra); }
 
 Status TraceWriter::close() {
   out_.flush();

@@ -8,6 +8,7 @@
 
 #include "feedsim/rpy.hpp"
 #include "lua/guarded.hpp"
+#include "lua/values.hpp"
 
 namespace feedsim::lua {
 namespace {
@@ -45,20 +46,31 @@ Result<std::string> text(lua_State* L, const char* fn, const char* key, const st
 
 Result<Eigen::Vector3d> vec3(lua_State* L, const char* fn, const char* key, std::optional<Eigen::Vector3d> fallback) {
   const int t = rawField(L, 1, key);
-  if (t == LUA_TNIL && fallback) {
-    lua_pop(L, 1);
-    return *fallback;
-  }
-  Eigen::Vector3d v;
-  bool ok = t == LUA_TTABLE && lua_rawlen(L, -1) == 3;
-  for (int i = 0; ok && i < 3; ++i) {
-    ok = lua_rawgeti(L, -1, i + 1) == LUA_TNUMBER;
-    v[i] = lua_tonumber(L, -1);
-    lua_pop(L, 1);
-  }
+  const std::optional<Eigen::Vector3d> v = toVec3(L, -1);
   lua_pop(L, 1);
-  if (!ok || !v.allFinite()) return Error{std::string(fn) + ": field '" + key + "' must be {x, y, z} (3 finite numbers)"};
+  if (t == LUA_TNIL && fallback) return *fallback;
+  if (!v) return Error{std::string(fn) + ": field '" + key + "' must be {x, y, z} (3 finite numbers)"};
+  return *v;
+}
+
+Result<bool> flag(lua_State* L, const char* fn, const char* key) {
+  const int t = rawField(L, 1, key);
+  const bool v = lua_toboolean(L, -1);
+  lua_pop(L, 1);
+  if (t != LUA_TNIL && t != LUA_TBOOLEAN) return Error{std::string(fn) + ": field '" + key + "' must be true or false"};
   return v;
+}
+
+// The approach fields both plans share: approach_only, approach_speed.
+template <typename Plan>
+Status readApproach(lua_State* L, const char* fn, Plan& plan) {
+  auto only = flag(L, fn, "approach_only");
+  if (!only) return only.error();
+  auto speed = number(L, fn, "approach_speed", plan.approach_speed);
+  if (!speed) return speed.error();
+  plan.approach_only = only.value();
+  plan.approach_speed = speed.value();
+  return std::nullopt;
 }
 
 // true, or false and the message: a refused motion is an answer, not a script error.
@@ -67,14 +79,6 @@ int pushStatus(lua_State* L, const Status& s) {
   if (!s) return 1;
   lua_pushstring(L, s->message.c_str());
   return 2;
-}
-
-void pushVec(lua_State* L, const Eigen::Vector3d& v) {
-  lua_createtable(L, 3, 0);
-  for (int i = 0; i < 3; ++i) {
-    lua_pushnumber(L, v[i]);
-    lua_rawseti(L, -2, i + 1);
-  }
 }
 
 Result<int> moveTo(lua_State* L) {
@@ -113,6 +117,7 @@ Result<int> scoop(lua_State* L) {
   plan.at = at.value();
   plan.heading = Eigen::Vector3d(std::cos(heading.value() * M_PI / 180.0), std::sin(heading.value() * M_PI / 180.0), 0.0);
   plan.scoop.speed = speed.value();
+  if (Status s = readApproach(L, fn, plan)) return *s;
   return pushStatus(L, armOf(L).scoop(plan));
 }
 
@@ -137,6 +142,7 @@ Result<int> regroup(lua_State* L) {
   plan.phi0 = start.value() * M_PI / 180.0;
   plan.regroup.direction = dir.value() == "ccw" ? 1 : -1;
   plan.regroup.speed = speed.value();
+  if (Status s = readApproach(L, fn, plan)) return *s;
   return pushStatus(L, armOf(L).regroup(plan));
 }
 
@@ -181,8 +187,27 @@ Result<int> paused(lua_State* L) {
   return 1;
 }
 
+Result<int> atRest(lua_State* L) {
+  lua_pushboolean(L, armOf(L).atRest());
+  return 1;
+}
+
 Result<int> state(lua_State* L) {
   lua_pushstring(L, armOf(L).state().c_str());
+  return 1;
+}
+
+Result<int> stopReason(lua_State* L) {
+  const auto reason = armOf(L).stopReason();
+  if (reason)
+    lua_pushstring(L, reason->c_str());
+  else
+    lua_pushnil(L);
+  return 1;
+}
+
+Result<int> base(lua_State* L) {
+  pushVec3(L, armOf(L).basePosition());
   return 1;
 }
 
@@ -194,13 +219,13 @@ Result<int> tip(lua_State* L) {
   const Eigen::Matrix3d& R = T->linear();
   const Eigen::Vector3d rpy = rpyFromRotation(R);
   lua_createtable(L, 0, 4);
-  pushVec(L, T->translation());
+  pushVec3(L, T->translation());
   lua_setfield(L, -2, "xyz");
-  pushVec(L, R.col(2));
+  pushVec3(L, R.col(2));
   lua_setfield(L, -2, "forward");
-  pushVec(L, R.col(1));
+  pushVec3(L, R.col(1));
   lua_setfield(L, -2, "up");
-  pushVec(L, rpy);
+  pushVec3(L, rpy);
   lua_setfield(L, -2, "rpy");
   return 1;
 }
@@ -212,7 +237,8 @@ Status bindArm(LuaState& lua, ArmInterface& arm) {
       {"arm_move_to", guarded<&moveTo>}, {"arm_scoop", guarded<&scoop>},   {"arm_regroup", guarded<&regroup>},
       {"arm_jog", guarded<&jog>},        {"arm_pause", guarded<&pause>},   {"arm_resume", guarded<&resume>},
       {"arm_stop", guarded<&stop>},      {"arm_busy", guarded<&busy>},     {"arm_paused", guarded<&paused>},
-      {"arm_state", guarded<&state>},    {"arm_tip", guarded<&tip>}};
+      {"arm_state", guarded<&state>},    {"arm_tip", guarded<&tip>},       {"arm_stop_reason", guarded<&stopReason>},
+      {"arm_base", guarded<&base>},      {"arm_at_rest", guarded<&atRest>}};
   for (const auto& [name, f] : fns)
     if (Status s = lua.setFunction(name, f, &arm)) return s;
   return std::nullopt;

@@ -74,7 +74,7 @@ Status LuaState::call(int nargs, int nresults, long long budget) {
   return std::nullopt;
 }
 
-Status LuaState::run(const char* text, size_t size, const std::string& chunkname, int nresults, long long budget) {
+Status LuaState::loadChunk(const char* text, size_t size, const std::string& chunkname) {
   if (init_) return init_;
   // lua_load is protected inside Lua: it returns an error instead of raising.
   if (luaL_loadbufferx(L_, text, size, ("@" + chunkname).c_str(), "t") != LUA_OK) {
@@ -83,10 +83,16 @@ Status LuaState::run(const char* text, size_t size, const std::string& chunkname
     if (message.rfind("attempt to load", 0) == 0) message = chunkname + ": " + message;  // binary chunk
     return Error{message};
   }
+  return std::nullopt;
+}
+
+Status LuaState::run(const char* text, size_t size, const std::string& chunkname, int nresults, long long budget) {
+  if (Status s = loadChunk(text, size, chunkname)) return s;
   return call(0, nresults, budget);
 }
 
-Status LuaState::runFile(const std::string& path, int nresults, long long budget) {
+Status LuaState::loadFile(const std::string& path) {
+  if (init_) return init_;
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail(path, "cannot open file");
   std::stringstream ss;
@@ -96,7 +102,12 @@ Status LuaState::runFile(const std::string& path, int nresults, long long budget
   bool known = false;
   for (const auto& d : rt_.script_dirs) known = known || d == dir;
   if (!known) rt_.script_dirs.push_back(dir);
-  return run(text.data(), text.size(), path, nresults, budget);
+  return loadChunk(text.data(), text.size(), path);
+}
+
+Status LuaState::runFile(const std::string& path, int nresults, long long budget) {
+  if (Status s = loadFile(path)) return s;
+  return call(0, nresults, budget);
 }
 
 Status LuaState::runString(const std::string& code, const std::string& chunkname, int nresults, long long budget) {

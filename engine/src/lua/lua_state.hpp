@@ -30,6 +30,9 @@ class LuaState {
   // Runs the text file `path` (chunk "@path"; its folder becomes a require root), leaving
   // `nresults` values on the stack (LUA_MULTRET: all). Errors: "path:line: message" + traceback.
   Status runFile(const std::string& path, int nresults, long long budget = kDefaultBudget);
+  // Loads text file `path` as a function (chunk "@path") onto the stack without running it; its
+  // folder becomes a require root. Errors: "path:line: syntax error ...", "path: cannot open file".
+  Status loadFile(const std::string& path);
   // Runs `code` as the text chunk "@chunkname" (so errors read "chunkname:line: ...").
   Status runString(const std::string& code, const std::string& chunkname, int nresults,
                    long long budget = kDefaultBudget);
@@ -42,7 +45,9 @@ class LuaState {
   Status setFunction(const char* name, lua_CFunction f, void* context = nullptr);
 
  private:
-  // Loads a text chunk, then calls it; `chunkname` is without the '@'.
+  // Loads a text chunk (the function is left on the stack); `chunkname` is without the '@'.
+  Status loadChunk(const char* text, size_t size, const std::string& chunkname);
+  // Loads a text chunk, then calls it.
   Status run(const char* text, size_t size, const std::string& chunkname, int nresults, long long budget);
   Runtime rt_;
   lua_State* L_;

@@ -44,4 +44,16 @@ int messageHandler(lua_State* L) {
   return 1;
 }
 
+int coroutineTraceback(lua_State* L) {
+  lua_State* co = lua_tothread(L, 1);
+  const char* msg = lua_tostring(L, 2);
+  if (!msg) msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 2));
+  if (!co || std::strstr(msg, kTraceback)) {
+    lua_pushstring(L, msg);
+    return 1;
+  }
+  luaL_traceback(L, co, withHint(L, msg), 0);
+  return 1;
+}
+
 }  // namespace feedsim::lua

@@ -15,6 +15,12 @@ Eigen::Isometry3d raised(Eigen::Isometry3d T, double height) {
   return T;
 }
 
+// Already at the start of a motion: no approach is planned (2 mm, 2 deg).
+bool near(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const double angle = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+  return (a.translation() - b.translation()).norm() < 0.002 && angle < 2.0 * M_PI / 180.0;
+}
+
 motion::MotionLimits limitsOf(const ArmController& arm) {
   const ControlLimits& l = arm.def().limits;
   return {l.linear_speed, l.angular_speed, l.linear_accel, l.angular_accel};
@@ -51,7 +57,9 @@ Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const Sc
   if (arm.busy()) return Error{"scoop: plan it while the arm is idle"};
   const Eigen::Isometry3d from = arm.toolTipPose("spoon").value();
   std::vector<motion::Motion> out;
-  out.push_back(motion::makeMotion("approach", "spoon", motion::linePath(from, start), plan.approach_speed, lim));
+  if (!near(from, start))
+    out.push_back(motion::makeMotion("approach", "spoon", motion::linePath(from, start), plan.approach_speed, lim));
+  if (plan.approach_only) return out;
   out.push_back(motion::makeMotion("scoop", "spoon", path, plan.scoop.speed, lim));
   out.push_back(motion::makeMotion("lift", "spoon", motion::linePath(end, raised(end, plan.scoop.lift)), 0.05, lim));
   return out;
@@ -84,8 +92,11 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   auto timed = motion::makeTimedMotion("regroup", "pusher", arc, motion::regroupDuration(plan.regroup), lim);
   if (!timed) return timed.error();
   std::vector<motion::Motion> out;
-  out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(from, above), plan.approach_speed, lim));
-  out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(above, start), 0.05, lim));
+  if (!near(from, start)) {
+    out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(from, above), plan.approach_speed, lim));
+    out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(above, start), 0.05, lim));
+  }
+  if (plan.approach_only) return out;
   out.push_back(timed.value());
   out.push_back(motion::makeMotion("lift", "pusher", motion::linePath(end, raised(end, plan.approach_height)), 0.05, lim));
   return out;

@@ -4,6 +4,7 @@
 #include "feedsim/rpy.hpp"
 #include "feedsim/scene.hpp"
 #include "lua/lua_state.hpp"
+#include "lua/scene_setting_lua.hpp"
 #include "lua/table_reader.hpp"
 
 namespace fs = std::filesystem;
@@ -89,7 +90,24 @@ Status readScene(TableReader& t, SceneDef& s) {
           return a.invalid("vertical_tolerance_deg", "must be in (0, 90)");
         if (!(u.mouth_slow_speed > 0.0)) return a.invalid("mouth_slow_speed", "must be > 0 (m/s)");
         if (!(u.mouth_slow_radius >= 0.0)) return a.invalid("mouth_slow_radius", "must be >= 0 (m)");
-        return a.string("profile", u.profile);
+        if (Status e2 = a.string("profile", u.profile)) return e2;
+        if (Status e2 = a.string("jog_frame", u.jog_frame)) return e2;
+        if (u.jog_frame != "tool" && u.jog_frame != "world")
+          return a.invalid("jog_frame", "must be \"tool\" or \"world\" (got \"" + u.jog_frame + "\")");
+        for (auto [key, field] : {std::pair{"jog_speed", &u.jog_speed}, std::pair{"jog_angular_speed", &u.jog_angular_speed},
+                                  std::pair{"move_speed", &u.move_speed}, std::pair{"scoop_spacing", &u.scoop_spacing},
+                                  std::pair{"regroup_speed", &u.regroup_speed}}) {
+          if (Status e2 = a.number(key, *field)) return e2;
+          if (!(*field > 0.0)) return a.invalid(key, "must be > 0");
+        }
+        for (auto [key, field] : {std::pair{"scoop_margin", &u.scoop_margin}, std::pair{"regroup_clearance", &u.regroup_clearance},
+                                  std::pair{"regroup_pass_step", &u.regroup_pass_step}}) {
+          if (Status e2 = a.number(key, *field)) return e2;
+          if (!(*field >= 0.0)) return a.invalid(key, "must be >= 0 (m)");
+        }
+        if (Status e2 = a.integer("regroup_passes", u.regroup_passes)) return e2;
+        if (u.regroup_passes < 1 || u.regroup_passes > 5) return a.invalid("regroup_passes", "must be in 1..5");
+        return std::nullopt;
       }))
     return e;
   if (Status e = t.table("head", [&](TableReader& a) -> Status {
@@ -103,11 +121,15 @@ Status readScene(TableReader& t, SceneDef& s) {
 
 }  // namespace
 
-Result<SceneDef> loadSceneFile(const std::string& path) {
+Result<SceneDef> loadSceneFile(const std::string& path) { return loadSceneFile(path, {}); }
+
+Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneSetting>& settings) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return fail(path, "cannot open scene: file not found");
   lua::LuaState lua;
   if (Status s = lua.runFile(path, 1)) return *s;
+  for (const SceneSetting& setting : settings)
+    if (Status s = lua::applySceneSetting(lua.L(), -1, setting)) return fail(path, s->message);
   SceneDef def;
   def.source = path;
   def.dir = fs::path(path).parent_path().string();

@@ -1,0 +1,54 @@
+// Headless runs of the feeding mode: a scenario script (a simulated user in Lua, see
+// docs/lua-api.md) or a key log (.keys) drives a Session as fast as the machine allows. Both
+// give a RunResult (the report); the same scene, seed and keys give the same trace bytes, and a
+// scenario run's key log (RunResult::keys) replays to the same trace.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "feedsim/keys.hpp"
+#include "feedsim/scene.hpp"
+#include "feedsim/session.hpp"
+
+namespace feedsim {
+
+struct RunOptions {
+  std::string scene;                   // scene file; empty = the scenario's use_scene(), the key log's header, or the default scene
+  std::optional<std::uint64_t> seed;   // overrides the scene's seed
+  std::vector<SceneSetting> settings;  // applied after the scenario's set_scene() calls / the key log's "# set:" lines
+  std::string trace_path;              // trace CSV to write; empty = none
+  bool allow_io = false;               // the scenario is trusted: io, os, require from anywhere
+  double max_time = 3600.0;            // s of simulated time a run may last before it is stopped as an error
+  long long instruction_budget = 50'000'000;  // Lua instructions per call (per tick)
+};
+
+// What a run did: the report's content.
+struct RunResult {
+  std::string source;                  // the scenario or key log
+  std::string scene;                   // scene file used
+  std::uint64_t seed = 0;              // seed used
+  std::vector<SceneSetting> settings;  // every scene setting applied, in order
+  double sim_time = 0.0;               // s of simulated time
+  double wall_time = 0.0;              // s of wall-clock time the run took
+  std::vector<SessionEvent> events;
+  std::vector<std::string> states_visited;
+  SessionRecord record;
+  std::vector<std::string> errors;     // scenario and sequencer errors, with file:line; empty = success
+  std::string trace_sha256;            // of the trace text (also when no trace file was written)
+  KeyLog keys;                         // the key events delivered, with the header that replays them
+  int steps = 0;                       // steps completed ("end" events)
+  int cycles = 0;                      // eating cycles completed (to_mouth ended)
+  bool ok() const { return errors.empty(); }
+};
+
+// Runs scenario script `path`. Errors before the simulation can start (scene, sequencer) and
+// errors of the scenario itself all land in RunResult::errors: the caller always gets a report.
+RunResult runScenario(const std::string& path, const RunOptions& options = {});
+// Replays a key log: events at their times, then until the log's duration (its "# duration:"
+// header) or, without one, until the arm rests after the last event. `source` names the log.
+RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOptions& options = {});
+
+}  // namespace feedsim

@@ -1,0 +1,240 @@
+// Headless runs: a scenario script or a key log driving a Session tick by tick.
+#include "feedsim/run.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "lua/lua_state.hpp"
+#include "lua/scenario_bindings.hpp"
+
+namespace fs = std::filesystem;
+
+namespace feedsim {
+namespace {
+
+constexpr double kSettleTime = 5.0;  // s the arm gets to come to rest after an error
+const char* const kPrelude = FEEDSIM_SOURCE_DIR "/scripts/session/scenario.lua";
+
+// A scene path as written in reports and key logs: project-relative when inside the project.
+std::string displayPath(const std::string& path) {
+  std::error_code ec;
+  const fs::path abs = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  const fs::path root = fs::weakly_canonical(fs::path(FEEDSIM_SOURCE_DIR), ec);
+  const fs::path rel = abs.lexically_relative(root);
+  if (!rel.empty() && *rel.begin() != "..") return rel.string();
+  return abs.string();
+}
+
+// A path written in a scenario or key log: absolute as is; else relative to `dir` when that
+// file exists, else to the project root.
+std::string resolveFrom(const std::string& dir, const std::string& path) {
+  if (fs::path(path).is_absolute()) return path;
+  std::error_code ec;
+  const fs::path local = fs::path(dir) / path;
+  if (fs::exists(local, ec)) return local.lexically_normal().string();
+  return (fs::path(FEEDSIM_SOURCE_DIR) / path).lexically_normal().string();
+}
+
+// Everything one run holds; the scenario's ScenarioHost.
+struct Runner final : lua::ScenarioHost {
+  RunOptions options;
+  RunResult result;
+  std::string scene_path;  // resolved scene file
+  std::string base_dir;    // folder scene paths are relative to (the scenario's or the key log's)
+  std::vector<SceneSetting> settings;
+  std::unique_ptr<Session> session_;
+  bool started = false;
+  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+
+  Status useScene(const std::string& path) override {
+    if (started) return Error{"use_scene: the simulation has started: choose the scene before the first key or wait"};
+    scene_path = resolveFrom(base_dir, path);
+    return std::nullopt;
+  }
+  Status setScene(const SceneSetting& setting) override {
+    if (started) return Error{"set_scene: the simulation has started: set scene fields before the first key or wait"};
+    settings.push_back(setting);
+    return std::nullopt;
+  }
+  Result<std::uint64_t> start() override {
+    if (started) {
+      if (!session_) return Error{"the simulation could not start"};
+      return result.seed;
+    }
+    started = true;
+    for (const SceneSetting& s : options.settings) settings.push_back(s);
+    if (!options.scene.empty()) scene_path = options.scene;
+    if (scene_path.empty()) scene_path = defaultScenePath();
+    result.scene = displayPath(scene_path);
+    result.settings = settings;
+    auto def = loadSceneFile(scene_path, settings);
+    if (!def) return def.error();
+    if (options.seed) def->seed = static_cast<int>(*options.seed);
+    result.seed = static_cast<std::uint64_t>(def->seed);
+    auto scene = compileScene(def.value());
+    if (!scene) return scene.error();
+    SessionOptions so;
+    so.seed = result.seed;
+    so.trace_path = options.trace_path;
+    so.instruction_budget = options.instruction_budget;
+    auto s = Session::create(scene.value(), so);
+    if (!s) return s.error();
+    session_ = std::move(s.value());
+    return result.seed;
+  }
+  Session* session() override { return session_.get(); }
+  void log(const std::string& line) override { std::cout << line << "\n"; }
+
+  void error(const std::string& message) {
+    if (session_)
+      session_->abort(message);
+    else
+      result.errors.push_back(message);
+  }
+
+  // After an error: ticks until the arm rests (at most kSettleTime).
+  void settle() {
+    if (!session_) return;
+    const double end = session_->time() + kSettleTime;
+    while (!session_->atRest() && session_->time() < end) session_->tick();
+  }
+
+  RunResult finish() {
+    if (session_) {
+      if (Status s = session_->finish()) session_->abort(s->message);
+      result.sim_time = session_->time();
+      result.events = session_->events();
+      result.states_visited = session_->statesVisited();
+      result.record = session_->record();
+      for (const auto& e : session_->errors()) result.errors.push_back(e);
+      result.trace_sha256 = session_->traceSha256();
+      result.keys.events = session_->keyEvents();
+    }
+    result.keys.scene = result.scene.empty() ? std::nullopt : std::optional<std::string>(result.scene);
+    result.keys.seed = result.seed;
+    for (const SceneSetting& s : result.settings) result.keys.settings.push_back(formatSceneSetting(s));
+    result.keys.duration = result.sim_time;
+    for (const SessionEvent& e : result.events) {
+      if (e.kind != "end") continue;
+      ++result.steps;
+      if (e.detail == "to_mouth") ++result.cycles;
+    }
+    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return result;
+  }
+};
+
+}  // namespace
+
+RunResult runScenario(const std::string& path, const RunOptions& options) {
+  Runner r;
+  r.options = options;
+  r.result.source = path;
+  r.base_dir = fs::path(path).parent_path().string();
+  lua::SandboxOptions sandbox;
+  sandbox.seed = options.seed.value_or(0);
+  sandbox.allow_io = options.allow_io;
+  sandbox.instruction_budget = options.instruction_budget;
+  lua::LuaState lua(sandbox);
+  lua_State* L = lua.L();
+  int api = LUA_NOREF;
+  auto setup = [&]() -> Status {
+    if (Status s = lua::bindScenario(lua, r)) return s;
+    if (Status s = lua.runFile(kPrelude, 1)) return s;
+    if (lua_type(L, -1) != LUA_TTABLE) return Error{std::string(kPrelude) + ": must return a table"};
+    api = luaL_ref(L, LUA_REGISTRYINDEX);
+    // api.begin(chunk): the scenario's main chunk becomes the coroutine api.step() resumes.
+    lua_rawgeti(L, LUA_REGISTRYINDEX, api);
+    lua_getfield(L, -1, "begin");
+    lua_remove(L, -2);
+    if (Status s = lua.loadFile(path)) {
+      lua_pop(L, 1);
+      return s;
+    }
+    return lua.call(1, 0);
+  };
+  if (Status s = setup()) {
+    r.result.errors.push_back(s->message);
+    return r.finish();
+  }
+  // One resume of the scenario per tick, before the session's tick; it ends when the scenario returns.
+  for (;;) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, api);
+    lua_getfield(L, -1, "step");
+    lua_remove(L, -2);
+    if (Status s = lua.call(0, 1)) {
+      r.error(s->message);
+      break;
+    }
+    const bool done = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    if (!r.started) {
+      if (auto seed = r.start(); !seed) {
+        r.result.errors.push_back(seed.error().message);
+        break;
+      }
+    }
+    if (!r.session_) break;
+    if (done || r.session_->failed()) break;
+    if (r.session_->time() >= options.max_time) {
+      r.error(path + ": the scenario did not end within " + std::to_string(options.max_time) + " s of simulated time");
+      break;
+    }
+    r.session_->tick();
+  }
+  if (r.session_ && r.session_->failed()) r.settle();
+  return r.finish();
+}
+
+RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOptions& options) {
+  Runner r;
+  r.options = options;
+  r.result.source = source;
+  r.base_dir = fs::path(source).parent_path().string();
+  if (log.scene) r.scene_path = resolveFrom(r.base_dir, *log.scene);
+  for (std::size_t i = 0; i < log.settings.size(); ++i) {
+    auto s = parseSceneSetting(log.settings[i]);
+    if (!s) {
+      const int line = i < log.setting_lines.size() ? log.setting_lines[i] : 0;
+      r.result.errors.push_back(line > 0 ? source + ":" + std::to_string(line) + ": " + s.error().message
+                                         : source + ": " + s.error().message);
+      return r.finish();
+    }
+    r.settings.push_back(s.value());
+  }
+  RunOptions opts = options;
+  if (!opts.seed && log.seed) opts.seed = log.seed;
+  r.options = opts;
+  if (auto seed = r.start(); !seed) {
+    r.result.errors.push_back(seed.error().message);
+    return r.finish();
+  }
+  Session& s = *r.session_;
+  std::size_t next = 0;
+  const auto& ev = log.events;
+  const double last = ev.empty() ? 0.0 : ev.back().t;
+  double still_since = -1.0;  // without a duration: the replay ends after kRestTime of the arm holding still
+  constexpr double kRestTime = 0.5;
+  for (;;) {
+    const bool keys_left = next < ev.size();
+    const bool still = s.atRest();
+    still_since = still ? (still_since < 0.0 ? s.time() : still_since) : -1.0;
+    if (log.duration) {
+      if (s.time() >= *log.duration) break;
+    } else if (!keys_left && s.time() >= last && still_since >= 0.0 && s.time() - still_since >= kRestTime) {
+      break;
+    }
+    if (s.failed()) break;
+    if (s.time() >= opts.max_time) {
+      r.error(source + ": the replay did not end within " + std::to_string(opts.max_time) + " s of simulated time");
+      break;
+    }
+    for (; next < ev.size() && ev[next].t <= s.time(); ++next) s.key(ev[next].key, ev[next].down);
+    s.tick();
+  }
+  if (s.failed()) r.settle();
+  return r.finish();
+}
+
+}  // namespace feedsim

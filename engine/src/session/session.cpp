@@ -1,0 +1,223 @@
+// The Session: world + controller + the Lua sequencer, one control tick at a time.
+#include "feedsim/session.hpp"
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+
+#include "feedsim/arm_interface.hpp"
+#include "feedsim/profile.hpp"
+#include "feedsim/sha256.hpp"
+#include "feedsim/trace.hpp"
+#include "lua/arm_bindings.hpp"
+#include "lua/feeding_bindings.hpp"
+#include "lua/lua_state.hpp"
+
+namespace fs = std::filesystem;
+
+namespace feedsim {
+
+constexpr std::size_t kKeyCount = std::size(kAllKeys);
+
+struct Session::Impl final : lua::FeedingHost {
+  SceneModel scene;
+  SessionOptions options;
+  std::unique_ptr<PhysicsWorld> world;
+  SceneBodies bodies;
+  std::unique_ptr<ArmController> controller;
+  std::unique_ptr<SimArm> arm;
+  std::unique_ptr<lua::LuaState> lua;
+  int mode_ref = LUA_NOREF;  // registry reference of the table mode.lua returned
+  bool dead = false;         // the sequencer failed: it is not called again
+  std::string profile_path;  // resolved; empty = none
+  UserProfile user_profile;
+  SessionRecord recorded;
+  std::vector<SessionEvent> events;
+  std::vector<std::string> visited;
+  std::string state = "idle";
+  std::vector<std::string> errors;
+  std::array<bool, kKeyCount> down{};     // as delivered to the sequencer
+  std::array<bool, kKeyCount> queued{};   // as it will be after the pending events
+  std::vector<KeyEvent> pending, delivered;
+  Sha256 hash;
+  std::ofstream trace;
+  bool trace_failed = false;
+  Eigen::Vector3d last_tip = Eigen::Vector3d::Zero();
+  double speed = 0.0;
+
+  // FeedingHost
+  void emit(const std::string& kind, const std::string& detail) override {
+    events.push_back({controller->time(), kind, detail});
+  }
+  double now() const override { return controller->time(); }
+  void setState(const std::string& s) override {
+    state = s;
+    for (const auto& v : visited)
+      if (v == s) return;
+    visited.push_back(s);
+  }
+  const SceneDef& sceneDef() const override { return scene.def; }
+  Eigen::Vector3d armBase() const override { return scene.def.arm.mount.xyz; }
+  const UserProfile& profile() const override { return user_profile; }
+  Status setRecord(const SessionRecord& r, const UserProfile& p) override {
+    recorded = r;
+    if (profile_path.empty() || p == user_profile) return std::nullopt;
+    user_profile = p;
+    return saveProfile(profile_path, p);
+  }
+
+  // An error: kept, reported as an event, and the arm decelerates along its path (as a paused
+  // step does) and holds; the sequencer is not called again.
+  void fail(const std::string& message) {
+    errors.push_back(message);
+    events.push_back({controller->time(), "error", message.substr(0, message.find('\n'))});
+    controller->pause();
+    controller->commandTwist({}, TwistFrame::World);
+    dead = true;
+  }
+
+  // Calls mode[fn](args pushed by `push`) with the budget; a Lua error stops the arm.
+  template <typename Push>
+  void callMode(const char* fn, int nargs, Push push) {
+    if (dead) return;
+    lua_State* L = lua->L();
+    lua_rawgeti(L, LUA_REGISTRYINDEX, mode_ref);
+    lua_pushstring(L, fn);
+    lua_rawget(L, -2);
+    lua_remove(L, -2);
+    push(L);
+    if (Status s = lua->call(nargs, 0)) fail(s->message);
+  }
+
+  void writeRow() {
+    std::vector<std::string> buttons;
+    for (Key k : {Key::Eat, Key::Gather, Key::Record}) buttons.push_back(down[static_cast<std::size_t>(k)] ? "1" : "0");
+    const std::string line = traceLine(controller->traceRow(), buttons);
+    hash.update(line);
+    if (trace.is_open()) {
+      trace << line;
+      trace_failed = trace_failed || !trace;
+    }
+  }
+};
+
+Session::Session(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Session::~Session() = default;
+
+Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const SessionOptions& options) {
+  auto impl = std::make_unique<Impl>();
+  Impl& s = *impl;
+  s.scene = scene;
+  s.options = options;
+  s.world = std::make_unique<PhysicsWorld>();
+  auto bodies = populateWorld(s.scene, *s.world);
+  if (!bodies) return bodies.error();
+  s.bodies = bodies.value();
+  ControllerDef control;
+  control.limits = s.scene.def.limits;
+  s.controller = std::make_unique<ArmController>(*s.world, s.bodies.robot, s.scene.arm, s.scene.def.arm.mount.transform(), control);
+  s.arm = std::make_unique<SimArm>(*s.controller);
+  s.last_tip = s.controller->tipPose().translation();
+
+  const std::string& file = s.scene.def.user.profile;
+  if (!file.empty()) {
+    s.profile_path = fs::path(file).is_absolute() ? file : (fs::path(s.scene.def.dir) / file).lexically_normal().string();
+    auto p = loadProfile(s.profile_path);
+    if (!p) return p.error();
+    s.user_profile = p.value();
+  }
+
+  lua::SandboxOptions sandbox;
+  sandbox.seed = options.seed;
+  sandbox.instruction_budget = options.instruction_budget;
+  s.lua = std::make_unique<lua::LuaState>(sandbox);
+  if (Status e = lua::bindArm(*s.lua, *s.arm)) return *e;
+  if (Status e = lua::bindFeeding(*s.lua, s)) return *e;
+  if (Status e = s.lua->runFile(options.entry, 1)) return *e;
+  lua_State* L = s.lua->L();
+  if (lua_type(L, -1) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    return fail(options.entry, "must return a table with functions key(name, down) and tick()");
+  }
+  for (const char* fn : {"key", "tick"}) {
+    lua_pushstring(L, fn);
+    const bool ok = lua_rawget(L, -2) == LUA_TFUNCTION;
+    lua_pop(L, 1);
+    if (!ok) {
+      lua_pop(L, 1);
+      return fail(options.entry, std::string("the returned table has no function '") + fn + "'");
+    }
+  }
+  s.mode_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+  if (s.mode_ref == LUA_REFNIL || s.mode_ref == LUA_NOREF) return fail(options.entry, "cannot keep the returned table");
+
+  if (!options.trace_path.empty()) {
+    s.trace.open(options.trace_path, std::ios::binary | std::ios::trunc);
+    if (!s.trace) return fail(options.trace_path, "cannot write trace file");
+  }
+  const std::string header = traceHeader(s.scene.arm.nq, {"button_eat", "button_gather", "button_record"});
+  s.hash.update(header);
+  if (s.trace.is_open()) s.trace << header;
+  if (s.visited.empty()) s.setState(s.state);
+  return std::unique_ptr<Session>(new Session(std::move(impl)));
+}
+
+bool Session::key(Key key, bool down) {
+  bool& q = impl_->queued[static_cast<std::size_t>(key)];
+  if (q == down) return false;
+  q = down;
+  impl_->pending.push_back(KeyEvent{impl_->controller->time(), key, down, 0});
+  return true;
+}
+
+void Session::tick() {
+  Impl& s = *impl_;
+  for (const KeyEvent& e : s.pending) {
+    s.down[static_cast<std::size_t>(e.key)] = e.down;
+    s.delivered.push_back(e);
+    s.callMode("key", 2, [&](lua_State* L) {
+      lua_pushstring(L, keyName(e.key));
+      lua_pushboolean(L, e.down);
+    });
+  }
+  s.pending.clear();
+  s.callMode("tick", 0, [](lua_State*) {});
+  s.controller->tick();
+  const Eigen::Vector3d tip = s.controller->tipPose().translation();
+  s.speed = (tip - s.last_tip).norm() / s.controller->def().control_dt;
+  s.last_tip = tip;
+  s.writeRow();
+}
+
+double Session::time() const { return impl_->controller->time(); }
+bool Session::isDown(Key key) const { return impl_->down[static_cast<std::size_t>(key)]; }
+const std::vector<KeyEvent>& Session::keyEvents() const { return impl_->delivered; }
+const std::vector<SessionEvent>& Session::events() const { return impl_->events; }
+const std::vector<std::string>& Session::statesVisited() const { return impl_->visited; }
+const std::string& Session::state() const { return impl_->state; }
+const SessionRecord& Session::record() const { return impl_->recorded; }
+const std::vector<std::string>& Session::errors() const { return impl_->errors; }
+double Session::tipSpeed() const { return impl_->speed; }
+bool Session::atRest() const { return impl_->controller->atRest() && impl_->speed < 1e-4; }
+const SceneModel& Session::scene() const { return impl_->scene; }
+const ArmController& Session::arm() const { return *impl_->controller; }
+const PhysicsWorld& Session::world() const { return *impl_->world; }
+
+std::string Session::traceSha256() const {
+  Sha256 copy = impl_->hash;
+  return copy.hexDigest();
+}
+
+void Session::abort(const std::string& message) { impl_->fail(message); }
+
+Status Session::finish() {
+  Impl& s = *impl_;
+  if (!s.trace.is_open()) return std::nullopt;
+  s.trace.flush();
+  const bool ok = static_cast<bool>(s.trace) && !s.trace_failed;
+  s.trace.close();
+  if (!ok) return fail(s.options.trace_path, "error while writing the trace");
+  return std::nullopt;
+}
+
+}  // namespace feedsim

@@ -1,0 +1,12 @@
+-- The feeding mode's entry point: the engine (engine/src/session/session.cpp) runs this file
+-- once and calls the functions of the table it returns: key(name, down) for every button or jog
+-- key event, and tick() once per control tick (100 Hz).
+local host = require("feeding.host")
+local Sequencer = require("feeding.sequencer")
+
+local seq = Sequencer.new(host.config())
+
+return {
+  key = function(name, down) seq:key(name, down) end,
+  tick = function() seq:tick() end,
+}

@@ -1,0 +1,115 @@
+-- The steps the buttons run (paper Section III.B-C), one function each. A step runs as a
+-- coroutine the sequencer resumes once per control tick; it queues its motions on the arm and
+-- yields while they run (or while the step is paused), and returns true when done, or false and
+-- why (a motion refused or stopped early). `seq` is the sequencer (sequencer.lua): its
+-- config, plate, mouth and pattern.
+local arm = require("feeding.arm")
+local host = require("feeding.host")
+local pattern = require("feeding.pattern")
+local vec = require("feeding.vec")
+
+local steps = {}
+
+-- Queues nothing itself: waits for the motion just queued (ok, why = the arm's answer) to end.
+-- While the step is paused the arm holds, and no new motion is queued.
+local function follow(seq, ok, why)
+  if not ok then return false, why end
+  seq.moved = true
+  repeat
+    coroutine.yield()
+  until not arm.busy() and not seq.paused
+  local reason = arm.stop_reason()
+  if reason then return false, reason end
+  return true
+end
+
+-- The plate centre at the scoop's start height, and the scoop heading used for every target.
+local function scoop_frame(seq)
+  local c = seq.plate.centre
+  local heading = host.scoop_heading(c, seq.mouth.xyz)
+  return c, seq.plate.floor_z + seq.config.scoop_start_height, heading
+end
+
+-- Step 1 of the eating cycle (and Gather's "go back"): the spoon to the next target of the
+-- sideways pattern, ready to scoop. Targets out of reach are skipped (event "skipped").
+function steps.to_plate(seq)
+  local centre, z, heading = scoop_frame(seq)
+  local targets = pattern.offsets(seq.plate.radius or seq.config.scoop_margin + 2 * seq.config.scoop_spacing,
+                                  seq.config.scoop_spacing, seq.config.scoop_margin)
+  for _ = 1, #targets do
+    seq.cycle_target = seq.cycle_target % #targets + 1
+    local at = pattern.point(centre, z, heading, targets[seq.cycle_target])
+    local ok, why = arm.scoop{ at = at, heading_deg = heading, approach_only = true,
+                               approach_speed = seq.config.move_speed }
+    if ok then
+      seq.target = { at = at, heading_deg = heading }
+      return follow(seq, true)
+    end
+    host.emit("skipped", string.format("scoop target %d %s: %s", seq.cycle_target, vec.text(at), why))
+  end
+  return false, "no scoop target within reach"
+end
+
+-- Step 2: the scoop (eq. 9, interrupted where the spoon is level, then a straight lift).
+function steps.scoop(seq)
+  local t = seq.target
+  if not t then return false, "no scoop target: go to the plate first" end
+  return follow(seq, arm.scoop{ at = t.at, heading_deg = t.heading_deg, speed = seq.config.scoop_speed,
+                                approach_speed = seq.config.move_speed })
+end
+
+-- Step 3: to the recorded mouth; the last mouth_slow_radius at mouth_slow_speed.
+function steps.to_mouth(seq)
+  local m, cfg = seq.mouth, seq.config
+  local tip = arm.tip("spoon").xyz
+  local d = vec.dist(tip, m.xyz)
+  if d > cfg.mouth_slow_radius + 0.005 then
+    local entry = vec.add(m.xyz, vec.scale(vec.sub(tip, m.xyz), cfg.mouth_slow_radius / d))
+    local ok, why = follow(seq, arm.move_to{ tool = "spoon", xyz = entry, rpy = m.rpy, speed = cfg.move_speed })
+    if not ok then return false, why end
+  end
+  return follow(seq, arm.move_to{ tool = "spoon", xyz = m.xyz, rpy = m.rpy, speed = cfg.mouth_slow_speed })
+end
+
+-- Gather's first press: "go back" to the plate, ready to scoop again. A step it interrupts
+-- first slows to a stop along its own path (as a release would), then is dropped.
+function steps.go_back(seq)
+  if arm.busy() then
+    arm.pause()
+    repeat coroutine.yield() until arm.at_rest()
+    arm.stop("interrupted by Gather")
+  end
+  if not seq.paused then arm.resume() end  -- else the next motion starts paused, as the user wants
+  return steps.to_plate(seq)
+end
+
+-- One regroup arc of pass `pass` (1 = along the inner edge) on the user's left or right half.
+local function arc(seq, pass, left, approach_only)
+  local cfg, plate = seq.config, seq.plate
+  local radius = plate.radius - cfg.regroup_clearance - (pass - 1) * cfg.regroup_pass_step
+  if radius < 0.02 then return false, string.format("regroup radius %.3f m is too small", radius) end
+  local centre = { plate.centre[1], plate.centre[2], plate.floor_z + 0.002 }
+  return arm.regroup{ centre = centre, radius = radius, start_deg = host.bottom_angle(centre, seq.mouth.xyz),
+                      direction = host.regroup_direction(centre, seq.mouth.xyz, left), speed = cfg.regroup_speed,
+                      approach_speed = cfg.move_speed, approach_only = approach_only }
+end
+
+-- Gather's second press: the pusher to the bottom of the plate, facing left (Section III.C, 1).
+function steps.to_bottom(seq)
+  return follow(seq, arc(seq, 1, true, true))
+end
+
+-- Gather's third press: the regrouping sequence (Section III.C): the arc along the inner edge
+-- on the left, back to the bottom facing right, the arc on the right; with user.regroup_passes
+-- > 1, again on smaller radii (Section VII.A).
+function steps.regroup(seq)
+  for pass = 1, seq.config.regroup_passes do
+    for _, left in ipairs({ true, false }) do
+      local ok, why = follow(seq, arc(seq, pass, left, false))
+      if not ok then return false, why end
+    end
+  end
+  return true
+end
+
+return steps

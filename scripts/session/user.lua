@@ -1,0 +1,272 @@
+-- A simulated user's hands, for scenario scripts: jog the arm to a point or an orientation
+-- with the jog keys, as a person with the joystick would (Section III.A), then Record.
+--   local user = require("session.user")
+--   user.point("pusher", {0, 0, -1})           -- pusher straight down
+--   user.move_along("spoon", xyz, {0, 1, 0}, {0, 0, 1})  -- spoon tip to xyz, pointing +y, level
+--   user.jog_to({0.5, -0.05, 0.75}, "pusher")  -- its tip there
+--   user.record()                              -- press Record, return the "recorded" event
+-- Every helper holds and releases keys each tick (bang-bang with braking: a key is released
+-- when the arm would otherwise overshoot at the scene's acceleration limit) and waits until the
+-- arm holds still within the tolerance. Errors after `timeout` seconds (default 60).
+local user = {}
+
+local LINEAR = { "x", "y", "z" }
+local ANGULAR = { "rx", "ry", "rz" }
+
+local function dot(a, b) return a[1] * b[1] + a[2] * b[2] + a[3] * b[3] end
+local function cross(a, b) return { a[2] * b[3] - a[3] * b[2], a[3] * b[1] - a[1] * b[3], a[1] * b[2] - a[2] * b[1] } end
+local function sub(a, b) return { a[1] - b[1], a[2] - b[2], a[3] - b[3] } end
+local function norm(a) return math.sqrt(dot(a, a)) end
+
+-- The jog axes in the world: the active tool's tip frame (x = up x forward, y = up, z = forward)
+-- or the world axes, as the scene's user.jog_frame says.
+local function jog_axes(r, sc)
+  if sc.jog_frame == "world" then return { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } end
+  local t = r[r.tool]
+  return { cross(t.up, t.forward), t.up, t.forward }
+end
+
+-- Sets the keys of one group ("x","y","z" or "rx","ry","rz"): want[i] in {-1, 0, 1}.
+local function set_keys(names, want)
+  for i, n in ipairs(names) do
+    for _, sign in ipairs({ 1, -1 }) do
+      local key = (sign > 0 and "jog+" or "jog-") .. n
+      local should = want[i] == sign
+      if should ~= is_down(key) then
+        if should then hold(key) else release(key) end
+      end
+    end
+  end
+end
+
+local function release_all()
+  set_keys(LINEAR, { 0, 0, 0 })
+  set_keys(ANGULAR, { 0, 0, 0 })
+end
+
+-- Bang-bang on an error expressed along the jog axes; v is the velocity along them.
+local function decide(err, vel, tol, accel)
+  local want = {}
+  for i = 1, 3 do
+    local e, v = err[i], vel[i]
+    local braking = v * v / (2 * accel)
+    if math.abs(e) <= tol or (e * v > 0 and math.abs(e) <= braking + 0.25 * tol) then
+      want[i] = 0
+    else
+      want[i] = e > 0 and 1 or -1
+    end
+  end
+  return want
+end
+
+-- Servo loop over the jog groups `groups` (each { names, error_of(r) -> world vector, tol, accel_of(sc) }):
+-- all groups move at once; done when every error is within its tolerance and the arm is still.
+local function servo(groups, timeout, what)
+  local sc = scene()
+  local t_end = now() + (timeout or 60)
+  local prev, prev_t = {}, nil
+  while true do
+    local r = robot()
+    local axes = jog_axes(r, sc)
+    local done = r.speed < 1e-4
+    local errs = {}
+    for g, group in ipairs(groups) do
+      local e_world = group.error_of(r)
+      local err = { dot(e_world, axes[1]), dot(e_world, axes[2]), dot(e_world, axes[3]) }
+      local vel = { 0, 0, 0 }
+      if prev[g] and r.t > prev_t then
+        -- velocity along the axes from the change of the error (the target does not move)
+        for i = 1, 3 do vel[i] = (prev[g][i] - err[i]) / (r.t - prev_t) end
+      end
+      prev[g] = err
+      errs[g] = { err = err, vel = vel }
+      for i = 1, 3 do done = done and math.abs(err[i]) <= group.tol and math.abs(vel[i]) < 1e-3 end
+    end
+    prev_t = r.t
+    if done then
+      release_all()
+      return
+    end
+    if now() >= t_end then
+      release_all()
+      local e = errs[1].err
+      error(string.format("%s: not there after %g s (error %.4f, %.4f, %.4f)", what, timeout or 60, e[1], e[2], e[3]), 3)
+    end
+    for g, group in ipairs(groups) do set_keys(group.names, decide(errs[g].err, errs[g].vel, group.tol, group.accel_of(sc))) end
+    wait(0.01)
+  end
+end
+
+local function position_group(xyz, tool, tol)
+  return { names = LINEAR, tol = tol or 0.0003, accel_of = function(sc) return sc.linear_accel end,
+           error_of = function(r) return sub(xyz, r[tool].xyz) end }
+end
+
+-- Rotations as 3x3 tables of columns {x, y, z} (the tool frame's axes in the world).
+local function frame(forward, up)
+  local x = cross(up, forward)
+  local n = norm(x)
+  x = { x[1] / n, x[2] / n, x[3] / n }
+  return { x, cross(forward, x), forward }
+end
+
+-- Rotation vector (world) of the turn from frame a to frame b: log(b a^T).
+local function rotation_vector(a, b)
+  local m = {}  -- m = b a^T, m[i][j] = sum_k b[k][i] a[k][j]
+  for i = 1, 3 do
+    m[i] = {}
+    for j = 1, 3 do m[i][j] = b[1][i] * a[1][j] + b[2][i] * a[2][j] + b[3][i] * a[3][j] end
+  end
+  local c = math.max(-1, math.min(1, (m[1][1] + m[2][2] + m[3][3] - 1) / 2))
+  local angle = math.acos(c)
+  local v = { m[3][2] - m[2][3], m[1][3] - m[3][1], m[2][1] - m[1][2] }
+  local s = norm(v)
+  if s < 1e-12 then return { 0, 0, 0 } end
+  return { v[1] / s * angle, v[2] / s * angle, v[3] / s * angle }
+end
+
+-- Turns frame a by the rotation vector w (Rodrigues on each axis).
+local function turned(a, w)
+  local angle = norm(w)
+  if angle < 1e-12 then return a end
+  local k = { w[1] / angle, w[2] / angle, w[3] / angle }
+  local c, sn = math.cos(angle), math.sin(angle)
+  local out = {}
+  for i = 1, 3 do
+    local v = a[i]
+    local kv = cross(k, v)
+    local kd = dot(k, v) * (1 - c)
+    out[i] = { v[1] * c + kv[1] * sn + k[1] * kd, v[2] * c + kv[2] * sn + k[2] * kd, v[3] * c + kv[3] * sn + k[3] * kd }
+  end
+  return out
+end
+
+-- The target frame for `tool`: forward along `dir`; its up along `up`, or (nil) as close to the
+-- tool's current up as the new forward allows.
+local function target_frame(r, tool, dir, up)
+  if not up then
+    local u = r[tool].up
+    local d = dot(u, dir)
+    up = { u[1] - d * dir[1], u[2] - d * dir[2], u[3] - d * dir[3] }
+    if norm(up) < 1e-6 then up = cross(dir, cross(r[tool].up, r[tool].forward)) end
+  end
+  return frame(dir, up)
+end
+
+local function orientation_group(tool, target, tol)
+  return { names = ANGULAR, tol = tol or 0.01, accel_of = function(sc) return sc.angular_accel end,
+           error_of = function(r) return rotation_vector(frame(r[tool].forward, r[tool].up), target) end }
+end
+
+-- Jogs `tool`'s tip ("spoon" or "pusher") to world point `xyz` (m) within `tol` (default 0.3 mm).
+function user.jog_to(xyz, tool, tol, timeout)
+  servo({ position_group(xyz, tool or "spoon", tol) }, timeout, "jog_to")
+end
+
+-- Turns the arm until `tool`'s forward axis points along the world direction `dir` (unit) and
+-- its up axis along `up` (or as close to its current up as possible), within `tol` rad (default 0.01).
+function user.point(tool, dir, up, tol, timeout)
+  servo({ orientation_group(tool, target_frame(robot(), tool, dir, up), tol) }, timeout, "point")
+end
+
+-- Both at once, along the straight line and the steady turn from where the tool is (through
+-- `steps` intermediate poses, default 10), as a careful person does to stay clear of the arm's
+-- singularities: `tool`'s tip to `xyz`, its forward axis along `dir`, its up along `up` (optional).
+function user.move_along(tool, xyz, dir, up, tol, timeout, steps)
+  steps = steps or 10
+  local r = robot()
+  local p0 = r[tool].xyz
+  local f0 = frame(r[tool].forward, r[tool].up)
+  local f1 = target_frame(r, tool, dir, up)
+  local w = rotation_vector(f0, f1)
+  for k = 1, steps do
+    local u = k / steps
+    local p = { p0[1] + (xyz[1] - p0[1]) * u, p0[2] + (xyz[2] - p0[2]) * u, p0[3] + (xyz[3] - p0[3]) * u }
+    local last = k == steps
+    servo({ position_group(p, tool, last and tol or 0.003),
+            orientation_group(tool, turned(f0, { w[1] * u, w[2] * u, w[3] * u }), last and 0.01 or 0.03) },
+          timeout, "move_along")
+  end
+end
+
+-- Levels the spoon: its forward axis horizontal, keeping its heading.
+function user.level_spoon(tol, timeout)
+  local f = robot().spoon.forward
+  local h = math.sqrt(f[1] * f[1] + f[2] * f[2])
+  user.point("spoon", { f[1] / h, f[2] / h, 0 }, { 0, 0, 1 }, tol, timeout)
+end
+
+-- Presses Record and returns the event it caused ("recorded", "fitted" or "refused").
+function user.record()
+  local first = #events() + 1
+  press("record")
+  local out = {}
+  for _, e in ipairs(events(first)) do out[#out + 1] = e end
+  return out[1], out
+end
+
+-- The initialization step (paper Section III.A) as a person does it with the joystick, using
+-- what they see of the scene (scene()): each helper jogs the arm there, presses Record and
+-- returns the events the press caused.
+
+-- The mouth: the spoon level, pointing to the user's left (+y) across the lips, its tip
+-- `ahead` (default 5 cm) in front of the mouth.
+function user.record_mouth(ahead)
+  local m = scene().mouth.xyz
+  local front = { m[1] + (ahead or 0.05), m[2], m[3] }
+  user.move_along("spoon", { front[1] + 0.07, front[2], front[3] }, { 0, 1, 0 }, { 0, 0, 1 }, 0.002)
+  user.jog_to(front, "spoon", 0.0005)
+  return select(2, user.record())
+end
+
+-- The plate centre: the pusher pointing straight down, its tip 3 mm above the centre of the floor.
+function user.record_plate_centre()
+  local sc = scene()
+  local c = sc.plate_centre
+  user.move_along("pusher", { c[1], c[2], sc.floor_z + 0.03 }, { 0, 0, -1 }, nil, 0.002)
+  user.jog_to({ c[1], c[2], sc.floor_z + 0.003 }, "pusher", 0.0005)
+  local out = select(2, user.record())
+  user.jog_to({ c[1], c[2], sc.floor_z + 0.15 }, "pusher", 0.002)
+  return out
+end
+
+-- Points on the inner edge: for each { angle_deg, heading_deg }, the spoon level, pointing along
+-- heading_deg, its tip right above the inner edge (where the wall meets the floor) at
+-- `angle_deg` about the plate centre, `height` (default 2.5 cm) above the floor -- above the
+-- wall's foot rather than against it, since the bowl's rim reaches further than its tip.
+-- Returns every event the presses caused.
+function user.record_edges(points, height)
+  local sc = scene()
+  local c, R, fz = sc.plate_centre, sc.plate_radius, sc.floor_z
+  local h = height or 0.025
+  local out = {}
+  for _, ah in ipairs(points) do
+    local a, hd = math.rad(ah[1]), math.rad(ah[2])
+    local dir, head = { math.cos(a), math.sin(a), 0 }, { math.cos(hd), math.sin(hd), 0 }
+    local above = { c[1] + (R - 0.02) * dir[1], c[2] + (R - 0.02) * dir[2], fz + h + 0.035 }
+    user.move_along("spoon", above, head, { 0, 0, 1 }, 0.002)
+    user.jog_to({ c[1] + R * dir[1], c[2] + R * dir[2], fz + h }, "spoon", 0.0003)
+    for _, e in ipairs(select(2, user.record())) do out[#out + 1] = e end
+    user.jog_to(above, "spoon", 0.002)
+  end
+  return out
+end
+
+-- Edge points the default scene's arm reaches without a singularity (docs/feeding-mode.md):
+-- 130 degrees of the edge, each seen with a heading the wrist allows.
+user.DEFAULT_EDGES = { { -40, -10 }, { 20, 20 }, { 90, 60 } }
+
+-- The whole initialization: the plate centre, the default edge points, the mouth. Returns every
+-- event the Record presses caused.
+function user.initialize()
+  local out = {}
+  for _, part in ipairs({ user.record_plate_centre(), user.record_edges(user.DEFAULT_EDGES), user.record_mouth() }) do
+    for _, e in ipairs(part) do out[#out + 1] = e end
+  end
+  return out
+end
+
+-- Distance between two points (m).
+function user.distance(a, b) return norm(sub(a, b)) end
+
+return user

@@ -1,0 +1,165 @@
+// feedsim run SCENARIO.lua / feedsim replay FILE.keys: headless feeding sessions, with a report
+// (JSON), a trace (CSV), a key log (.keys) and a printed summary.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "cli/common.hpp"
+#include "cli/json.hpp"
+#include "commands/commands.hpp"
+#include "feedsim/keys.hpp"
+#include "feedsim/run.hpp"
+
+namespace feedsim::cli {
+namespace {
+
+std::vector<OptionSpec> outputOptions() {
+  return {{"report", "FILE.json", "write the run's report (events, states, recorded points, errors, trace hash)"},
+          {"trace", "FILE.csv", "write the trace: one row per control tick, with button_eat,button_gather,button_record"},
+          {"keys-out", "FILE.keys", "write the key events as a key log that `feedsim replay` reproduces"},
+          {"seed", "N", "seed of everything random (default: the scene's)"},
+          {"scene", "SCENE.lua", "scene file (default: the scenario's use_scene, the key log's header, or the default scene)"},
+          {"set", "FIELD=VALUE", "set a scene field, VALUE as Lua text: --set user.mode='\"toggle\"' (repeatable)", true},
+          {"quiet", "", "print only errors"}};
+}
+
+const CommandSpec kRunSpec{
+    "run", "SCENARIO.lua [options]",
+    "Runs a scenario script (a simulated user, docs/lua-api.md) headless, as fast as the machine allows,\n"
+    "and prints a summary. Exit code 0 when the scenario ended without an error, 1 otherwise (the\n"
+    "report is written either way).",
+    [] {
+      auto o = outputOptions();
+      o.push_back({"allow-io", "", "trusted scenario: io, os and require from anywhere"});
+      return o;
+    }(),
+    1, 1};
+
+const CommandSpec kReplaySpec{"replay", "FILE.keys [options]",
+                              "Replays a key log (docs/formats.md) headless: the scene and seed of its header unless\n"
+                              "--scene / --seed say otherwise, until its recorded duration (or until the arm rests\n"
+                              "after the last event). Same outputs as `feedsim run`.",
+                              outputOptions(), 1, 1};
+
+Json vecJson(const Eigen::Vector3d& v) { return Json::numbers(v.data(), v.data() + 3); }
+
+Json reportJson(const RunResult& r) {
+  Json events = Json::array();
+  for (const SessionEvent& e : r.events)
+    events.push(Json::object().set("t", e.t).set("kind", e.kind).set("detail", e.detail));
+  Json states = Json::array();
+  for (const auto& s : r.states_visited) states.push(s);
+  Json recorded = Json::object();
+  recorded.set("mouth", r.record.mouth ? vecJson(*r.record.mouth) : Json());
+  recorded.set("plate_centre", r.record.plate_centre ? vecJson(*r.record.plate_centre) : Json());
+  recorded.set("plate_radius", r.record.plate_radius ? Json(*r.record.plate_radius) : Json());
+  recorded.set("edge_points", r.record.edge_points);
+  Json errors = Json::array();
+  for (const auto& e : r.errors) errors.push(e);
+  Json settings = Json::array();
+  for (const auto& s : r.settings) settings.push(formatSceneSetting(s));
+  return Json::object()
+      .set("source", r.source)
+      .set("scene", r.scene)
+      .set("seed", static_cast<double>(r.seed))
+      .set("settings", settings)
+      .set("ok", r.ok())
+      .set("sim_time_s", r.sim_time)
+      .set("wall_time_s", r.wall_time)
+      .set("steps", r.steps)
+      .set("cycles", r.cycles)
+      .set("events", events)
+      .set("states_visited", states)
+      .set("recorded", recorded)
+      .set("errors", errors)
+      .set("trace_sha256", r.trace_sha256);
+}
+
+void printSummary(const char* cmd, const RunResult& r) {
+  std::printf("feedsim %s: %s on %s (seed %llu)\n", cmd, r.source.c_str(), r.scene.empty() ? "(no scene)" : r.scene.c_str(),
+              static_cast<unsigned long long>(r.seed));
+  std::printf("  simulated %.2f s in %.2f s of wall time\n", r.sim_time, r.wall_time);
+  std::map<std::string, int> kinds;
+  for (const auto& e : r.events) ++kinds[e.kind];
+  std::printf("  steps %d, eating cycles %d, events %zu", r.steps, r.cycles, r.events.size());
+  const char* sep = " (";
+  for (const auto& [k, n] : kinds) {
+    std::printf("%s%s %d", sep, k.c_str(), n);
+    sep = ", ";
+  }
+  std::printf("%s\n", r.events.empty() ? "" : ")");
+  std::string states;
+  for (const auto& s : r.states_visited) states += (states.empty() ? "" : ", ") + s;
+  std::printf("  states visited: %s\n", states.c_str());
+  if (r.record.mouth) std::printf("  mouth at (%.4f, %.4f, %.4f)\n", r.record.mouth->x(), r.record.mouth->y(), r.record.mouth->z());
+  if (r.record.plate_centre)
+    std::printf("  plate centre at (%.4f, %.4f, %.4f)%s", r.record.plate_centre->x(), r.record.plate_centre->y(),
+                r.record.plate_centre->z(), r.record.plate_radius ? "" : "\n");
+  if (r.record.plate_radius) std::printf(", inner radius %.4f m\n", *r.record.plate_radius);
+  std::printf("  trace sha256 %s\n", r.trace_sha256.c_str());
+}
+
+Status writeText(const std::string& path, const std::string& text, const char* what) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) return fail(path, std::string("cannot write ") + what);
+  return std::nullopt;
+}
+
+Result<RunOptions> runOptions(const ParsedArgs& args) {
+  RunOptions o;
+  o.scene = args.get("scene");
+  o.trace_path = args.get("trace");
+  o.allow_io = args.has("allow-io");
+  if (args.has("seed")) {
+    const std::string text = args.get("seed");
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || text[0] == '-') return Error{"--seed: expected a non-negative integer (got '" + text + "')"};
+    o.seed = v;
+  }
+  for (const auto& s : args.all("set")) {
+    auto setting = parseSceneSetting(s);
+    if (!setting) return Error{"--set " + s + ": " + setting.error().message};
+    o.settings.push_back(setting.value());
+  }
+  return o;
+}
+
+// Writes the outputs, prints the summary and the errors; the exit code.
+int finish(const char* cmd, const RunResult& r, const ParsedArgs& args) {
+  int code = r.ok() ? kExitOk : kExitFailure;
+  if (args.has("report"))
+    if (Status s = writeText(args.get("report"), reportJson(r).dump(2) + "\n", "the report")) code = reportError(s->message);
+  if (args.has("keys-out"))
+    if (Status s = writeText(args.get("keys-out"), formatKeys(r.keys), "the key log")) code = reportError(s->message);
+  if (!args.has("quiet")) printSummary(cmd, r);
+  for (const auto& e : r.errors) reportError(e);
+  return code;
+}
+
+}  // namespace
+
+int cmdRun(int argc, const char* const* argv, int first) {
+  ParsedArgs args;
+  int code = kExitOk;
+  if (!parseOrExit(kRunSpec, argc, argv, first, args, code)) return code;
+  auto options = runOptions(args);
+  if (!options) return reportError(options.error().message);
+  return finish("run", runScenario(args.positional[0], options.value()), args);
+}
+
+int cmdReplay(int argc, const char* const* argv, int first) {
+  ParsedArgs args;
+  int code = kExitOk;
+  if (!parseOrExit(kReplaySpec, argc, argv, first, args, code)) return code;
+  auto options = runOptions(args);
+  if (!options) return reportError(options.error().message);
+  auto log = loadKeysFile(args.positional[0]);
+  if (!log) return reportError(log.error().message);
+  return finish("replay", replayKeys(log.value(), args.positional[0], options.value()), args);
+}
+
+}  // namespace feedsim::cli

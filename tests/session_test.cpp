@@ -1,0 +1,270 @@
+// Sessions and runs (engine/src/session, src/commands/run.cpp): the sequencer's Lua errors stop
+// the arm and are reported; scenario errors still give a report and a non-zero exit; the same
+// scene, seed and keys give the same trace bytes (twice, and run vs replay of its --keys-out);
+// the user profile keeps the recorded mouth for the next session; key logs and scene settings
+// are checked with messages naming the file, line or field.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "feedsim/keys.hpp"
+#include "feedsim/profile.hpp"
+#include "feedsim/run.hpp"
+#include "feedsim/scene_model.hpp"
+#include "feedsim/session.hpp"
+#include "test_util.hpp"
+
+namespace feedsim {
+namespace {
+
+SceneModel defaultScene() { return compileScene(loadSceneFile(defaultScenePath()).value()).value(); }
+
+// A profile with the mouth and the plate, as the initialization would have saved them.
+std::string profileFile(const std::string& dir) {
+  UserProfile p;
+  // The recorded mouth of scripts/session/user.lua's record_mouth(): spoon level, forward +y.
+  Eigen::Isometry3d mouth = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d R;
+  R.col(2) = Eigen::Vector3d::UnitY();                 // forward
+  R.col(1) = Eigen::Vector3d::UnitZ();                 // up
+  R.col(0) = R.col(1).cross(R.col(2));                 // x = up x forward
+  mouth.linear() = R;
+  mouth.translation() = Eigen::Vector3d(0.045, 0.0, 1.155);
+  p.mouth = mouth;
+  p.plate_centre = Eigen::Vector3d(0.50, -0.05, 0.749);
+  p.plate_radius = 0.105;
+  const std::string path = dir + "/me.profile";
+  EXPECT_FALSE(saveProfile(path, p));
+  return path;
+}
+
+// A one-bite scenario from a profile; the wait at the mouth is random (seeded).
+std::string oneBite(const std::string& dir, const std::string& profile) {
+  return test::writeFile(dir + "/bite.lua",
+                         "set_scene('user.profile', '" + profile + "')\n"
+                         "for _, name in ipairs({'to_plate', 'scoop', 'to_mouth'}) do\n"
+                         "  local e = step('eat')\n"
+                         "  assert(e.kind == 'end' and e.detail == name, e.kind .. ' ' .. e.detail)\n"
+                         "end\n"
+                         "wait(0.5 + math.random())\n"
+                         "press('gather', 0.5)\n");
+}
+
+std::string field(const std::string& json, const std::string& key) {
+  std::smatch m;
+  std::regex re("\"" + key + "\": \"([^\"]*)\"");
+  return std::regex_search(json, m, re) ? m[1].str() : "";
+}
+
+TEST(Session, SequencerErrorStopsTheArmAndIsReported) {
+  const std::string dir = test::tempDir();
+  // An entry script that starts a move, then fails in the middle of it.
+  const std::string entry = test::writeFile(dir + "/broken.lua",
+                                            "local arm = require('feeding.arm')\n"
+                                            "local n = 0\n"
+                                            "return { key = function() end, tick = function()\n"
+                                            "  n = n + 1\n"
+                                            "  if n == 1 then local t = arm.tip('spoon')\n"
+                                            "    assert(arm.move_to{xyz = {t.xyz[1], t.xyz[2], t.xyz[3] + 0.1}, speed = 0.1}) end\n"
+                                            "  if n == 60 then local x = nil; return x.field end\n"
+                                            "end }\n");
+  SessionOptions o;
+  o.entry = entry;
+  auto s = Session::create(defaultScene(), o);
+  ASSERT_TRUE(s) << s.error().message;
+  Session& session = *s.value();
+  for (int k = 0; k < 59; ++k) session.tick();
+  EXPECT_FALSE(session.failed());
+  EXPECT_GT(session.tipSpeed(), 0.05) << "moving when the error comes";
+  session.tick();
+  ASSERT_TRUE(session.failed());
+  EXPECT_NE(session.errors()[0].find("broken.lua:7: attempt to index a nil value"), std::string::npos) << session.errors()[0];
+  EXPECT_NE(session.errors()[0].find("stack traceback:"), std::string::npos);
+  EXPECT_EQ(session.events().back().kind, "error");
+  // decelerate and hold: at rest within the acceleration-limited time (0.1 m/s / 0.64 m/s^2 ~ 0.16 s)
+  for (int k = 0; k < 100; ++k) session.tick();
+  EXPECT_TRUE(session.atRest());
+  EXPECT_EQ(session.errors().size(), 1u) << "the sequencer is not called again";
+}
+
+TEST(Session, EntryScriptErrorsNameTheFile) {
+  const std::string dir = test::tempDir();
+  SessionOptions o;
+  o.entry = test::writeFile(dir + "/nothing.lua", "return 42\n");
+  auto s = Session::create(defaultScene(), o);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("nothing.lua: must return a table with functions key(name, down) and tick()"),
+            std::string::npos)
+      << s.error().message;
+  o.entry = test::writeFile(dir + "/syntax.lua", "return {\n  key = function( end\n}\n");
+  s = Session::create(defaultScene(), o);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("syntax.lua:2:"), std::string::npos) << s.error().message;
+}
+
+TEST(Run, ScenarioErrorWritesTheReportAndExitsNonZero) {
+  const std::string dir = test::tempDir();
+  const std::string script = test::writeFile(dir + "/oops.lua", "hold('eat')\nwait(0.5)\nerror('the user fell asleep')\n");
+  const auto r = test::run("feedsim", "run " + script + " --report " + dir + "/r.json --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("oops.lua:3: the user fell asleep"), std::string::npos) << r.err;
+  const std::string json = test::readFile(dir + "/r.json");
+  EXPECT_NE(json.find("\"ok\": false"), std::string::npos) << json;
+  EXPECT_NE(json.find("oops.lua:3: the user fell asleep"), std::string::npos);
+  for (const char* key : {"sim_time_s", "wall_time_s", "events", "states_visited", "recorded", "errors", "trace_sha256"})
+    EXPECT_NE(json.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  // refused Eat (nothing recorded) is in the events
+  EXPECT_NE(json.find("Eat needs the plate"), std::string::npos) << json;
+}
+
+TEST(Run, SameSeedSameTraceAndReplayOfItsKeyLogToo) {
+  const std::string dir = test::tempDir();
+  const std::string script = oneBite(dir, profileFile(dir));
+  const std::string out = " --seed 7 --quiet --report " + dir + "/";
+  auto a = test::run("feedsim", "run " + script + out + "a.json --trace " + dir + "/a.csv --keys-out " + dir + "/a.keys");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  auto b = test::run("feedsim", "run " + script + out + "b.json --trace " + dir + "/b.csv");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string sha = field(test::readFile(dir + "/a.json"), "trace_sha256");
+  ASSERT_EQ(sha.size(), 64u);
+  EXPECT_EQ(field(test::readFile(dir + "/b.json"), "trace_sha256"), sha);
+  EXPECT_EQ(test::readFile(dir + "/a.csv"), test::readFile(dir + "/b.csv"));
+  // the key log names the scene, the seed and the settings, so the replay needs nothing else
+  const std::string keys = test::readFile(dir + "/a.keys");
+  EXPECT_NE(keys.find("# scene: assets/scenes/default.lua"), std::string::npos) << keys;
+  EXPECT_NE(keys.find("# seed: 7"), std::string::npos) << keys;
+  EXPECT_NE(keys.find("# set: user.profile = \""), std::string::npos) << keys;
+  auto c = test::run("feedsim", "replay " + dir + "/a.keys --quiet --report " + dir + "/c.json --trace " + dir + "/c.csv");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(field(test::readFile(dir + "/c.json"), "trace_sha256"), sha);
+  EXPECT_EQ(test::readFile(dir + "/c.csv"), test::readFile(dir + "/a.csv"));
+  // another seed: another random wait, another trace
+  auto d = test::run("feedsim", "run " + script + " --seed 8 --quiet --report " + dir + "/d.json");
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_NE(field(test::readFile(dir + "/d.json"), "trace_sha256"), sha);
+  // the trace is the motion trace plus the three buttons, which show Eat held
+  const std::string csv = test::readFile(dir + "/a.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",tool,button_eat,button_gather,button_record"), std::string::npos) << header;
+  EXPECT_NE(csv.find(",spoon,1,0,0\n"), std::string::npos);
+  EXPECT_NE(csv.find(",0,1,0\n"), std::string::npos) << "Gather pressed at the end";
+}
+
+TEST(Run, SetAndAllowIoOptions) {
+  const std::string dir = test::tempDir();
+  const std::string mode = test::writeFile(dir + "/mode.lua", "assert(scene().mode == 'toggle', scene().mode)\n");
+  EXPECT_EQ(test::run("feedsim", "run " + mode + " --quiet").exit_code, 1);
+  auto r = test::run("feedsim", "run " + mode + " --quiet --set 'user.mode=\"toggle\"'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = test::run("feedsim", "run " + mode + " --quiet --set 'user.mode=toggle('");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--set user.mode=toggle(: bad value for 'user.mode': toggle("), std::string::npos) << r.err;
+  r = test::run("feedsim", "run " + mode + " --quiet --set 'user.mdoe=\"toggle\"'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("unknown field 'user.mdoe'"), std::string::npos) << r.err;
+  // io only for trusted scenarios
+  const std::string io = test::writeFile(dir + "/io.lua", "local f = assert(io.open('" + dir + "/out.txt', 'w'))\nf:write('hi')\nf:close()\n");
+  r = test::run("feedsim", "run " + io + " --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("io.lua:1:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'io' is not available in the sandbox"), std::string::npos) << r.err;
+  r = test::run("feedsim", "run " + io + " --quiet --allow-io");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::readFile(dir + "/out.txt"), "hi");
+}
+
+TEST(Run, TheProfileKeepsTheMouthForTheNextSession) {
+  const std::string dir = test::tempDir();
+  const std::string profile = dir + "/new.profile";
+  const std::string first = test::writeFile(dir + "/first.lua",
+                                            "set_scene('user.profile', '" + profile + "')\n"
+                                            "local user = require('session.user')\n"
+                                            "user.record_mouth()\n"
+                                            "assert(recorded().mouth)\n");
+  auto a = test::run("feedsim", "run " + first + " --quiet");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  auto saved = loadProfile(profile);
+  ASSERT_TRUE(saved) << saved.error().message;
+  ASSERT_TRUE(saved->mouth) << test::readFile(profile);
+  EXPECT_LT((saved->mouth->translation() - Eigen::Vector3d(0.045, 0.0, 1.155)).norm(), 0.002);
+  EXPECT_FALSE(saved->plate_centre);
+  // next time: the mouth is known from the start; recording the plate is enough to eat
+  const std::string second = test::writeFile(dir + "/second.lua",
+                                             "set_scene('user.profile', '" + profile + "')\n"
+                                             "local user = require('session.user')\n"
+                                             "assert(recorded().mouth, 'mouth from the profile')\n"
+                                             "assert(events()[1].kind == 'profile', events()[1].kind)\n"
+                                             "user.record_plate_centre()\n"
+                                             "assert(step('eat').detail == 'to_plate')\n");
+  auto b = test::run("feedsim", "run " + second + " --quiet");
+  EXPECT_EQ(b.exit_code, 0) << b.err;
+  // a broken profile is an error naming its line
+  test::writeFile(profile, "mouth.xyz = 1 2\n");
+  auto c = test::run("feedsim", "run " + second + " --quiet");
+  EXPECT_EQ(c.exit_code, 1);
+  EXPECT_NE(c.err.find("new.profile:1: mouth.xyz needs 3 numbers (got 2)"), std::string::npos) << c.err;
+}
+
+TEST(Replay, HandWrittenKeyLogsAndTheirErrors) {
+  const std::string dir = test::tempDir();
+  const std::string log = test::writeFile(dir + "/lunch.keys", "# a user who presses Eat too early\n0.5 eat down\n1.5 eat up\n");
+  auto r = test::run("feedsim", "replay " + log + " --report " + dir + "/r.json --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string json = test::readFile(dir + "/r.json");
+  EXPECT_NE(json.find("Eat needs the plate"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"scene\": \"assets/scenes/default.lua\""), std::string::npos) << json;
+  test::writeFile(log, "0.5 eat down\n1 eat up\n2 eta down\n");
+  r = test::run("feedsim", "replay " + log + " --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("lunch.keys:3: unknown key 'eta' (did you mean 'eat'?)"), std::string::npos) << r.err;
+  test::writeFile(log, "# set: user.mode = \"press\"\n0.5 eat down\n");
+  r = test::run("feedsim", "replay " + log + " --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("user.mode must be \"hold\" or \"toggle\" (got \"press\")"), std::string::npos) << r.err;
+  test::writeFile(log, "# set: user.mode = toggle(\n0.5 eat down\n");
+  r = test::run("feedsim", "replay " + log + " --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("lunch.keys:1: bad value for 'user.mode': toggle("), std::string::npos) << r.err;
+}
+
+TEST(SceneSettings, RoundTripAndErrorsNameTheField) {
+  for (const SceneSetting& s : {SceneSetting{"user.mode", std::string("toggle")}, SceneSetting{"plate.inner_radius", 0.1 + 0.03},
+                                SceneSetting{"user.regroup_passes", 2.0}, SceneSetting{"plate.pose.xyz", std::vector<double>{0.5, -0.05, 0.746}},
+                                SceneSetting{"name", std::string("a \"quoted\"\tname\\")}}) {
+    auto back = parseSceneSetting(formatSceneSetting(s));
+    ASSERT_TRUE(back) << formatSceneSetting(s) << ": " << back.error().message;
+    EXPECT_TRUE(back.value() == s) << formatSceneSetting(s);
+  }
+  EXPECT_FALSE(parseSceneSetting("user.mode"));
+  EXPECT_FALSE(parseSceneSetting("1user = 2"));
+  EXPECT_FALSE(parseSceneSetting("user..mode = 2"));
+  auto s = loadSceneFile(defaultScenePath(), {SceneSetting{"user.mdoe", std::string("toggle")}});
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("unknown field 'user.mdoe'"), std::string::npos) << s.error().message;
+  s = loadSceneFile(defaultScenePath(), {SceneSetting{"user.mode.x", 1.0}});
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("set 'user.mode.x': 'user.mode' is not a table"), std::string::npos) << s.error().message;
+  s = loadSceneFile(defaultScenePath(), {SceneSetting{"user.mode", std::string("toggle")}, SceneSetting{"plate.inner_radius", 0.13}});
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(s->user.mode, "toggle");
+  EXPECT_EQ(s->plate.shape.inner_radius, 0.13);
+}
+
+TEST(Keys, SettingsAndDurationHeadersRoundTrip) {
+  KeyLog log;
+  log.scene = "assets/scenes/default.lua";
+  log.seed = 3;
+  log.settings = {"user.mode = \"toggle\"", "plate.inner_radius = 0.13"};
+  log.duration = 12.345;
+  log.events = {KeyEvent{0.5, Key::Eat, true, 0}, KeyEvent{1.25, Key::Eat, false, 0}};
+  auto back = parseKeys(formatKeys(log), "x.keys");
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_TRUE(back.value() == log) << formatKeys(log);
+  EXPECT_EQ(back->setting_lines, (std::vector<int>{4, 5}));
+  auto bad = parseKeys("# duration: -1\n", "x.keys");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "x.keys:1: bad duration '-1' (expected seconds >= 0)");
+}
+
+}  // namespace
+}  // namespace feedsim
