@@ -52,3 +52,11 @@ endforeach()
 feedsim_add_test(docs_examples_test SOURCES docs_examples_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(docs_examples_test PRIVATE PkgConfig::LUA)
 add_dependencies(docs_examples_test feedsim)
+
+# Collision regression scenarios (tests/collisions/*.lua): expectations on contacts and safety
+# stops (expect.*) must hold; `feedsim run` exits non-zero when one fails.
+file(GLOB FEEDSIM_COLLISIONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/collisions/*.lua)
+foreach(scenario ${FEEDSIM_COLLISIONS})
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME Collision.${name} COMMAND $<TARGET_FILE:feedsim> run ${scenario} --quiet WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

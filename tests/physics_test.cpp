@@ -5,6 +5,7 @@
 
 #include "feedsim/kinematics.hpp"
 #include "feedsim/physics.hpp"
+#include "feedsim/plate.hpp"
 #include "feedsim/urdf.hpp"
 #include "test_util.hpp"
 
@@ -107,6 +108,75 @@ TEST_F(SpoonWorld, ContactsNameTheTouchingBodiesAndLinks) {
   EXPECT_TRUE(spoon_food) << c[0].a << " / " << c[0].b;
   EXPECT_LT((c[0].point - world.bodyPose(food).translation()).norm(), 0.004);
   EXPECT_LT(c[0].depth, 0.001);
+}
+
+TEST(Contacts, BeginEndForceAndRegionNames) {
+  PhysicsWorld world;
+  world.trackContacts(true);
+  const int plate = world.addStaticMesh("plate", makePlate(PlateDef{}), Eigen::Isometry3d::Identity());
+  EXPECT_EQ(world.bodyName(plate), "plate");
+  const double r = 0.003, mass = 1000.0 * 4.0 / 3.0 * M_PI * r * r * r;
+  world.addDynamicSphere("food/0", r, mass, {0.0, 0.0, 0.02});     // falls onto the floor
+  world.addDynamicSphere("food/1", r, mass, {0.25, 0.0, 0.02});    // falls beside the plate: nothing to touch
+  for (int k = 0; k < 1000; ++k) world.step(0.001);
+  EXPECT_NEAR(world.time(), 1.0, 1e-9);
+  const std::vector<Contact> now = world.contacts();
+  ASSERT_EQ(now.size(), 1u);
+  EXPECT_EQ(now[0].a, "food/0");
+  EXPECT_EQ(now[0].b, "plate/floor");
+  EXPECT_NEAR(now[0].normal.z(), 1.0, 1e-6) << "from the floor towards the food";
+  EXPECT_NEAR(now[0].force, mass * 9.81, 0.05 * mass * 9.81) << "resting: its weight";
+  const auto& ev = world.contactEvents();
+  ASSERT_GE(ev.size(), 1u);
+  EXPECT_TRUE(ev[0].begin);
+  EXPECT_EQ(ev[0].contact.b, "plate/floor");
+  const auto summary = world.contactSummaries();
+  ASSERT_EQ(summary.size(), 1u);
+  EXPECT_EQ(summary[0].a, "food/0");
+  EXPECT_GT(summary[0].first_t, 0.02);  // it fell ~2 cm first
+  EXPECT_NEAR(summary[0].last_t, 1.0, 1e-9);
+  EXPECT_NEAR(summary[0].duration_s, 1.0 - summary[0].first_t + 0.001, 0.01 + (summary[0].count - 1) * 0.01);
+  EXPECT_GE(summary[0].max_force_n, now[0].force);
+  // patterns
+  EXPECT_TRUE(nameMatches("plate", "plate/floor"));
+  EXPECT_TRUE(nameMatches("plate/*", "plate/floor"));
+  EXPECT_FALSE(nameMatches("plate/rim", "plate/floor"));
+  EXPECT_TRUE(nameMatches("food/*", "food/12"));
+  EXPECT_TRUE(nameMatches("j2n6s300_link_?", "j2n6s300_link_6"));
+  EXPECT_FALSE(nameMatches("head", "headrest"));
+  EXPECT_TRUE(nameMatches("*", "anything/at all"));
+}
+
+TEST_F(SpoonWorld, AContactEndsWhenTheArmLeaves) {
+  world.trackContacts(true);
+  const Eigen::VectorXd down = levelSpoonAt({0.5, 0.0, 0.1});
+  world.addStaticBox("slab", {0.3, 0.3, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.0, 0.1 + 0.001 - 0.01)));  // top 1 mm above the bowl's underside
+  world.setJointPositions(robot, down);
+  // Drive the tip down into the slab at 2 cm/s (joint velocities from the Jacobian).
+  KinematicsData kin;
+  forwardKinematics(model, down, kin);
+  const Eigen::MatrixXd J = jacobian(model, kin, tip);
+  Eigen::Matrix<double, 6, 1> x;
+  x << 0, 0, -0.02, 0, 0, 0;
+  world.setJointVelocityTargets(robot, J.completeOrthogonalDecomposition().solve(x));
+  run(0.05);
+  auto now = world.contacts();
+  bool spoon_on_slab = false;
+  double force = 0.0;
+  for (const Contact& c : now)
+    if (c.a == "slab" && c.b == "spoon") {
+      spoon_on_slab = true;
+      force = c.force;
+    }
+  EXPECT_TRUE(spoon_on_slab) << "the bowl rests on the slab";
+  EXPECT_GT(force, 1.0) << "the arm's motors drive the spoon into the slab: a normal force (N)";
+  world.setJointVelocityTargets(robot, Eigen::VectorXd::Zero(model.nq));
+  world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.2}));
+  run(0.05);
+  EXPECT_TRUE(world.contacts().empty());
+  bool ended = false;
+  for (const ContactEvent& e : world.contactEvents()) ended = ended || (!e.begin && e.contact.b == "spoon");
+  EXPECT_TRUE(ended);
 }
 
 }  // namespace

@@ -173,6 +173,30 @@ TEST(Run, SetAndAllowIoOptions) {
   EXPECT_EQ(test::readFile(dir + "/out.txt"), "hi");
 }
 
+// The collision regression scenarios fail when what they guard is broken: the same script with
+// the safety monitor switched off, or with the head moved into the spoon's way.
+TEST(Collisions, BrokenVariantsFail) {
+  const std::string dir = test::tempDir();
+  const std::string face = test::readFile("tests/collisions/spoon_into_face.lua");
+  ASSERT_FALSE(face.empty());
+  const std::string off = test::writeFile(dir + "/no_monitor.lua", "set_scene('safety.enabled', false)\n" + face);
+  auto r = test::run("feedsim", "run " + off + " --quiet --report " + dir + "/a.json");
+  EXPECT_EQ(r.exit_code, 1);
+  std::string json = test::readFile(dir + "/a.json");
+  EXPECT_NE(json.find("\"name\": \"safety_stop()\",\n      \"ok\": false"), std::string::npos) << json.substr(0, 2000);
+  const std::string meal = test::readFile("tests/collisions/normal_meal.lua");
+  ASSERT_FALSE(meal.empty());
+  test::writeFile(dir + "/profiles/default.profile", test::readFile("tests/collisions/profiles/default.profile"));
+  // the mouth of the profile, the head 4 cm closer: the meal's bites push into the face
+  const std::string moved = test::writeFile(
+      dir + "/head_moved.lua", "set_scene('user.profile', 'profiles/default.profile')\nset_scene('head.pose.xyz', {-0.06, 0, 1.2})\n" +
+                                   std::regex_replace(meal, std::regex("user.initialize\\(\\)"), "user.record_plate_centre(); user.record_edges(user.DEFAULT_EDGES)"));
+  r = test::run("feedsim", "run " + moved + " --quiet --report " + dir + "/b.json");
+  EXPECT_EQ(r.exit_code, 1);
+  json = test::readFile(dir + "/b.json");
+  EXPECT_NE(json.find("\"name\": \"no_safety_stop()\",\n      \"ok\": false"), std::string::npos) << json.substr(0, 2000);
+}
+
 TEST(Run, TheProfileKeepsTheMouthForTheNextSession) {
   const std::string dir = test::tempDir();
   const std::string profile = dir + "/new.profile";

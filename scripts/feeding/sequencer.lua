@@ -242,6 +242,16 @@ function Sequencer:key(name, down)
   if down then self:press(name) else self:release(name) end
 end
 
+-- The engine's safety monitor stopped the arm (it has dropped the running motion): jogging
+-- ends until the jog keys are pressed again; a running step ends as stopped on its next tick.
+function Sequencer:safety_stop(detail)
+  if next(self.jog) then
+    self.jog = {}
+    arm.jog{}
+    host.set_state(self.position)
+  end
+end
+
 -- One control tick: the active step goes on.
 function Sequencer:tick()
   if self.step then self:resume_step() end

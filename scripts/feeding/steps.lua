@@ -89,8 +89,15 @@ local function arc(seq, pass, left, approach_only)
   local radius = plate.radius - cfg.regroup_clearance - (pass - 1) * cfg.regroup_pass_step
   if radius < 0.02 then return false, string.format("regroup radius %.3f m is too small", radius) end
   local centre = { plate.centre[1], plate.centre[2], plate.floor_z + 0.002 }
+  -- The arc lasts pi R / v (eq. 10) and turns the pusher by pi: on a small radius, slower than
+  -- regroup_speed where the turning rate and acceleration limits need it (motions use 90 % of
+  -- the limits; a trapezoid covering X at rate r and acceleration a takes X / r + r / a).
+  local w, aw = 0.9 * cfg.angular_speed, 0.9 * cfg.angular_accel
+  local v, av = 0.9 * cfg.linear_speed, 0.9 * cfg.linear_accel
+  local t_min = math.max(math.pi / w + w / aw, math.pi * radius / v + v / av)
+  local speed = math.min(cfg.regroup_speed, math.pi * radius / (1.01 * t_min))
   return arm.regroup{ centre = centre, radius = radius, start_deg = host.bottom_angle(centre, seq.mouth.xyz),
-                      direction = host.regroup_direction(centre, seq.mouth.xyz, left), speed = cfg.regroup_speed,
+                      direction = host.regroup_direction(centre, seq.mouth.xyz, left), speed = speed,
                       approach_speed = cfg.move_speed, approach_only = approach_only }
 end
 

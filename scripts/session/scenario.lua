@@ -144,6 +144,23 @@ global("step", function(button, timeout)
   return ended
 end)
 
+-- expect.*: expectations checked at the end of the run against its contacts and safety stops
+-- (names and patterns: docs/lua-api.md); each lands in the report's `expectations`, and a failed
+-- one makes `feedsim run` exit non-zero. Declare them any time (usually first).
+local expect = {}
+-- No pair matching (a, b) (either order) ever touched.
+function expect.no_contact(a, b) sim_expect("no_contact", a, b) end
+-- Some pair matching (a, b) touched; with opts.during, while the sequencer was in that state.
+function expect.contact(a, b, opts) sim_expect("contact", a, b, nil, opts and opts.during) end
+-- Pairs matching (a, b) never pressed harder than `newtons`.
+function expect.max_force(a, b, newtons) sim_expect("max_force", a, b, newtons) end
+-- Pairs matching (a, b) never overlapped by more than `metres`.
+function expect.max_penetration(a, b, metres) sim_expect("max_penetration", a, b, metres) end
+-- The safety monitor never stopped the arm / did stop it at least once.
+function expect.no_safety_stop() sim_expect("no_safety_stop") end
+function expect.safety_stop() sim_expect("safety_stop") end
+global("expect", expect)
+
 -- The engine's side: begin(chunk) makes the scenario's main chunk the coroutine; step() resumes
 -- it once and answers whether it has finished. Its errors carry the scenario's traceback.
 local co

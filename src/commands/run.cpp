@@ -9,6 +9,7 @@
 #include "cli/json.hpp"
 #include "commands/commands.hpp"
 #include "feedsim/keys.hpp"
+#include "feedsim/number_text.hpp"
 #include "feedsim/run.hpp"
 
 namespace feedsim::cli {
@@ -20,6 +21,7 @@ std::vector<OptionSpec> outputOptions() {
           {"keys-out", "FILE.keys", "write the key events as a key log that `feedsim replay` reproduces"},
           {"seed", "N", "seed of everything random (default: the scene's)"},
           {"scene", "SCENE.lua", "scene file (default: the scenario's use_scene, the key log's header, or the default scene)"},
+          {"contacts", "FILE.csv", "write every contact event (begin and end of each touching pair)"},
           {"set", "FIELD=VALUE", "set a scene field, VALUE as Lua text: --set user.mode='\"toggle\"' (repeatable)", true},
           {"quiet", "", "print only errors"}};
 }
@@ -59,6 +61,22 @@ Json reportJson(const RunResult& r) {
   for (const auto& e : r.errors) errors.push(e);
   Json settings = Json::array();
   for (const auto& s : r.settings) settings.push(formatSceneSetting(s));
+  Json contacts = Json::array();
+  for (const ContactPairSummary& c : r.contacts)
+    contacts.push(Json::object()
+                      .set("a", c.a)
+                      .set("b", c.b)
+                      .set("count", c.count)
+                      .set("first_t", c.first_t)
+                      .set("last_t", c.last_t)
+                      .set("duration_s", c.duration_s)
+                      .set("max_force_n", c.max_force_n)
+                      .set("max_penetration_m", c.max_penetration_m));
+  Json stops = Json::array();
+  for (const SafetyStop& s : r.safety_stops)
+    stops.push(Json::object().set("t", s.t).set("a", s.a).set("b", s.b).set("force_n", s.force_n).set("rule", s.rule));
+  Json expectations = Json::array();
+  for (const auto& e : r.expectations) expectations.push(Json::object().set("name", e.name).set("ok", e.ok).set("detail", e.detail));
   return Json::object()
       .set("source", r.source)
       .set("scene", r.scene)
@@ -72,6 +90,9 @@ Json reportJson(const RunResult& r) {
       .set("events", events)
       .set("states_visited", states)
       .set("recorded", recorded)
+      .set("contacts", contacts)
+      .set("safety_stops", stops)
+      .set("expectations", expectations)
       .set("errors", errors)
       .set("trace_sha256", r.trace_sha256);
 }
@@ -97,6 +118,10 @@ void printSummary(const char* cmd, const RunResult& r) {
     std::printf("  plate centre at (%.4f, %.4f, %.4f)%s", r.record.plate_centre->x(), r.record.plate_centre->y(),
                 r.record.plate_centre->z(), r.record.plate_radius ? "" : "\n");
   if (r.record.plate_radius) std::printf(", inner radius %.4f m\n", *r.record.plate_radius);
+  for (const SafetyStop& s : r.safety_stops)
+    std::printf("  SAFETY STOP at %.2f s: %s (%s / %s, %.2f N)\n", s.t, s.rule.c_str(), s.a.c_str(), s.b.c_str(), s.force_n);
+  for (const auto& e : r.expectations)
+    std::printf("  expect %-44s %s%s%s\n", e.name.c_str(), e.ok ? "ok" : "FAILED", e.detail.empty() ? "" : ": ", e.detail.c_str());
   std::printf("  trace sha256 %s\n", r.trace_sha256.c_str());
 }
 
@@ -133,6 +158,17 @@ int finish(const char* cmd, const RunResult& r, const ParsedArgs& args) {
   int code = r.ok() ? kExitOk : kExitFailure;
   if (args.has("report"))
     if (Status s = writeText(args.get("report"), reportJson(r).dump(2) + "\n", "the report")) code = reportError(s->message);
+  if (args.has("contacts")) {
+    std::string csv = "t,event,a,b,x,y,z,nx,ny,nz,depth_m,force_n\n";
+    for (const ContactEvent& e : r.contact_events) {
+      const Contact& c = e.contact;
+      csv += shortestNumber(e.t) + (e.begin ? ",begin," : ",end,") + c.a + "," + c.b;
+      for (double v : {c.point.x(), c.point.y(), c.point.z(), c.normal.x(), c.normal.y(), c.normal.z(), c.depth, c.force})
+        csv += "," + shortestNumber(v);
+      csv += "\n";
+    }
+    if (Status s = writeText(args.get("contacts"), csv, "the contact events")) code = reportError(s->message);
+  }
   if (args.has("keys-out"))
     if (Status s = writeText(args.get("keys-out"), formatKeys(r.keys), "the key log")) code = reportError(s->message);
   if (!args.has("quiet")) printSummary(cmd, r);

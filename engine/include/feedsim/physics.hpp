@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "feedsim/contacts.hpp"
 #include "feedsim/error.hpp"
 #include "feedsim/geom.hpp"
 #include "feedsim/model.hpp"
@@ -30,13 +31,6 @@ struct RobotBuildInfo {
   int bullet_links = 0;         // btMultiBody links (all non-root URDF links)
   int collision_shapes = 0;     // primitive or hull shapes across all links
   int hull_vertices = 0;        // total vertices of the simplified convex hulls
-};
-
-// Two bodies touching after the last step: the deepest point of their contact manifold.
-struct Contact {
-  std::string a, b;        // "ROBOT_LINK" (a robot link's URDF name) or a body's name ("head", "plate", ...)
-  Eigen::Vector3d point;   // on a, world frame (m)
-  double depth = 0.0;      // penetration (m): > 0 overlapping, down to -0.1 mm for bodies just touching
 };
 
 class PhysicsWorld {
@@ -85,9 +79,20 @@ class PhysicsWorld {
   // Number of bodies (static and dynamic); body ids are 0 .. bodyCount()-1.
   int bodyCount() const;
 
-  // The pairs touching after the last step (closest points within 0.1 mm, or overlapping), in
-  // Bullet's manifold order; links of one robot never collide with each other.
+  // Adds a static triangle-mesh body made of named regions (each mesh's `name`): contacts with
+  // it are named "NAME/REGION" (contacts.hpp).
+  int addStaticMesh(const std::string& name, const std::vector<geom::TriMesh>& regions, const Eigen::Isometry3d& T_world_body);
+
+  // The pairs touching after the last step (closest points within 0.1 mm, or overlapping), one
+  // entry per pair in ascending name order; links of one robot never collide with each other.
   std::vector<Contact> contacts() const;
+  // Keeps track of contacts after every step from now on: begin and end events and per-pair
+  // summaries (food-on-food pairs, both names starting with "food/", are left out).
+  void trackContacts(bool on);
+  const std::vector<ContactEvent>& contactEvents() const;  // every begin and end so far
+  std::vector<ContactPairSummary> contactSummaries() const;  // every pair that touched, ascending (a, b)
+  // Simulated time: the sum of the steps' dt (s).
+  double time() const;
 
   // Advances the simulation by dt seconds (one fixed physics step).
   void step(double dt);

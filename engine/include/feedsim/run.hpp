@@ -39,9 +39,19 @@ struct RunResult {
   std::vector<std::string> errors;     // scenario and sequencer errors, with file:line; empty = success
   std::string trace_sha256;            // of the trace text (also when no trace file was written)
   KeyLog keys;                         // the key events delivered, with the header that replays them
+  std::vector<ContactPairSummary> contacts;  // every pair that touched (contacts.hpp)
+  std::vector<ContactEvent> contact_events;  // every begin and end
+  std::vector<SafetyStop> safety_stops;
+  struct Expectation {
+    std::string name;                  // e.g. "no_contact(j2n6s300_link_*, head)"
+    bool ok = false;
+    std::string detail;                // what was found
+  };
+  std::vector<Expectation> expectations;  // declared by the scenario (expect.*), checked at the end
   int steps = 0;                       // steps completed ("end" events)
   int cycles = 0;                      // eating cycles completed (to_mouth ended)
-  bool ok() const { return errors.empty(); }
+  // No error and every expectation met.
+  bool ok() const;
 };
 
 // Runs scenario script `path`. Errors before the simulation can start (scene, sequencer) and

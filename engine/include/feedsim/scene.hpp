@@ -67,6 +67,15 @@ struct UserDef {
   double regroup_pass_step = 0.015;   // m: radius decrease of each extra pass
 };
 
+// The safety monitor (Session): it stops the arm, recording a safety_stop event, when any arm
+// link or the tool holder touches the head, or a utensil presses on the head or the face harder
+// than head_force_n, or on the mouth harder than mouth_force_n.
+struct SafetyDef {
+  bool enabled = true;
+  double head_force_n = 10.0;   // N: utensil on head/face
+  double mouth_force_n = 2.0;   // N: utensil on head/mouth (eating touches the lips)
+};
+
 struct SceneDef {
   std::string name = "scene";
   std::string source;                    // file it was read from
@@ -78,6 +87,7 @@ struct SceneDef {
   HeadDef head;
   ControlLimits limits;                  // the arm's Cartesian limits (limits.hpp)
   UserDef user;
+  SafetyDef safety;
 
   // Resolves a path written in the scene: absolute as is; else relative to the scene's folder
   // when that file exists, else relative to the project root (FEEDSIM_SOURCE_DIR).

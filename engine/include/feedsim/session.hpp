@@ -11,7 +11,9 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Core>
@@ -43,6 +45,14 @@ struct SessionRecord {
   std::optional<Eigen::Vector3d> plate_centre;  // plate centre (world, m)
   std::optional<double> plate_radius;           // plate inner radius (m), from the circle fit
   int edge_points = 0;                          // inner-edge points recorded
+};
+
+// The safety monitor stopped the arm (SceneDef::safety).
+struct SafetyStop {
+  double t = 0.0;       // simulated time (s)
+  std::string a, b;     // the pair (contacts.hpp names)
+  double force_n = 0.0; // normal force then (N)
+  std::string rule;     // "arm touches the head", "utensil presses the head", "utensil presses the mouth"
 };
 
 class Session {
@@ -80,6 +90,13 @@ class Session {
   std::string traceSha256() const;
   // Flushes and closes the trace file (if any); error when writing failed.
   Status finish();
+
+  // Contacts (PhysicsWorld::trackContacts, on for every session): begin/end events, per-pair
+  // summaries, and which pairs touched in which sequencer state ({a, b, state}).
+  const std::vector<ContactEvent>& contactEvents() const;
+  std::vector<ContactPairSummary> contactSummaries() const;
+  const std::set<std::tuple<std::string, std::string, std::string>>& contactStates() const;
+  const std::vector<SafetyStop>& safetyStops() const;
 
   const SceneModel& scene() const;
   const ArmController& arm() const;

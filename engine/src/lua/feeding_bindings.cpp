@@ -57,7 +57,7 @@ Result<int> setState(lua_State* L) {
 }
 
 // feeding.config() -> the user settings, the table height, the scoop's start height above the
-// floor, the control period and what the user profile holds.
+// floor, the arm's Cartesian limits and what the user profile holds.
 Result<int> config(lua_State* L) {
   const SceneDef& s = hostOf(L).sceneDef();
   const UserDef& u = s.user;
@@ -75,7 +75,9 @@ Result<int> config(lua_State* L) {
                         std::pair{"regroup_passes", static_cast<double>(u.regroup_passes)},
                         std::pair{"table_z", s.table.top.transform().translation().z()},
                         std::pair{"scoop_start_height", motion::ScoopDef{}.depth + 0.003},
-                        std::pair{"scoop_speed", motion::ScoopDef{}.speed}})
+                        std::pair{"scoop_speed", motion::ScoopDef{}.speed},
+                        std::pair{"linear_speed", s.limits.linear_speed}, std::pair{"angular_speed", s.limits.angular_speed},
+                        std::pair{"linear_accel", s.limits.linear_accel}, std::pair{"angular_accel", s.limits.angular_accel}})
     setNumber(L, key, v);
   const UserProfile& p = hostOf(L).profile();
   lua_createtable(L, 0, 4);

@@ -103,7 +103,7 @@ Result<int> state(lua_State* L) {
 }
 
 // sim_robot() -> { t, q = {...}, spoon = pose, pusher = pose, tool, speed, busy, paused, motion,
-// scale, limit (how much and why the last command was slowed), contacts = { {a, b, point, depth}, ... } }
+// scale, limit (how much and why the last command was slowed), contacts = { {a, b, point, normal, depth, force}, ... } }
 Result<int> robot(lua_State* L) {
   auto s = sessionOf(L, "robot");
   if (!s) return s.error();
@@ -143,6 +143,8 @@ Result<int> robot(lua_State* L) {
     lua_setfield(L, -2, "b");
     setVec(L, "point", contacts[i].point);
     setNumber(L, "depth", contacts[i].depth);
+    setNumber(L, "force", contacts[i].force);
+    setVec(L, "normal", contacts[i].normal);
     lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
   }
   lua_setfield(L, -2, "contacts");
@@ -241,6 +243,27 @@ Result<int> log(lua_State* L) {
   return 0;
 }
 
+// sim_expect(kind, a?, b?, value?, state?)
+Result<int> expect(lua_State* L) {
+  if (lua_type(L, 1) != LUA_TSTRING) return Error{"expect: the kind must be a string"};
+  auto str = [&](int i) -> Result<std::string> {
+    if (lua_isnoneornil(L, i)) return std::string();
+    if (lua_type(L, i) != LUA_TSTRING) return Error{"expect: argument " + std::to_string(i) + " must be a name pattern (string)"};
+    return std::string(lua_tostring(L, i));
+  };
+  auto a = str(2), b = str(3), state = str(5);
+  if (!a) return a.error();
+  if (!b) return b.error();
+  if (!state) return state.error();
+  double value = 0.0;
+  if (!lua_isnoneornil(L, 4)) {
+    if (lua_type(L, 4) != LUA_TNUMBER || !std::isfinite(lua_tonumber(L, 4))) return Error{"expect: the limit must be a finite number"};
+    value = lua_tonumber(L, 4);
+  }
+  if (Status s = hostOf(L).expect(lua_tostring(L, 1), a.value(), b.value(), value, state.value())) return *s;
+  return 0;
+}
+
 }  // namespace
 
 Status bindScenario(LuaState& lua, ScenarioHost& host) {
@@ -251,7 +274,8 @@ Status bindScenario(LuaState& lua, ScenarioHost& host) {
       {"sim_state", guarded<&state>},        {"sim_robot", guarded<&robot>},
       {"sim_event_count", guarded<&eventCount>}, {"sim_events", guarded<&events>},
       {"sim_recorded", guarded<&recorded>},  {"sim_scene", guarded<&scene>},
-      {"sim_log", guarded<&log>},            {"sim_traceback", coroutineTraceback}};
+      {"sim_log", guarded<&log>},            {"sim_traceback", coroutineTraceback},
+      {"sim_expect", guarded<&expect>}};
   for (const auto& [name, f] : fns)
     if (Status s = lua.setFunction(name, f, &host)) return s;
   return std::nullopt;

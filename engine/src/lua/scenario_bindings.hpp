@@ -24,6 +24,11 @@ class ScenarioHost {
   virtual Result<std::uint64_t> start() = 0;
   virtual Session* session() = 0;  // null before start()
   virtual void log(const std::string& line) = 0;  // the scenario's log() output
+  // An expectation to check at the end of the run: kind "no_contact", "contact", "max_force",
+  // "max_penetration", "no_safety_stop", "safety_stop"; a, b name patterns; value a limit;
+  // state a sequencer state ("" = any). Error for an unknown kind.
+  virtual Status expect(const std::string& kind, const std::string& a, const std::string& b, double value,
+                        const std::string& state) = 0;
 };
 
 // Registers the sim_* globals; `host` must outlive `lua`.

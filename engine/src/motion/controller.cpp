@@ -299,6 +299,7 @@ void ArmController::tick() {
       motion_time_ += rate * dt;
     }
   }
+  bool jog_blocked = false;
   const bool jogging = !running && (jog_.v.squaredNorm() + jog_.w.squaredNorm() > 0.0 ||
                                     jog_ff_.v.squaredNorm() + jog_ff_.w.squaredNorm() > 0.0);
   if (jogging) {
@@ -315,6 +316,14 @@ void ArmController::tick() {
     jog_ff_.v += clampNorm(target.v - jog_ff_.v, L.linear_accel * dt);
     jog_ff_.w += clampNorm(target.w - jog_ff_.w, L.angular_accel * dt);
     if (jog_ff_.v.norm() < 1e-9 && jog_ff_.w.norm() < 1e-9) jog_ff_ = Twist{};
+    // Held back (pressing on something): the reference waits max_tracking_error ahead of the
+    // tip, so the push stays bounded instead of growing with the jog's duration.
+    const Eigen::Vector3d lag = hold_pose_.translation() - T.translation();
+    jog_blocked = lag.norm() > def_.max_tracking_error;
+    if (jog_blocked) {
+      hold_pose_.translation() = T.translation() + lag * (def_.max_tracking_error / lag.norm());
+      jog_ff_ = Twist{};
+    }
     cmd.v = jog_ff_.v + def_.position_gain * (hold_pose_.translation() - T.translation());
     cmd.w = jog_ff_.w + def_.orientation_gain * rotationError(hold_pose_.linear(), T.linear());
   } else if (!running) {
@@ -333,7 +342,9 @@ void ArmController::tick() {
   last_cmd_.v = cmd.v * scale;
   last_cmd_.w = cmd.w * scale;
   last_scale_ = scale;
-  last_limit_ = reason;
+  last_limit_ = jog_blocked ? "jog blocked: the tip is held back " + num(def_.max_tracking_error * 1000.0, "%.0f") +
+                                  " mm behind its reference (contact?)"
+                            : reason;
   if (running && scale <= 0.0) stop(reason);
   if (jogging) {
     // The reference goes on only as far as the arm can follow (slowed by the same scale), so it

@@ -9,6 +9,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "physics/contact_tracker.hpp"
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
@@ -78,7 +80,33 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> bodies;  // static and dynamic, by body id
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
   std::vector<std::string> body_names;
+  // Region bodies: per body id, the region names and the triangle index each region ends at.
+  std::vector<std::vector<std::pair<int, std::string>>> body_regions;
   int static_count = 0;
+  double time = 0.0;       // sum of the steps' dt (s)
+  double last_dt = 0.0;    // the last step's dt (s)
+  bool tracking = false;   // contacts tracked after every step
+  physics::ContactTracker tracker;
+
+  // A contact side's name (contacts.hpp): link, body, or body/region by triangle index.
+  std::string nameOf(const btCollisionObject* o, int triangle) const {
+    if (const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(o)) {
+      for (const Robot& r : robots)
+        if (r.body.get() == col->m_multiBody) return r.model->links[static_cast<size_t>(col->m_link + 1)].name;
+      return "robot";
+    }
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      if (bodies[i].get() != o) continue;
+      for (const auto& [end, region] : body_regions[i])  // a region named as its body is the body itself
+        if (triangle < end) return region.empty() || region == body_names[i] ? body_names[i] : body_names[i] + "/" + region;
+      return body_names[i];
+    }
+    return "?";
+  }
+  std::vector<Contact> scan() {
+    return physics::scanContacts(dispatcher, [this](const btCollisionObject* o, int tri) { return nameOf(o, tri); },
+                                 last_dt);
+  }
 
   int addBody(const std::string& name, std::unique_ptr<btCollisionObject> obj, bool is_static) {
     if (is_static) {
@@ -91,6 +119,7 @@ struct PhysicsWorld::Impl {
     }
     bodies.push_back(std::move(obj));
     body_names.push_back(name);
+    body_regions.emplace_back();
     return static_cast<int>(bodies.size()) - 1;
   }
 
@@ -320,34 +349,26 @@ int PhysicsWorld::addStaticBox(const std::string& name, const Eigen::Vector3d& s
 int PhysicsWorld::staticBodyCount() const { return impl_->static_count; }
 int PhysicsWorld::bodyCount() const { return static_cast<int>(impl_->bodies.size()); }
 
-std::vector<Contact> PhysicsWorld::contacts() const {
-  constexpr double kTouching = 1e-4;  // m: closest points this near count as touching
-  auto nameOf = [&](const btCollisionObject* o) -> std::string {
-    if (const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(o)) {
-      for (const Impl::Robot& r : impl_->robots)
-        if (r.body.get() == col->m_multiBody) return r.model->links[static_cast<size_t>(col->m_link + 1)].name;
-      return "robot";
-    }
-    for (size_t i = 0; i < impl_->bodies.size(); ++i)
-      if (impl_->bodies[i].get() == o) return impl_->body_names[i];
-    return "?";
-  };
-  std::vector<Contact> out;
-  btCollisionDispatcher& d = impl_->dispatcher;
-  for (int i = 0; i < d.getNumManifolds(); ++i) {
-    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
-    int deepest = -1;
-    for (int k = 0; k < m->getNumContacts(); ++k)
-      if (m->getContactPoint(k).getDistance() < kTouching &&
-          (deepest < 0 || m->getContactPoint(k).getDistance() < m->getContactPoint(deepest).getDistance()))
-        deepest = k;
-    if (deepest < 0) continue;
-    const btManifoldPoint& p = m->getContactPoint(deepest);
-    const btVector3 a = p.getPositionWorldOnA();
-    out.push_back({nameOf(m->getBody0()), nameOf(m->getBody1()), Eigen::Vector3d(a.x(), a.y(), a.z()), -p.getDistance()});
+int PhysicsWorld::addStaticMesh(const std::string& name, const std::vector<geom::TriMesh>& regions,
+                                const Eigen::Isometry3d& T) {
+  geom::TriMesh all;
+  all.name = name;
+  std::vector<std::pair<int, std::string>> ends;
+  for (const geom::TriMesh& r : regions) {
+    geom::append(all, r);
+    ends.emplace_back(static_cast<int>(all.triangles.size()), r.name);
   }
-  return out;
+  const int id = addStaticMesh(name, all, T);
+  impl_->body_regions[static_cast<size_t>(id)] = std::move(ends);
+  return id;
 }
+
+std::vector<Contact> PhysicsWorld::contacts() const { return impl_->scan(); }
+
+void PhysicsWorld::trackContacts(bool on) { impl_->tracking = on; }
+const std::vector<ContactEvent>& PhysicsWorld::contactEvents() const { return impl_->tracker.events(); }
+std::vector<ContactPairSummary> PhysicsWorld::contactSummaries() const { return impl_->tracker.summaries(); }
+double PhysicsWorld::time() const { return impl_->time; }
 
 void PhysicsWorld::step(double dt) {
   for (size_t ri = 0; ri < impl_->robots.size(); ++ri) {
@@ -359,6 +380,9 @@ void PhysicsWorld::step(double dt) {
     for (size_t k = 0; k < r.q_link.size(); ++k) r.body->addJointTorque(r.q_link[k], tau[static_cast<Eigen::Index>(k)]);
   }
   impl_->world.stepSimulation(dt, 0, dt);
+  impl_->time += dt;
+  impl_->last_dt = dt;
+  if (impl_->tracking) impl_->tracker.update(impl_->scan(), impl_->time, dt);
 }
 
 }  // namespace feedsim

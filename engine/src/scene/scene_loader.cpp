@@ -110,6 +110,16 @@ Status readScene(TableReader& t, SceneDef& s) {
         return std::nullopt;
       }))
     return e;
+  if (Status e = t.table("safety", [&](TableReader& a) -> Status {
+        SafetyDef& f = s.safety;
+        if (Status e2 = a.boolean("enabled", f.enabled)) return e2;
+        for (auto [key, field] : {std::pair{"head_force_n", &f.head_force_n}, std::pair{"mouth_force_n", &f.mouth_force_n}}) {
+          if (Status e2 = a.number(key, *field)) return e2;
+          if (!(*field > 0.0)) return a.invalid(key, "must be > 0 (N)");
+        }
+        return std::nullopt;
+      }))
+    return e;
   if (Status e = t.table("head", [&](TableReader& a) -> Status {
         if (Status e2 = a.string("mesh", s.head.mesh)) return e2;
         if (Status e2 = readPose(a, "pose", s.head.pose)) return e2;

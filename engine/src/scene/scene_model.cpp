@@ -4,16 +4,6 @@
 #include "feedsim/urdf.hpp"
 
 namespace feedsim {
-namespace {
-
-geom::TriMesh merged(const std::vector<geom::TriMesh>& regions, const std::string& name) {
-  geom::TriMesh m;
-  m.name = name;
-  for (const auto& r : regions) geom::append(m, r);
-  return m;
-}
-
-}  // namespace
 
 Result<SceneModel> compileScene(const SceneDef& def) {
   SceneModel s;
@@ -60,8 +50,8 @@ Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
   Eigen::Isometry3d T_table = s.def.table.top.transform();
   T_table.translate(Eigen::Vector3d(0, 0, -s.def.table.size.z() / 2));  // box centre below the top surface
   b.table = world.addStaticBox("table", s.def.table.size, T_table);
-  b.plate = world.addStaticMesh("plate", merged(s.plate_regions, "plate"), s.def.plate.pose.transform());
-  b.head = world.addStaticMesh("head", merged(s.head_regions, "head"), s.def.head.pose.transform());
+  b.plate = world.addStaticMesh("plate", s.plate_regions, s.def.plate.pose.transform());
+  b.head = world.addStaticMesh("head", s.head_regions, s.def.head.pose.transform());
   return b;
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "feedsim/number_text.hpp"
 #include "lua/lua_state.hpp"
 #include "lua/scenario_bindings.hpp"
 
@@ -54,7 +55,12 @@ struct Runner final : lua::ScenarioHost {
   }
   Status setScene(const SceneSetting& setting) override {
     if (started) return Error{"set_scene: the simulation has started: set scene fields before the first key or wait"};
-    settings.push_back(setting);
+    SceneSetting s = setting;
+    // a profile named by a scenario is relative to the scenario's folder (a scene's, to the scene's)
+    if (const auto* path = std::get_if<std::string>(&s.value); s.field == "user.profile" && path && !path->empty() &&
+                                                                  !fs::path(*path).is_absolute())
+      s.value = fs::absolute(fs::path(base_dir) / *path).lexically_normal().string();
+    settings.push_back(s);
     return std::nullopt;
   }
   Result<std::uint64_t> start() override {
@@ -86,6 +92,80 @@ struct Runner final : lua::ScenarioHost {
   Session* session() override { return session_.get(); }
   void log(const std::string& line) override { std::cout << line << "\n"; }
 
+  struct Expect {
+    std::string kind, a, b, state;
+    double value = 0.0;
+  };
+  std::vector<Expect> expects;
+  Status expect(const std::string& kind, const std::string& a, const std::string& b, double value,
+                const std::string& state) override {
+    static const char* kKinds[] = {"no_contact", "contact", "max_force", "max_penetration", "no_safety_stop", "safety_stop"};
+    bool known = false;
+    for (const char* k : kKinds) known = known || kind == k;
+    if (!known) return Error{"expect: unknown expectation '" + kind + "'"};
+    if ((kind == "no_contact" || kind == "contact" || kind == "max_force" || kind == "max_penetration") && (a.empty() || b.empty()))
+      return Error{"expect." + kind + ": needs two name patterns"};
+    expects.push_back({kind, a, b, state, value});
+    return std::nullopt;
+  }
+
+  // The expectations against what the session recorded.
+  void checkExpectations() {
+    auto pairMatches = [](const Expect& e, const std::string& x, const std::string& y) {
+      return (nameMatches(e.a, x) && nameMatches(e.b, y)) || (nameMatches(e.a, y) && nameMatches(e.b, x));
+    };
+    for (const Expect& e : expects) {
+      RunResult::Expectation out;
+      out.name = e.kind + "(" + e.a + (e.b.empty() ? "" : ", " + e.b) +
+                 (e.kind == "max_force" || e.kind == "max_penetration" ? ", " + shortestNumber(e.value) : "") +
+                 (e.state.empty() ? "" : ", during " + e.state) + ")";
+      if (!session_) {
+        out.detail = "the simulation did not start";
+        result.expectations.push_back(out);
+        continue;
+      }
+      std::string found;
+      double worst = 0.0;
+      int n = 0;
+      for (const ContactPairSummary& c : session_->contactSummaries()) {
+        if (e.a.empty() || !pairMatches(e, c.a, c.b)) continue;
+        ++n;
+        const double v = e.kind == "max_penetration" ? c.max_penetration_m : c.max_force_n;
+        if (found.empty() || v > worst) {
+          worst = v;
+          found = c.a + " / " + c.b + " (" + std::to_string(c.count) + "x, max " + shortestNumber(c.max_force_n) + " N, " +
+                  shortestNumber(c.max_penetration_m * 1000.0) + " mm)";
+        }
+      }
+      if (e.kind == "no_contact") {
+        out.ok = n == 0;
+        out.detail = out.ok ? "none" : found;
+      } else if (e.kind == "contact") {
+        if (e.state.empty()) {
+          out.ok = n > 0;
+          out.detail = out.ok ? found : "never touched";
+        } else {
+          for (const auto& [x, y, st] : session_->contactStates())
+            if (st == e.state && pairMatches(e, x, y)) {
+              out.ok = true;
+              out.detail = x + " / " + y + " during " + st;
+              break;
+            }
+          if (!out.ok) out.detail = n > 0 ? "touched, but not during " + e.state + ": " + found : "never touched";
+        }
+      } else if (e.kind == "max_force" || e.kind == "max_penetration") {
+        out.ok = worst <= e.value;
+        out.detail = n == 0 ? "never touched" : found;
+      } else {
+        const auto& stops = session_->safetyStops();
+        out.ok = e.kind == "no_safety_stop" ? stops.empty() : !stops.empty();
+        out.detail = stops.empty() ? "none" : std::to_string(stops.size()) + ", first at " + shortestNumber(stops[0].t) +
+                                                  " s: " + stops[0].rule + " (" + stops[0].a + " / " + stops[0].b + ")";
+      }
+      result.expectations.push_back(out);
+    }
+  }
+
   void error(const std::string& message) {
     if (session_)
       session_->abort(message);
@@ -101,6 +181,7 @@ struct Runner final : lua::ScenarioHost {
   }
 
   RunResult finish() {
+    checkExpectations();
     if (session_) {
       if (Status s = session_->finish()) session_->abort(s->message);
       result.sim_time = session_->time();
@@ -110,6 +191,9 @@ struct Runner final : lua::ScenarioHost {
       for (const auto& e : session_->errors()) result.errors.push_back(e);
       result.trace_sha256 = session_->traceSha256();
       result.keys.events = session_->keyEvents();
+      result.contacts = session_->contactSummaries();
+      result.contact_events = session_->contactEvents();
+      result.safety_stops = session_->safetyStops();
     }
     result.keys.scene = result.scene.empty() ? std::nullopt : std::optional<std::string>(result.scene);
     result.keys.seed = result.seed;
@@ -126,6 +210,12 @@ struct Runner final : lua::ScenarioHost {
 };
 
 }  // namespace
+
+bool RunResult::ok() const {
+  for (const Expectation& e : expectations)
+    if (!e.ok) return false;
+  return errors.empty();
+}
 
 RunResult runScenario(const std::string& path, const RunOptions& options) {
   Runner r;

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "feedsim/arm_interface.hpp"
+#include "feedsim/number_text.hpp"
 #include "feedsim/profile.hpp"
 #include "feedsim/sha256.hpp"
 #include "feedsim/trace.hpp"
@@ -44,6 +45,57 @@ struct Session::Impl final : lua::FeedingHost {
   bool trace_failed = false;
   Eigen::Vector3d last_tip = Eigen::Vector3d::Zero();
   double speed = 0.0;
+  std::set<std::string> arm_links;            // the robot's links that are not utensils
+  std::set<std::tuple<std::string, std::string, std::string>> contact_states;
+  std::set<std::pair<std::string, std::string>> violating;  // pairs breaking a safety rule last tick
+  std::vector<SafetyStop> safety_stops;
+  size_t contact_events_seen = 0;
+
+  // The safety rule `c` breaks, or "" (SceneDef::safety).
+  std::string brokenRule(const Contact& c) const {
+    const bool a_head = nameMatches("head", c.a), b_head = nameMatches("head", c.b);
+    if (a_head == b_head) return "";
+    const std::string& head = a_head ? c.a : c.b;
+    const std::string& other = a_head ? c.b : c.a;
+    const SafetyDef& f = scene.def.safety;
+    if (arm_links.count(other)) return "arm touches the head";
+    if (other == "spoon" || other == "pusher") {
+      if (head == "head/mouth") return c.force > f.mouth_force_n ? "utensil presses the mouth" : "";
+      return c.force > f.head_force_n ? "utensil presses the head" : "";
+    }
+    return "";
+  }
+
+  // After a tick: which pairs touched in which state, and the safety monitor.
+  void watchContacts() {
+    std::vector<Contact> seen = world->contacts();
+    const auto& ev = world->contactEvents();
+    for (; contact_events_seen < ev.size(); ++contact_events_seen)  // pairs that touched only inside the tick
+      if (ev[contact_events_seen].begin) seen.push_back(ev[contact_events_seen].contact);
+    std::set<std::pair<std::string, std::string>> now_violating;
+    for (const Contact& c : seen) {
+      contact_states.insert({c.a, c.b, state});
+      if (!scene.def.safety.enabled) continue;
+      const std::string rule = brokenRule(c);
+      if (rule.empty()) continue;
+      const auto key = std::make_pair(c.a, c.b);
+      now_violating.insert(key);
+      if (violating.count(key)) continue;  // already stopped for it
+      safety_stops.push_back({controller->time(), c.a, c.b, c.force, rule});
+      const std::string detail = rule + ": " + c.a + " / " + c.b + " (" + shortestNumber(c.force) + " N)";
+      events.push_back({controller->time(), "safety_stop", detail});
+      controller->stop("safety stop: " + detail);
+      controller->commandTwist({}, TwistFrame::World);
+      // the sequencer drops its jog keys (they must be pressed again) and sees the step stopped
+      lua_State* L = lua->L();
+      lua_rawgeti(L, LUA_REGISTRYINDEX, mode_ref);
+      lua_pushstring(L, "safety_stop");
+      const bool has = lua_rawget(L, -2) == LUA_TFUNCTION;
+      lua_pop(L, 2);
+      if (has) callMode("safety_stop", 1, [&](lua_State* S) { lua_pushstring(S, detail.c_str()); });
+    }
+    violating = std::move(now_violating);
+  }
 
   // FeedingHost
   void emit(const std::string& kind, const std::string& detail) override {
@@ -110,6 +162,7 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   s.scene = scene;
   s.options = options;
   s.world = std::make_unique<PhysicsWorld>();
+  s.world->trackContacts(true);
   auto bodies = populateWorld(s.scene, *s.world);
   if (!bodies) return bodies.error();
   s.bodies = bodies.value();
@@ -117,6 +170,8 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   control.limits = s.scene.def.limits;
   s.controller = std::make_unique<ArmController>(*s.world, s.bodies.robot, s.scene.arm, s.scene.def.arm.mount.transform(), control);
   s.arm = std::make_unique<SimArm>(*s.controller);
+  for (const Link& l : s.scene.arm.links)
+    if (l.name != "spoon" && l.name != "pusher") s.arm_links.insert(l.name);
   s.last_tip = s.controller->tipPose().translation();
 
   const std::string& file = s.scene.def.user.profile;
@@ -183,6 +238,7 @@ void Session::tick() {
   s.pending.clear();
   s.callMode("tick", 0, [](lua_State*) {});
   s.controller->tick();
+  s.watchContacts();
   const Eigen::Vector3d tip = s.controller->tipPose().translation();
   s.speed = (tip - s.last_tip).norm() / s.controller->def().control_dt;
   s.last_tip = tip;
@@ -202,6 +258,12 @@ bool Session::atRest() const { return impl_->controller->atRest() && impl_->spee
 const SceneModel& Session::scene() const { return impl_->scene; }
 const ArmController& Session::arm() const { return *impl_->controller; }
 const PhysicsWorld& Session::world() const { return *impl_->world; }
+const std::vector<ContactEvent>& Session::contactEvents() const { return impl_->world->contactEvents(); }
+std::vector<ContactPairSummary> Session::contactSummaries() const { return impl_->world->contactSummaries(); }
+const std::set<std::tuple<std::string, std::string, std::string>>& Session::contactStates() const {
+  return impl_->contact_states;
+}
+const std::vector<SafetyStop>& Session::safetyStops() const { return impl_->safety_stops; }
 
 std::string Session::traceSha256() const {
   Sha256 copy = impl_->hash;
