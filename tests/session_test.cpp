@@ -115,6 +115,16 @@ TEST(Run, ScenarioErrorWritesTheReportAndExitsNonZero) {
     EXPECT_NE(json.find(std::string("\"") + key + "\""), std::string::npos) << key;
   // refused Eat (nothing recorded) is in the events
   EXPECT_NE(json.find("Eat needs the plate"), std::string::npos) << json;
+  // a syntax error, a runaway loop: file:line, exit 1, a report
+  const std::string bad = test::writeFile(dir + "/bad.lua", "wait(1)\nif then\n");
+  auto b = test::run("feedsim", "run " + bad + " --report " + dir + "/b.json --quiet");
+  EXPECT_EQ(b.exit_code, 1);
+  EXPECT_NE(b.err.find("bad.lua:2:"), std::string::npos) << b.err;
+  EXPECT_NE(test::readFile(dir + "/b.json").find("\"ok\": false"), std::string::npos);
+  const std::string loop = test::writeFile(dir + "/loop.lua", "wait(0.5)\nwhile true do end\n");
+  auto l = test::run("feedsim", "run " + loop + " --quiet");
+  EXPECT_EQ(l.exit_code, 1);
+  EXPECT_NE(l.err.find("loop.lua:2: instruction budget of 50000000 exceeded (runaway script?)"), std::string::npos) << l.err;
 }
 
 TEST(Run, SameSeedSameTraceAndReplayOfItsKeyLogToo) {
@@ -138,6 +148,9 @@ TEST(Run, SameSeedSameTraceAndReplayOfItsKeyLogToo) {
   ASSERT_EQ(c.exit_code, 0) << c.err;
   EXPECT_EQ(field(test::readFile(dir + "/c.json"), "trace_sha256"), sha);
   EXPECT_EQ(test::readFile(dir + "/c.csv"), test::readFile(dir + "/a.csv"));
+  auto big = test::run("feedsim", "run " + script + " --seed 99999999999 --quiet");
+  EXPECT_EQ(big.exit_code, 1);
+  EXPECT_NE(big.err.find("seed 99999999999 is too large (at most 2147483647)"), std::string::npos) << big.err;
   // another seed: another random wait, another trace
   auto d = test::run("feedsim", "run " + script + " --seed 8 --quiet --report " + dir + "/d.json");
   ASSERT_EQ(d.exit_code, 0) << d.err;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "feedsim/number_text.hpp"
 #include "lua/lua_state.hpp"
@@ -76,7 +77,12 @@ struct Runner final : lua::ScenarioHost {
     result.settings = settings;
     auto def = loadSceneFile(scene_path, settings);
     if (!def) return def.error();
-    if (options.seed) def->seed = static_cast<int>(*options.seed);
+    if (options.seed) {
+      if (*options.seed > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+        return Error{"seed " + std::to_string(*options.seed) + " is too large (at most " +
+                     std::to_string(std::numeric_limits<int>::max()) + ")"};
+      def->seed = static_cast<int>(*options.seed);
+    }
     result.seed = static_cast<std::uint64_t>(def->seed);
     auto scene = compileScene(def.value());
     if (!scene) return scene.error();
