@@ -3,7 +3,7 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: setup configure build demo test asan clean assets
+.PHONY: setup configure build demo test asan clean assets goldens
 
 setup:
 	@tools/setup.sh
@@ -38,6 +38,15 @@ asan: setup
 # Regenerate the generated assets (URDF, meshes, plates) into assets/.
 assets: build
 	@$(BUILD)/bin/feedsim-assetgen assets
+
+# Regenerate the golden contact summaries of the collision regression scenarios
+# (tests/collisions/golden/); review the diff before committing it.
+goldens: build
+	@for s in tests/collisions/*.lua; do \
+	  n=$$(basename $$s .lua); \
+	  $(BUILD)/bin/feedsim run $$s --quiet --write-golden tests/collisions/golden/$$n.golden || exit 1; \
+	  echo "tests/collisions/golden/$$n.golden"; \
+	done
 
 clean:
 	rm -rf $(BUILD) build-asan

@@ -7,6 +7,7 @@
 
 #include <regex>
 
+#include "feedsim/golden.hpp"
 #include "feedsim/keys.hpp"
 #include "feedsim/profile.hpp"
 #include "feedsim/run.hpp"
@@ -208,6 +209,43 @@ TEST(Collisions, BrokenVariantsFail) {
   EXPECT_EQ(r.exit_code, 1);
   json = test::readFile(dir + "/b.json");
   EXPECT_NE(json.find("\"name\": \"no_safety_stop()\",\n      \"ok\": false"), std::string::npos) << json.substr(0, 2000);
+}
+
+TEST(Golden, ComparesWithinTolerancesAndPrintsADiff) {
+  ContactPairSummary c;
+  c.a = "spoon";
+  c.b = "table";
+  c.count = 2;
+  c.duration_s = 2.0;
+  c.max_force_n = 70.0;
+  c.max_penetration_m = 1e-4;
+  const std::vector<SafetyStop> stops = {SafetyStop{1.0, "head/face", "spoon", 12.0, "utensil presses the head"}};
+  auto g = parseGolden(formatGolden({c}, stops, "x.lua"), "x.golden");
+  ASSERT_TRUE(g) << g.error().message;
+  EXPECT_TRUE(compareGolden(g.value(), {c}, stops).empty());
+  ContactPairSummary near = c;
+  near.max_force_n = 85.0;   // +21 %: within 30 %
+  near.duration_s = 2.4;     // +20 %: within 25 %
+  EXPECT_TRUE(compareGolden(g.value(), {near}, stops).empty());
+  ContactPairSummary far = c;
+  far.max_force_n = 120.0;
+  ContactPairSummary extra = c;
+  extra.a = "pusher";
+  const auto diff = compareGolden(g.value(), {far, extra}, {});
+  ASSERT_EQ(diff.size(), 3u);
+  EXPECT_EQ(diff[0], "~ spoon / table: max_force_n 120 (golden 70, tolerance max(2, 30 %))");
+  EXPECT_EQ(diff[1], "+ pusher / table: touches now (2x, max 70 N), not in the golden run");
+  EXPECT_EQ(diff[2], "- safety stop head/face / spoon: utensil presses the head (1 fewer now)");
+  auto bad = parseGolden("pair spoon table count x\n", "y.golden");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "y.golden:1: expected 'pair A B count N duration_s D max_force_n F max_penetration_m P'");
+  // through feedsim run: a golden that no longer matches fails the run with the diff
+  const std::string dir = test::tempDir();
+  const std::string golden = test::writeFile(dir + "/table.golden", "pair spoon table count 1 duration_s 0.1 max_force_n 5 max_penetration_m 0\n");
+  auto r = test::run("feedsim", "run tests/collisions/jog_into_table.lua --quiet --golden " + golden);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("table.golden: the contacts differ from the golden run"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("~ spoon / table: max_force_n"), std::string::npos) << r.err;
 }
 
 TEST(Run, TheProfileKeepsTheMouthForTheNextSession) {

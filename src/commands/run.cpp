@@ -8,6 +8,7 @@
 #include "cli/common.hpp"
 #include "cli/json.hpp"
 #include "commands/commands.hpp"
+#include "feedsim/golden.hpp"
 #include "feedsim/keys.hpp"
 #include "feedsim/number_text.hpp"
 #include "feedsim/run.hpp"
@@ -22,6 +23,8 @@ std::vector<OptionSpec> outputOptions() {
           {"seed", "N", "seed of everything random (default: the scene's)"},
           {"scene", "SCENE.lua", "scene file (default: the scenario's use_scene, the key log's header, or the default scene)"},
           {"contacts", "FILE.csv", "write every contact event (begin and end of each touching pair)"},
+          {"golden", "FILE", "compare the run's contact summary and safety stops with this golden file (mismatch: exit 1, with a diff)"},
+          {"write-golden", "FILE", "write the run's contact summary and safety stops as a golden file"},
           {"set", "FIELD=VALUE", "set a scene field, VALUE as Lua text: --set user.mode='\"toggle\"' (repeatable)", true},
           {"quiet", "", "print only errors"}};
 }
@@ -153,9 +156,26 @@ Result<RunOptions> runOptions(const ParsedArgs& args) {
   return o;
 }
 
-// Writes the outputs, prints the summary and the errors; the exit code.
-int finish(const char* cmd, const RunResult& r, const ParsedArgs& args) {
+// Writes the outputs, prints the summary and the errors; the exit code. A golden mismatch is an
+// error of the run (it lands in the report).
+int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
+  if (args.has("golden")) {
+    auto golden = loadGoldenFile(args.get("golden"));
+    if (!golden) {
+      r.errors.push_back(golden.error().message);
+    } else {
+      const auto diff = compareGolden(golden.value(), r.contacts, r.safety_stops);
+      if (!diff.empty()) {
+        std::string msg = args.get("golden") + ": the contacts differ from the golden run (- golden only, + now only, ~ out of tolerance):";
+        for (const auto& d : diff) msg += "\n  " + d;
+        r.errors.push_back(msg);
+      }
+    }
+  }
   int code = r.ok() ? kExitOk : kExitFailure;
+  if (args.has("write-golden"))
+    if (Status s = writeText(args.get("write-golden"), formatGolden(r.contacts, r.safety_stops, r.source), "the golden file"))
+      code = reportError(s->message);
   if (args.has("report"))
     if (Status s = writeText(args.get("report"), reportJson(r).dump(2) + "\n", "the report")) code = reportError(s->message);
   if (args.has("contacts")) {
