@@ -1,6 +1,7 @@
 // feedsim run SCENARIO.lua / feedsim replay FILE.keys: headless feeding sessions, with a report
 // (JSON), a trace (CSV), a key log (.keys) and a printed summary.
 #include <cstdio>
+#include <unistd.h>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -26,6 +27,8 @@ std::vector<OptionSpec> outputOptions() {
           {"golden", "FILE", "compare the run's contact summary and safety stops with this golden file (mismatch: exit 1, with a diff)"},
           {"write-golden", "FILE", "write the run's contact summary and safety stops as a golden file"},
           {"set", "FIELD=VALUE", "set a scene field, VALUE as Lua text: --set user.mode='\"toggle\"' (repeatable)", true},
+          {"progress", "", "show the simulated time, steps and cycles while running (default on a terminal)"},
+          {"no-progress", "", "do not show progress"},
           {"quiet", "", "print only errors"}};
 }
 
@@ -79,6 +82,12 @@ Json reportJson(const RunResult& r) {
   for (const SafetyStop& s : r.safety_stops)
     stops.push(Json::object().set("t", s.t).set("a", s.a).set("b", s.b).set("force_n", s.force_n).set("rule", s.rule));
   Json expectations = Json::array();
+  if (!r.contacts.empty()) {
+    std::printf("  %-28s %-28s %6s %10s %11s %9s\n", "contact a", "b", "count", "touching", "max force", "max depth");
+    for (const ContactPairSummary& c : r.contacts)
+      std::printf("  %-28s %-28s %6d %8.2f s %9.2f N %6.2f mm\n", c.a.c_str(), c.b.c_str(), c.count, c.duration_s,
+                  c.max_force_n, c.max_penetration_m * 1000.0);
+  }
   for (const auto& e : r.expectations) expectations.push(Json::object().set("name", e.name).set("ok", e.ok).set("detail", e.detail));
   return Json::object()
       .set("source", r.source)
@@ -123,6 +132,12 @@ void printSummary(const char* cmd, const RunResult& r) {
   if (r.record.plate_radius) std::printf(", inner radius %.4f m\n", *r.record.plate_radius);
   for (const SafetyStop& s : r.safety_stops)
     std::printf("  SAFETY STOP at %.2f s: %s (%s / %s, %.2f N)\n", s.t, s.rule.c_str(), s.a.c_str(), s.b.c_str(), s.force_n);
+  if (!r.contacts.empty()) {
+    std::printf("  %-28s %-28s %6s %10s %11s %9s\n", "contact a", "b", "count", "touching", "max force", "max depth");
+    for (const ContactPairSummary& c : r.contacts)
+      std::printf("  %-28s %-28s %6d %8.2f s %9.2f N %6.2f mm\n", c.a.c_str(), c.b.c_str(), c.count, c.duration_s,
+                  c.max_force_n, c.max_penetration_m * 1000.0);
+  }
   for (const auto& e : r.expectations)
     std::printf("  expect %-44s %s%s%s\n", e.name.c_str(), e.ok ? "ok" : "FAILED", e.detail.empty() ? "" : ": ", e.detail.c_str());
   std::printf("  trace sha256 %s\n", r.trace_sha256.c_str());
@@ -148,12 +163,30 @@ Result<RunOptions> runOptions(const ParsedArgs& args) {
     if (text.empty() || *end != '\0' || text[0] == '-') return Error{"--seed: expected a non-negative integer (got '" + text + "')"};
     o.seed = v;
   }
+  const bool tty = isatty(fileno(stdout)) != 0;
+  if (!args.has("quiet") && !args.has("no-progress") && (args.has("progress") || tty))
+    o.progress = [tty](const Session& s) {
+      int steps = 0, cycles = 0;
+      for (const SessionEvent& e : s.events())
+        if (e.kind == "end") {
+          ++steps;
+          cycles += e.detail == "to_mouth";
+        }
+      std::printf("%s  %8.1f s simulated, %d steps, %d cycles, state %-12s%s", tty ? "\r" : "", s.time(), steps, cycles,
+                  s.state().c_str(), tty ? "" : "\n");
+      std::fflush(stdout);
+    };
   for (const auto& s : args.all("set")) {
     auto setting = parseSceneSetting(s);
     if (!setting) return Error{"--set " + s + ": " + setting.error().message};
     o.settings.push_back(setting.value());
   }
   return o;
+}
+
+// Whether runOptions() turned the progress line on (it ends without a newline on a terminal).
+bool progressShown(const ParsedArgs& args) {
+  return !args.has("quiet") && !args.has("no-progress") && isatty(fileno(stdout)) != 0;
 }
 
 // Writes the outputs, prints the summary and the errors; the exit code. A golden mismatch is an
@@ -191,6 +224,7 @@ int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
   }
   if (args.has("keys-out"))
     if (Status s = writeText(args.get("keys-out"), formatKeys(r.keys), "the key log")) code = reportError(s->message);
+  if (progressShown(args)) std::printf("\n");
   if (!args.has("quiet")) printSummary(cmd, r);
   for (const auto& e : r.errors) reportError(e);
   return code;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ struct RunOptions {
   bool allow_io = false;               // the scenario is trusted: io, os, require from anywhere
   double max_time = 3600.0;            // s of simulated time a run may last before it is stopped as an error
   long long instruction_budget = 50'000'000;  // Lua instructions per call (per tick)
+  // Called about every simulated second with the session (progress display); may be empty.
+  std::function<void(const Session&)> progress;
 };
 
 // What a run did: the report's content.

@@ -179,6 +179,11 @@ struct Runner final : lua::ScenarioHost {
       result.errors.push_back(message);
   }
 
+  long ticks = 0;
+  void reportProgress() {
+    if (options.progress && ++ticks % 100 == 0) options.progress(*session_);
+  }
+
   // After an error: ticks until the arm rests (at most kSettleTime).
   void settle() {
     if (!session_) return;
@@ -278,6 +283,7 @@ RunResult runScenario(const std::string& path, const RunOptions& options) {
       break;
     }
     r.session_->tick();
+    r.reportProgress();
   }
   if (r.session_ && r.session_->failed()) r.settle();
   return r.finish();
@@ -328,6 +334,7 @@ RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOpti
     }
     for (; next < ev.size() && ev[next].t <= s.time(); ++next) s.key(ev[next].key, ev[next].down);
     s.tick();
+    r.reportProgress();
   }
   if (s.failed()) r.settle();
   return r.finish();
