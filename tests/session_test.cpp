@@ -256,8 +256,19 @@ TEST(Run, TheProfileKeepsTheMouthForTheNextSession) {
                                             "local user = require('session.user')\n"
                                             "user.record_mouth()\n"
                                             "assert(recorded().mouth)\n");
-  auto a = test::run("feedsim", "run " + first + " --quiet");
+  auto a = test::run("feedsim", "run " + first + " --quiet --keys-out " + dir + "/first.keys --report " + dir + "/first.json");
   ASSERT_EQ(a.exit_code, 0) << a.err;
+  // the key log holds the (empty) profile the run started from: its replay starts from it too,
+  // though the file now holds the mouth, and leaves the file as it is
+  const std::string keys = test::readFile(dir + "/first.keys");
+  EXPECT_NE(keys.find("# profile:\n"), std::string::npos) << keys;
+  const std::string saved_text = test::readFile(profile);
+  auto rep = test::run("feedsim", "replay " + dir + "/first.keys --quiet --report " + dir + "/replay.json");
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  EXPECT_EQ(field(test::readFile(dir + "/replay.json"), "trace_sha256"), field(test::readFile(dir + "/first.json"), "trace_sha256"));
+  EXPECT_EQ(test::readFile(profile), saved_text);
+  EXPECT_EQ(test::readFile(dir + "/replay.json").find("\"kind\": \"profile\""), std::string::npos)
+      << "the replay started from the empty profile, not from the file's mouth";
   auto saved = loadProfile(profile);
   ASSERT_TRUE(saved) << saved.error().message;
   ASSERT_TRUE(saved->mouth) << test::readFile(profile);
@@ -331,6 +342,7 @@ TEST(Keys, SettingsAndDurationHeadersRoundTrip) {
   log.seed = 3;
   log.settings = {"user.mode = \"toggle\"", "plate.inner_radius = 0.13"};
   log.duration = 12.345;
+  log.profile = std::vector<std::string>{"mouth.xyz = 0.045 0 1.155", "plate.radius = 0.105"};
   log.events = {KeyEvent{0.5, Key::Eat, true, 0}, KeyEvent{1.25, Key::Eat, false, 0}};
   auto back = parseKeys(formatKeys(log), "x.keys");
   ASSERT_TRUE(back) << back.error().message;

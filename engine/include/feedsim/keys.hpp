@@ -11,7 +11,9 @@
 //   # seed: 1
 //   # set: user.mode = "toggle"       (scene settings the run used, in order; any number)
 //   # duration: 42.5                   (simulated seconds the run lasted)
-// `# scene: `, `# seed: `, `# set: ` and `# duration: ` lines among the comments before the
+//   # profile: mouth.xyz = 0.045 0 1.155  (the user profile the run started from, a line each;
+//                                         a lone "# profile:" for an empty one)
+// `# scene: `, `# seed: `, `# set: `, `# duration: ` and `# profile:` lines among the comments before the
 // first event are read into the log (seed: a non-negative integer; duration: a time >= 0);
 // later comments are plain comments.
 // Errors read "FILE:LINE: message", e.g. "lunch.keys:3: unknown key 'eta' (did you mean 'eat'?)".
@@ -73,9 +75,11 @@ struct KeyLog {
   std::vector<std::string> settings;  // "# set: " headers, as written ("FIELD = VALUE", trimmed)
   std::vector<int> setting_lines;     // their 1-based lines (0 if not read); not compared by ==
   std::optional<double> duration;     // "# duration: " header (s)
+  std::optional<std::vector<std::string>> profile;  // "# profile:" headers: the starting user profile's lines
   // Same events (see KeyEvent::operator==), scene, seed, settings and duration.
   bool operator==(const KeyLog& o) const {
-    return events == o.events && scene == o.scene && seed == o.seed && settings == o.settings && duration == o.duration;
+    return events == o.events && scene == o.scene && seed == o.seed && settings == o.settings && duration == o.duration &&
+           profile == o.profile;
   }
 };
 
@@ -84,7 +88,7 @@ Result<KeyLog> parseKeys(const std::string& text, const std::string& source);
 // Reads and parses a .keys file; a missing/unreadable file is "PATH: cannot read key log".
 Result<KeyLog> loadKeysFile(const std::string& path);
 // Writes `log` as .keys text: "# feedsim keys", "# scene: ...", "# seed: ...", "# set: ..." and
-// "# duration: ..." when set, then
+// "# duration: ...", "# profile: ..." when set, then
 // one "TIME KEY ACTION" line per event, times as shortest round-trip text, so that
 // parseKeys(formatKeys(log)) == log bit for bit. Precondition: `log` is valid (what parseKeys
 // accepts: finite non-decreasing times >= 0, no double press or stray release, scene a

@@ -35,6 +35,10 @@ bool operator==(const UserProfile& a, const UserProfile& b);
 // Reads a profile; a missing file is an empty profile (not an error). Errors: "PATH:LINE: what"
 // for a malformed line, "PATH: cannot read profile" for an unreadable file.
 Result<UserProfile> loadProfile(const std::string& path);
+// Parses profile text; `source` names it in errors ("SOURCE:LINE: what").
+Result<UserProfile> parseProfile(const std::string& text, const std::string& source);
+// The text saveProfile writes; the same refusals, naming `source`.
+Result<std::string> formatProfile(const UserProfile& profile, const std::string& source);
 // Writes `profile` to `path` (replacing it via a temporary file beside it). Refuses non-finite
 // numbers, a radius <= 0 or a mouth rotation that is not orthonormal: "PATH: what".
 Status saveProfile(const std::string& path, const UserProfile& profile);

@@ -24,6 +24,10 @@ struct RunOptions {
   bool allow_io = false;               // the scenario is trusted: io, os, require from anywhere
   double max_time = 3600.0;            // s of simulated time a run may last before it is stopped as an error
   long long instruction_budget = 50'000'000;  // Lua instructions per call (per tick)
+  // The user profile to start from instead of the file (replays: the key log's "# profile:"),
+  // and whether recordings are saved to the file (replays: never).
+  std::optional<UserProfile> initial_profile;
+  bool write_profile = true;
   // Called about every simulated second with the session (progress display); may be empty.
   std::function<void(const Session&)> progress;
 };

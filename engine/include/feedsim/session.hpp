@@ -21,6 +21,7 @@
 #include "feedsim/controller.hpp"
 #include "feedsim/error.hpp"
 #include "feedsim/keys.hpp"
+#include "feedsim/profile.hpp"
 #include "feedsim/scene_model.hpp"
 
 namespace feedsim {
@@ -30,6 +31,10 @@ struct SessionOptions {
   std::string entry = FEEDSIM_SOURCE_DIR "/scripts/feeding/mode.lua";  // the sequencer's entry script
   long long instruction_budget = 50'000'000;  // Lua instructions per sequencer call (per key event, per tick)
   std::string trace_path;            // trace CSV file to write; empty = none (the hash is kept anyway)
+  // The user profile to start from instead of reading the scene's profile file (replays), and
+  // whether recordings are saved to that file (replays never write it).
+  std::optional<UserProfile> initial_profile;
+  bool write_profile = true;
 };
 
 // Something the sequencer reported: a step's start/pause/resume/end, a refusal, a recording...
@@ -98,6 +103,8 @@ class Session {
   const std::set<std::tuple<std::string, std::string, std::string>>& contactStates() const;
   const std::vector<SafetyStop>& safetyStops() const;
 
+  // The user profile the session started from; nullopt when the scene names none.
+  const std::optional<UserProfile>& initialProfile() const;
   const SceneModel& scene() const;
   const ArmController& arm() const;
   const PhysicsWorld& world() const;

@@ -125,6 +125,9 @@ std::string readHeader(std::string_view comment, KeyLog& log, int line, int& sce
     if (set->empty() || set->find('=') == std::string_view::npos) return "expected '# set: FIELD = VALUE'";
     log.settings.emplace_back(*set);
     log.setting_lines.push_back(line);
+  } else if (const auto profile = value("# profile:")) {
+    if (!log.profile) log.profile.emplace();
+    if (!profile->empty()) log.profile->emplace_back(*profile);
   } else if (const auto duration = value("# duration:")) {
     if (log.duration) return "second '# duration:' header";
     const auto d = parseTime(*duration);
@@ -209,6 +212,10 @@ std::string formatKeys(const KeyLog& log) {
   if (log.seed) out += "# seed: " + std::to_string(*log.seed) + "\n";
   for (const std::string& setting : log.settings) out += "# set: " + setting + "\n";
   if (log.duration) out += "# duration: " + shortestNumber(*log.duration) + "\n";
+  if (log.profile) {
+    if (log.profile->empty()) out += "# profile:\n";
+    for (const std::string& line : *log.profile) out += "# profile: " + line + "\n";
+  }
   for (const KeyEvent& e : log.events)
     out += shortestNumber(e.t) + " " + keyName(e.key) + (e.down ? " down\n" : " up\n");
   return out;

@@ -84,7 +84,14 @@ Result<UserProfile> loadProfile(const std::string& path) {
   if (!fs::exists(path, ec) && !ec) return UserProfile{};
   std::ifstream in(path, std::ios::binary);
   if (!in || fs::is_directory(path, ec)) return fail(path, "cannot read profile");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return fail(path, "cannot read profile");
+  return parseProfile(text.str(), path);
+}
 
+Result<UserProfile> parseProfile(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::array<int, kFieldCount> seen{};  // line of each key, 0 = absent
   std::array<std::vector<double>, kFieldCount> value;
   std::string raw;
@@ -113,8 +120,6 @@ Result<UserProfile> loadProfile(const std::string& path) {
         !isRotation(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(value[fi].data())))
       return fail(path, line, "mouth.rotation is not a rotation matrix (orthonormal rows, determinant +1)");
   }
-  if (in.bad()) return fail(path, "cannot read profile");
-
   if (seen[kMouthRpy] && seen[kMouthRotation])
     return fail(path, std::max(seen[kMouthRpy], seen[kMouthRotation]), "mouth.rpy and mouth.rotation both given: use one");
   for (const Field f : {kMouthRpy, kMouthRotation})
@@ -135,7 +140,7 @@ Result<UserProfile> loadProfile(const std::string& path) {
   return p;
 }
 
-Status saveProfile(const std::string& path, const UserProfile& profile) {
+Result<std::string> formatProfile(const UserProfile& profile, const std::string& path) {
   std::string text = "# feedsim user profile (world frame, metres, radians)\n";
   if (profile.mouth) {
     const Eigen::Vector3d xyz = profile.mouth->translation();
@@ -159,6 +164,13 @@ Status saveProfile(const std::string& path, const UserProfile& profile) {
     text += "plate.radius = " + shortestNumber(r) + "\n";
   }
 
+  return text;
+}
+
+Status saveProfile(const std::string& path, const UserProfile& profile) {
+  auto formatted = formatProfile(profile, path);
+  if (!formatted) return formatted.error();
+  const std::string& text = formatted.value();
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 #include "feedsim/number_text.hpp"
 #include "lua/lua_state.hpp"
@@ -90,6 +91,8 @@ struct Runner final : lua::ScenarioHost {
     so.seed = result.seed;
     so.trace_path = options.trace_path;
     so.instruction_budget = options.instruction_budget;
+    so.initial_profile = options.initial_profile;
+    so.write_profile = options.write_profile;
     auto s = Session::create(scene.value(), so);
     if (!s) return s.error();
     session_ = std::move(s.value());
@@ -210,6 +213,16 @@ struct Runner final : lua::ScenarioHost {
     result.keys.seed = result.seed;
     for (const SceneSetting& s : result.settings) result.keys.settings.push_back(formatSceneSetting(s));
     result.keys.duration = result.sim_time;
+    if (session_ && session_->initialProfile()) {
+      // the starting profile, so that a replay starts from it whatever the file holds by then
+      auto text = formatProfile(*session_->initialProfile(), "profile");
+      if (text) {
+        result.keys.profile.emplace();
+        std::istringstream lines(text.value());
+        for (std::string line; std::getline(lines, line);)
+          if (!line.empty() && line[0] != '#') result.keys.profile->push_back(line);
+      }
+    }
     for (const SessionEvent& e : result.events) {
       if (e.kind != "end") continue;
       ++result.steps;
@@ -307,6 +320,17 @@ RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOpti
   }
   RunOptions opts = options;
   if (!opts.seed && log.seed) opts.seed = log.seed;
+  opts.write_profile = false;  // a replay never changes the user's files
+  if (log.profile && !opts.initial_profile) {
+    std::string text;
+    for (const std::string& line : *log.profile) text += line + "\n";
+    auto p = parseProfile(text, source + " (# profile:)");
+    if (!p) {
+      r.result.errors.push_back(p.error().message);
+      return r.finish();
+    }
+    opts.initial_profile = p.value();
+  }
   r.options = opts;
   if (auto seed = r.start(); !seed) {
     r.result.errors.push_back(seed.error().message);

@@ -32,6 +32,7 @@ struct Session::Impl final : lua::FeedingHost {
   bool dead = false;         // the sequencer failed: it is not called again
   std::string profile_path;  // resolved; empty = none
   UserProfile user_profile;
+  std::optional<UserProfile> initial_profile;  // as the session started (when the scene names a profile)
   SessionRecord recorded;
   std::vector<SessionEvent> events;
   std::vector<std::string> visited;
@@ -115,6 +116,7 @@ struct Session::Impl final : lua::FeedingHost {
     recorded = r;
     if (profile_path.empty() || p == user_profile) return std::nullopt;
     user_profile = p;
+    if (!options.write_profile) return std::nullopt;
     return saveProfile(profile_path, p);
   }
 
@@ -177,9 +179,14 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   const std::string& file = s.scene.def.user.profile;
   if (!file.empty()) {
     s.profile_path = fs::path(file).is_absolute() ? file : (fs::path(s.scene.def.dir) / file).lexically_normal().string();
-    auto p = loadProfile(s.profile_path);
-    if (!p) return p.error();
-    s.user_profile = p.value();
+    if (options.initial_profile) {
+      s.user_profile = *options.initial_profile;
+    } else {
+      auto p = loadProfile(s.profile_path);
+      if (!p) return p.error();
+      s.user_profile = p.value();
+    }
+    s.initial_profile = s.user_profile;
   }
 
   lua::SandboxOptions sandbox;
@@ -258,6 +265,7 @@ bool Session::atRest() const { return impl_->controller->atRest() && impl_->spee
 const SceneModel& Session::scene() const { return impl_->scene; }
 const ArmController& Session::arm() const { return *impl_->controller; }
 const PhysicsWorld& Session::world() const { return *impl_->world; }
+const std::optional<UserProfile>& Session::initialProfile() const { return impl_->initial_profile; }
 const std::vector<ContactEvent>& Session::contactEvents() const { return impl_->world->contactEvents(); }
 std::vector<ContactPairSummary> Session::contactSummaries() const { return impl_->world->contactSummaries(); }
 const std::set<std::tuple<std::string, std::string, std::string>>& Session::contactStates() const {
