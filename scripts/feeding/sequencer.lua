@@ -242,14 +242,17 @@ function Sequencer:key(name, down)
   if down then self:press(name) else self:release(name) end
 end
 
--- The engine's safety monitor stopped the arm (it has dropped the running motion): jogging
--- ends until the jog keys are pressed again; a running step ends as stopped on its next tick.
+-- The engine's safety monitor stopped the arm (it has dropped the running motion and backs the
+-- arm off the user): the running step ends as stopped, and jogging ends until the jog keys are
+-- pressed again.
 function Sequencer:safety_stop(detail)
-  if next(self.jog) then
-    self.jog = {}
-    arm.jog{}
-    host.set_state(self.position)
+  if self.step then
+    host.emit("stopped", self.step.name .. ": safety stop: " .. detail)
+    self.step = nil
+    self.paused = false
   end
+  self.jog = {}
+  host.set_state(self.position)
 end
 
 -- One control tick: the active step goes on.

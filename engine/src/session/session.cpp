@@ -67,6 +67,20 @@ struct Session::Impl final : lua::FeedingHost {
     return "";
   }
 
+  static bool a_is_head(const Contact& c) { return nameMatches("head", c.a); }
+
+  // After a safety stop: back off kRetreat along `away` (unit, world) at kRetreatSpeed and hold
+  // there, so the arm does not stay pressed on the user; refused (out of reach) it just holds.
+  void retreat(const Eigen::Vector3d& away) {
+    constexpr double kRetreat = 0.01, kRetreatSpeed = 0.02;  // m, m/s
+    if (!(away.norm() > 0.5)) return;
+    Eigen::Isometry3d goal = controller->tipPose();
+    goal.translation() += away.normalized() * kRetreat;
+    auto m = controller->planMove("retreat", goal, kRetreatSpeed);
+    controller->resume();
+    if (m && !controller->run({m.value()})) events.push_back({controller->time(), "retreat", "1 cm away from the user"});
+  }
+
   // After a tick: which pairs touched in which state, and the safety monitor.
   void watchContacts() {
     std::vector<Contact> seen = world->contacts();
@@ -87,13 +101,15 @@ struct Session::Impl final : lua::FeedingHost {
       events.push_back({controller->time(), "safety_stop", detail});
       controller->stop("safety stop: " + detail);
       controller->commandTwist({}, TwistFrame::World);
-      // the sequencer drops its jog keys (they must be pressed again) and sees the step stopped
+      // the sequencer ends the running step as stopped and drops its jog keys (they must be
+      // pressed again)
       lua_State* L = lua->L();
       lua_rawgeti(L, LUA_REGISTRYINDEX, mode_ref);
       lua_pushstring(L, "safety_stop");
       const bool has = lua_rawget(L, -2) == LUA_TFUNCTION;
       lua_pop(L, 2);
       if (has) callMode("safety_stop", 1, [&](lua_State* S) { lua_pushstring(S, detail.c_str()); });
+      retreat(a_is_head(c) ? Eigen::Vector3d(-c.normal) : c.normal);
     }
     violating = std::move(now_violating);
   }
