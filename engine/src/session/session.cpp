@@ -67,7 +67,7 @@ struct Session::Impl final : lua::FeedingHost {
     return "";
   }
 
-  static bool a_is_head(const Contact& c) { return nameMatches("head", c.a); }
+  static bool headIsA(const Contact& c) { return nameMatches("head", c.a); }
 
   // After a safety stop: back off kRetreat along `away` (unit, world) at kRetreatSpeed and hold
   // there, so the arm does not stay pressed on the user; refused (out of reach) it just holds.
@@ -109,7 +109,7 @@ struct Session::Impl final : lua::FeedingHost {
       const bool has = lua_rawget(L, -2) == LUA_TFUNCTION;
       lua_pop(L, 2);
       if (has) callMode("safety_stop", 1, [&](lua_State* S) { lua_pushstring(S, detail.c_str()); });
-      retreat(a_is_head(c) ? Eigen::Vector3d(-c.normal) : c.normal);
+      retreat(headIsA(c) ? Eigen::Vector3d(-c.normal) : c.normal);
     }
     violating = std::move(now_violating);
   }
