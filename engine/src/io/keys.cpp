@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "feedsim/keys.hpp"
+#include "core/text.hpp"
 #include "feedsim/number_text.hpp"
 
 namespace feedsim {
@@ -70,13 +71,8 @@ std::string unknownKey(std::string_view name) {
   return msg;
 }
 
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
-  return s;
-}
+using text::isBlank;
+using text::trim;
 
 std::vector<std::string_view> fields(std::string_view s) {
   std::vector<std::string_view> out;

@@ -10,6 +10,7 @@
 
 #include "feedsim/profile.hpp"
 #include "feedsim/rpy.hpp"
+#include "core/text.hpp"
 #include "feedsim/number_text.hpp"
 
 namespace fs = std::filesystem;
@@ -30,13 +31,8 @@ constexpr std::array<FieldInfo, kFieldCount> kFields{{
 
 const char* kExpectedKeys = "expected mouth.xyz, mouth.rpy, mouth.rotation, plate.centre or plate.radius";
 
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
-  return s;
-}
+using text::isBlank;
+using text::trim;
 
 // Numbers of a value, or an error message naming the bad one or the wrong count.
 std::string parseNumbers(std::string_view value, const FieldInfo& f, std::vector<double>& out) {

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <cstdio>
 
+#include "core/text.hpp"
 #include "feedsim/number_text.hpp"
 #include "feedsim/scene.hpp"
 #include "lua/lua_state.hpp"
@@ -41,11 +42,7 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
+using text::trim;
 
 }  // namespace
 
