@@ -89,12 +89,15 @@ struct SceneDef {
   UserDef user;
   SafetyDef safety;
 
-  // Resolves a path written in the scene: absolute as is; else relative to the scene's folder
-  // when that file exists, else relative to the project root (FEEDSIM_SOURCE_DIR).
+  // Resolves a path written in the scene (resolvePath from the scene's folder).
   std::string resolve(const std::string& path) const;
   // Mouth frame in the world.
   Eigen::Isometry3d mouthPose() const { return head.pose.transform() * head.mouth.transform(); }
 };
+
+// A path written in a file of folder `dir`: absolute (or empty) as is; else relative to `dir` when
+// that file exists, else relative to the project root (FEEDSIM_SOURCE_DIR).
+std::string resolvePath(const std::string& dir, const std::string& path);
 
 // One scene field set from outside the scene file: a scenario's set_scene(), a key log's
 // "# set:" header. `field` is the dotted path of the scene table ("user.mode", "plate.pose.xyz").

@@ -20,7 +20,9 @@ Eigen::Isometry3d PoseDef::transform() const {
   return T;
 }
 
-std::string SceneDef::resolve(const std::string& path) const {
+std::string SceneDef::resolve(const std::string& path) const { return resolvePath(dir, path); }
+
+std::string resolvePath(const std::string& dir, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
   const fs::path local = fs::path(dir) / path;
   std::error_code ec;

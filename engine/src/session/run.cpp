@@ -29,16 +29,6 @@ std::string displayPath(const std::string& path) {
   return abs.string();
 }
 
-// A path written in a scenario or key log: absolute as is; else relative to `dir` when that
-// file exists, else to the project root.
-std::string resolveFrom(const std::string& dir, const std::string& path) {
-  if (fs::path(path).is_absolute()) return path;
-  std::error_code ec;
-  const fs::path local = fs::path(dir) / path;
-  if (fs::exists(local, ec)) return local.lexically_normal().string();
-  return (fs::path(FEEDSIM_SOURCE_DIR) / path).lexically_normal().string();
-}
-
 // Everything one run holds; the scenario's ScenarioHost.
 struct Runner final : lua::ScenarioHost {
   RunOptions options;
@@ -52,7 +42,8 @@ struct Runner final : lua::ScenarioHost {
 
   Status useScene(const std::string& path) override {
     if (started) return Error{"use_scene: the simulation has started: choose the scene before the first key or wait"};
-    scene_path = resolveFrom(base_dir, path);
+    if (path.empty()) return Error{"use_scene: expected the scene file's path (got an empty string)"};
+    scene_path = resolvePath(base_dir, path);
     return std::nullopt;
   }
   Status setScene(const SceneSetting& setting) override {
@@ -307,7 +298,7 @@ RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOpti
   r.options = options;
   r.result.source = source;
   r.base_dir = fs::path(source).parent_path().string();
-  if (log.scene) r.scene_path = resolveFrom(r.base_dir, *log.scene);
+  if (log.scene) r.scene_path = resolvePath(r.base_dir, *log.scene);
   for (std::size_t i = 0; i < log.settings.size(); ++i) {
     auto s = parseSceneSetting(log.settings[i]);
     if (!s) {
