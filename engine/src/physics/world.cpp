@@ -2,6 +2,7 @@
 #include "feedsim/physics.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -87,6 +88,7 @@ struct PhysicsWorld::Impl {
   double last_dt = 0.0;    // the last step's dt (s)
   bool tracking = false;   // contacts tracked after every step
   physics::ContactTracker tracker;
+  std::optional<std::vector<Contact>> last_scan;  // the tracked step's contacts (dropped when tracking is switched)
 
   // A contact side's name (contacts.hpp): link, body, or body/region by triangle index.
   std::string nameOf(const btCollisionObject* o, int triangle) const {
@@ -363,9 +365,12 @@ int PhysicsWorld::addStaticMesh(const std::string& name, const std::vector<geom:
   return id;
 }
 
-std::vector<Contact> PhysicsWorld::contacts() const { return impl_->scan(); }
+std::vector<Contact> PhysicsWorld::contacts() const { return impl_->last_scan ? *impl_->last_scan : impl_->scan(); }
 
-void PhysicsWorld::trackContacts(bool on) { impl_->tracking = on; }
+void PhysicsWorld::trackContacts(bool on) {
+  impl_->tracking = on;
+  impl_->last_scan.reset();
+}
 const std::vector<ContactEvent>& PhysicsWorld::contactEvents() const { return impl_->tracker.events(); }
 std::vector<ContactPairSummary> PhysicsWorld::contactSummaries() const { return impl_->tracker.summaries(); }
 double PhysicsWorld::time() const { return impl_->time; }
@@ -382,7 +387,10 @@ void PhysicsWorld::step(double dt) {
   impl_->world.stepSimulation(dt, 0, dt);
   impl_->time += dt;
   impl_->last_dt = dt;
-  if (impl_->tracking) impl_->tracker.update(impl_->scan(), impl_->time, dt);
+  if (impl_->tracking) {  // one scan serves the tracker and contacts() until the next step
+    impl_->last_scan = impl_->scan();
+    impl_->tracker.update(*impl_->last_scan, impl_->time, dt);
+  }
 }
 
 }  // namespace feedsim
