@@ -242,8 +242,9 @@ TEST(Golden, ComparesWithinTolerancesAndPrintsADiff) {
   // through feedsim run: a golden that no longer matches fails the run with the diff
   const std::string dir = test::tempDir();
   const std::string golden = test::writeFile(dir + "/table.golden", "pair spoon table count 1 duration_s 0.1 max_force_n 5 max_penetration_m 0\n");
-  auto r = test::run("feedsim", "run tests/collisions/jog_into_table.lua --quiet --golden " + golden);
+  auto r = test::run("feedsim", "run tests/collisions/jog_into_table.lua --quiet --golden " + golden + " --report " + dir + "/r.json");
   EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out, "") << "--quiet prints only errors (to stderr), also while the report is written";
   EXPECT_NE(r.err.find("table.golden: the contacts differ from the golden run"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("~ spoon / table: max_force_n"), std::string::npos) << r.err;
 }

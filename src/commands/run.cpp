@@ -82,12 +82,6 @@ Json reportJson(const RunResult& r) {
   for (const SafetyStop& s : r.safety_stops)
     stops.push(Json::object().set("t", s.t).set("a", s.a).set("b", s.b).set("force_n", s.force_n).set("rule", s.rule));
   Json expectations = Json::array();
-  if (!r.contacts.empty()) {
-    std::printf("  %-28s %-28s %6s %10s %11s %9s\n", "contact a", "b", "count", "touching", "max force", "max depth");
-    for (const ContactPairSummary& c : r.contacts)
-      std::printf("  %-28s %-28s %6d %8.2f s %9.2f N %6.2f mm\n", c.a.c_str(), c.b.c_str(), c.count, c.duration_s,
-                  c.max_force_n, c.max_penetration_m * 1000.0);
-  }
   for (const auto& e : r.expectations) expectations.push(Json::object().set("name", e.name).set("ok", e.ok).set("detail", e.detail));
   return Json::object()
       .set("source", r.source)
