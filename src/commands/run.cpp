@@ -160,13 +160,8 @@ Result<RunOptions> runOptions(const ParsedArgs& args) {
   const bool tty = isatty(fileno(stdout)) != 0;
   if (!args.has("quiet") && !args.has("no-progress") && (args.has("progress") || tty))
     o.progress = [tty](const Session& s) {
-      int steps = 0, cycles = 0;
-      for (const SessionEvent& e : s.events())
-        if (e.kind == "end") {
-          ++steps;
-          cycles += e.detail == "to_mouth";
-        }
-      std::printf("%s  %8.1f s simulated, %d steps, %d cycles, state %-12s%s", tty ? "\r" : "", s.time(), steps, cycles,
+      const StepCounts n = countSteps(s.events());
+      std::printf("%s  %8.1f s simulated, %d steps, %d cycles, state %-12s%s", tty ? "\r" : "", s.time(), n.steps, n.cycles,
                   s.state().c_str(), tty ? "" : "\n");
       std::fflush(stdout);
     };

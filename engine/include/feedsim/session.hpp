@@ -44,6 +44,12 @@ struct SessionEvent {
   std::string detail;    // the step's name, or a message
 };
 
+// Steps completed ("end" events) and eating cycles completed (to_mouth ended) among `events`.
+struct StepCounts {
+  int steps = 0, cycles = 0;
+};
+StepCounts countSteps(const std::vector<SessionEvent>& events);
+
 // What the user recorded (paper Section III.A); empty = not yet.
 struct SessionRecord {
   std::optional<Eigen::Vector3d> mouth;         // mouth position (world, m)

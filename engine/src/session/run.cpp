@@ -214,11 +214,9 @@ struct Runner final : lua::ScenarioHost {
           if (!line.empty() && line[0] != '#') result.keys.profile->push_back(line);
       }
     }
-    for (const SessionEvent& e : result.events) {
-      if (e.kind != "end") continue;
-      ++result.steps;
-      if (e.detail == "to_mouth") ++result.cycles;
-    }
+    const StepCounts n = countSteps(result.events);
+    result.steps = n.steps;
+    result.cycles = n.cycles;
     result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return result;
   }

@@ -20,6 +20,16 @@ namespace feedsim {
 
 constexpr std::size_t kKeyCount = std::size(kAllKeys);
 
+StepCounts countSteps(const std::vector<SessionEvent>& events) {
+  StepCounts n;
+  for (const SessionEvent& e : events)
+    if (e.kind == "end") {
+      ++n.steps;
+      n.cycles += e.detail == "to_mouth";
+    }
+  return n;
+}
+
 struct Session::Impl final : lua::FeedingHost {
   SceneModel scene;
   SessionOptions options;
@@ -103,12 +113,7 @@ struct Session::Impl final : lua::FeedingHost {
       controller->commandTwist({}, TwistFrame::World);
       // the sequencer ends the running step as stopped and drops its jog keys (they must be
       // pressed again)
-      lua_State* L = lua->L();
-      lua_rawgeti(L, LUA_REGISTRYINDEX, mode_ref);
-      lua_pushstring(L, "safety_stop");
-      const bool has = lua_rawget(L, -2) == LUA_TFUNCTION;
-      lua_pop(L, 2);
-      if (has) callMode("safety_stop", 1, [&](lua_State* S) { lua_pushstring(S, detail.c_str()); });
+      callMode("safety_stop", 1, [&](lua_State* L) { lua_pushstring(L, detail.c_str()); }, true);
       retreat(headIsA(c) ? Eigen::Vector3d(-c.normal) : c.normal);
     }
     violating = std::move(now_violating);
@@ -147,14 +152,19 @@ struct Session::Impl final : lua::FeedingHost {
   }
 
   // Calls mode[fn](args pushed by `push`) with the budget; a Lua error stops the arm.
+  // `optional`: a function the entry table may leave out (then nothing is called).
   template <typename Push>
-  void callMode(const char* fn, int nargs, Push push) {
+  void callMode(const char* fn, int nargs, Push push, bool optional = false) {
     if (dead) return;
     lua_State* L = lua->L();
     lua_rawgeti(L, LUA_REGISTRYINDEX, mode_ref);
     lua_pushstring(L, fn);
-    lua_rawget(L, -2);
+    const bool present = lua_rawget(L, -2) == LUA_TFUNCTION;
     lua_remove(L, -2);
+    if (optional && !present) {
+      lua_pop(L, 1);
+      return;
+    }
     push(L);
     if (Status s = lua->call(nargs, 0)) fail(s->message);
   }
