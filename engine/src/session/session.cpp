@@ -88,7 +88,7 @@ struct Session::Impl final : lua::FeedingHost {
     goal.translation() += away.normalized() * kRetreat;
     auto m = controller->planMove("retreat", goal, kRetreatSpeed);
     controller->resume();
-    if (m && !controller->run({m.value()})) events.push_back({controller->time(), "retreat", "1 cm away from the user"});
+    if (m && !controller->run({m.value()})) emit("retreat", "1 cm away from the user");
   }
 
   // After a tick: which pairs touched in which state, and the safety monitor.
@@ -108,7 +108,7 @@ struct Session::Impl final : lua::FeedingHost {
       if (violating.count(key)) continue;  // already stopped for it
       safety_stops.push_back({controller->time(), c.a, c.b, c.force, rule});
       const std::string detail = rule + ": " + c.a + " / " + c.b + " (" + shortestNumber(c.force) + " N)";
-      events.push_back({controller->time(), "safety_stop", detail});
+      emit("safety_stop", detail);
       controller->stop("safety stop: " + detail);
       controller->commandTwist({}, TwistFrame::World);
       // the sequencer ends the running step as stopped and drops its jog keys (they must be
@@ -145,7 +145,7 @@ struct Session::Impl final : lua::FeedingHost {
   // step does) and holds; the sequencer is not called again.
   void fail(const std::string& message) {
     errors.push_back(message);
-    events.push_back({controller->time(), "error", message.substr(0, message.find('\n'))});
+    emit("error", message.substr(0, message.find('\n')));
     controller->pause();
     controller->commandTwist({}, TwistFrame::World);
     dead = true;
