@@ -1,6 +1,6 @@
 // Contacts between named bodies (PhysicsWorld::trackContacts): who touches whom, when, where and
 // how hard. Names: a robot link's URDF name ("spoon", "pusher", "tool_holder",
-// "j2n6s300_link_6"), a static or dynamic body's name ("table", "food/12"), and for a body made
+// "j2n6s300_link_6"), a static or dynamic body's name ("table"), or its contact group ("food", every food particle), and for a body made
 // of regions the region after a slash ("plate/floor", "plate/wall", "plate/rim", "head/face",
 // "head/mouth"). A pair is written with its names in ascending order. World frame, m, N, s.
 #pragma once

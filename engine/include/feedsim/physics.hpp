@@ -21,9 +21,25 @@ namespace feedsim {
 struct PhysicsDef {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, world frame
   double collision_margin = 0.001;           // m; Bullet's 0.04 default is for metre-sized bodies
+  double contact_breaking_threshold = 0.002; // m: AABB padding and manifold breaking distance (process-wide in Bullet)
   int max_hull_vertices = 64;                // convex hulls of meshes are simplified to this
   int solver_iterations = 10;                // constraint solver iterations per step
   bool gravity_compensation = true;          // robots' joints get gravity-cancelling torques, as on the real arm
+};
+
+// A dynamic sphere's material and sleeping thresholds (food particles).
+struct SphereDef {
+  double radius = 0.003;            // m
+  double mass = 1e-4;               // kg
+  double friction = 0.5;            // Coulomb coefficient (Bullet multiplies the two bodies' values)
+  double rolling_friction = 0.0;    // m: Bullet's rolling resistance, a lever arm on the normal force
+  double spinning_friction = 0.0;   // m: the same about the contact normal
+  double restitution = 0.0;
+  double sleep_linear = 0.005;      // m/s: below this (and sleep_angular) for sleep_time_s, it may sleep
+  double sleep_angular = 0.5;       // rad/s
+  // Contact name of every sphere given this group ("food"): contacts and summaries name the
+  // group instead of the body, and pairs within one group are not reported. Empty: the body's name.
+  std::string contact_group;
 };
 
 // What was built for one robot, for summaries and tests.
@@ -65,6 +81,17 @@ class PhysicsWorld {
 
   // Adds a dynamic sphere (radius m, mass kg) at p_world; returns its body id.
   int addDynamicSphere(const std::string& name, double radius, double mass, const Eigen::Vector3d& p_world);
+  // The same with surface and sleeping properties (SphereDef).
+  int addDynamicSphere(const std::string& name, const SphereDef& def, const Eigen::Vector3d& p_world);
+  // Takes a dynamic body out of the world (food eaten); its id stays valid for bodyPose() (last
+  // pose) and bodyName(), and it no longer collides.
+  void removeBody(int body);
+  // False once removeBody() took it out.
+  bool bodyInWorld(int body) const;
+  // Linear velocity of a dynamic body (world, m/s); zero for static bodies.
+  Eigen::Vector3d bodyVelocity(int body) const;
+  // True while Bullet simulates the body (false when it sleeps, or is static or removed).
+  bool bodyAwake(int body) const;
   // Pose of a static or dynamic body in the world.
   Eigen::Isometry3d bodyPose(int body) const;
   // Name given when the body was added.
@@ -87,7 +114,7 @@ class PhysicsWorld {
   // entry per pair in ascending name order; links of one robot never collide with each other.
   std::vector<Contact> contacts() const;
   // Keeps track of contacts after every step from now on: begin and end events and per-pair
-  // summaries (food-on-food pairs, both names starting with "food/", are left out).
+  // summaries (pairs within one contact group, SphereDef, are left out).
   void trackContacts(bool on);
   const std::vector<ContactEvent>& contactEvents() const;  // every begin and end so far
   std::vector<ContactPairSummary> contactSummaries() const;  // every pair that touched, ascending (a, b)

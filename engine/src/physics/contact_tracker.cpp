@@ -1,6 +1,7 @@
 #include "physics/contact_tracker.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 
@@ -36,26 +37,27 @@ namespace physics {
 
 std::vector<Contact> scanContacts(btCollisionDispatcher& d, const ContactNamer& name, double dt) {
   constexpr double kTouching = 1e-4;  // m: closest points this near count as touching
-  std::map<std::pair<std::string, std::string>, Contact> pairs;
+  // Keyed by the names' addresses (stable for the scan): no string is built per point.
+  std::map<std::pair<const std::string*, const std::string*>, Contact> pairs;
   for (int i = 0; i < d.getNumManifolds(); ++i) {
     const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+    const int g0 = m->getBody0()->getUserIndex2(), g1 = m->getBody1()->getUserIndex2();
+    if (g0 > 0 && g0 == g1) continue;  // within one contact group
     for (int k = 0; k < m->getNumContacts(); ++k) {
       const btManifoldPoint& p = m->getContactPoint(k);
       if (p.getDistance() >= kTouching) continue;
-      std::string a = name(m->getBody0(), p.m_index0), b = name(m->getBody1(), p.m_index1);
+      const std::string* a = &name(m->getBody0(), p.m_index0);
+      const std::string* b = &name(m->getBody1(), p.m_index1);
       btVector3 on_a = p.getPositionWorldOnA(), n = p.m_normalWorldOnB;  // n points from b to a
-      if (b < a) {
+      if (*b < *a) {
         std::swap(a, b);
         on_a = p.getPositionWorldOnB();
         n = -n;
       }
-      if (a.rfind("food/", 0) == 0 && b.rfind("food/", 0) == 0) continue;
       const double depth = -p.getDistance(), force = dt > 0.0 ? p.getAppliedImpulse() / dt : 0.0;
       auto [it, fresh] = pairs.try_emplace({a, b});
       Contact& c = it->second;
       if (fresh || depth > c.depth) {
-        c.a = a;
-        c.b = b;
         c.point = Eigen::Vector3d(on_a.x(), on_a.y(), on_a.z());
         c.normal = Eigen::Vector3d(n.x(), n.y(), n.z());
         c.depth = depth;
@@ -65,8 +67,28 @@ std::vector<Contact> scanContacts(btCollisionDispatcher& d, const ContactNamer& 
   }
   std::vector<Contact> out;
   out.reserve(pairs.size());
-  for (auto& [key, c] : pairs) out.push_back(std::move(c));
-  return out;
+  for (auto& [key, c] : pairs) {
+    c.a = *key.first;
+    c.b = *key.second;
+    out.push_back(std::move(c));
+  }
+  std::sort(out.begin(), out.end(), [](const Contact& x, const Contact& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  // Two bodies of one name (two "food" groups, say) may give the same pair twice: merge them.
+  std::vector<Contact> merged;
+  for (Contact& c : out) {
+    if (!merged.empty() && merged.back().a == c.a && merged.back().b == c.b) {
+      Contact& m = merged.back();
+      if (c.depth > m.depth) {
+        m.point = c.point;
+        m.normal = c.normal;
+        m.depth = c.depth;
+      }
+      m.force += c.force;
+    } else {
+      merged.push_back(std::move(c));
+    }
+  }
+  return merged;
 }
 
 void ContactTracker::update(const std::vector<Contact>& now, double t, double dt) {

@@ -16,7 +16,9 @@
 namespace feedsim::physics {
 
 // Name of a contact's side: the body, and the triangle index for triangle meshes (-1 otherwise).
-using ContactNamer = std::function<std::string(const btCollisionObject*, int triangle)>;
+// The reference must stay valid for the scan. Bodies of one contact group (the collision
+// object's user index 2, > 0) are not paired with each other.
+using ContactNamer = std::function<const std::string&(const btCollisionObject*, int triangle)>;
 
 // The pairs touching now (closest points within 0.1 mm), one per pair, ascending (a, b);
 // force = normal impulses / dt.

@@ -2,6 +2,7 @@
 #include "feedsim/physics.hpp"
 
 #include <algorithm>
+#include <map>
 #include <optional>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -58,7 +59,9 @@ struct PhysicsWorld::Impl {
   PhysicsDef def;
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
+  // Sweep and prune over ±5 m: btDbvtBroadphase pads its leaves with a fixed 5 cm margin, so
+  // millimetre food particles would pair with every particle within ~10 cm (docs/conventions.md §7).
+  bt32BitAxisSweep3 broadphase{btVector3(-5, -5, -5), btVector3(5, 5, 5), 65536};
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   physics::ShapeStore shapes;
@@ -79,10 +82,20 @@ struct PhysicsWorld::Impl {
   };
   std::vector<Robot> robots;
   std::vector<std::unique_ptr<btCollisionObject>> bodies;  // static and dynamic, by body id
-  std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
   std::vector<std::string> body_names;
-  // Region bodies: per body id, the region names and the triangle index each region ends at.
+  std::vector<bool> in_world;  // by body id: false once removed
+  std::map<double, btCollisionShape*> spheres;  // one shape per radius, shared
+
+  btCollisionShape* sphereShape(double radius) {
+    auto [it, fresh] = spheres.try_emplace(radius, nullptr);
+    if (fresh) it->second = shapes.keep(new btSphereShape(radius));
+    return it->second;
+  }
+  // Region bodies: per body id, the triangle index each region ends at and its contact name
+  // ("plate/floor"; a region named as its body is the body itself).
   std::vector<std::vector<std::pair<int, std::string>>> body_regions;
+  std::vector<std::string> contact_names;  // by body id: its name, or its contact group's
+  std::map<std::string, int> groups;       // contact group -> user index 2 (1, 2, ...)
   int static_count = 0;
   double time = 0.0;       // sum of the steps' dt (s)
   double last_dt = 0.0;    // the last step's dt (s)
@@ -90,27 +103,31 @@ struct PhysicsWorld::Impl {
   physics::ContactTracker tracker;
   std::optional<std::vector<Contact>> last_scan;  // the tracked step's contacts (dropped when tracking is switched)
 
-  // A contact side's name (contacts.hpp): link, body, or body/region by triangle index.
-  std::string nameOf(const btCollisionObject* o, int triangle) const {
+  // A contact side's name (contacts.hpp): link, body (or its contact group), or body/region by
+  // triangle index.
+  const std::string& nameOf(const btCollisionObject* o, int triangle) const {
+    static const std::string unknown = "?";
     if (const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(o)) {
       for (const Robot& r : robots)
         if (r.body.get() == col->m_multiBody) return r.model->links[static_cast<size_t>(col->m_link + 1)].name;
-      return "robot";
+      return unknown;
     }
-    for (size_t i = 0; i < bodies.size(); ++i) {
-      if (bodies[i].get() != o) continue;
-      for (const auto& [end, region] : body_regions[i])  // a region named as its body is the body itself
-        if (triangle < end) return region.empty() || region == body_names[i] ? body_names[i] : body_names[i] + "/" + region;
-      return body_names[i];
-    }
-    return "?";
+    const int id = o->getUserIndex();  // the body id (addBody)
+    if (id < 0 || static_cast<size_t>(id) >= bodies.size() || bodies[static_cast<size_t>(id)].get() != o) return unknown;
+    const size_t i = static_cast<size_t>(id);
+    for (const auto& [end, region] : body_regions[i])
+      if (triangle < end) return region;
+    return contact_names[i];
   }
   std::vector<Contact> scan() {
-    return physics::scanContacts(dispatcher, [this](const btCollisionObject* o, int tri) { return nameOf(o, tri); },
+    return physics::scanContacts(dispatcher, [this](const btCollisionObject* o, int tri) -> const std::string& { return nameOf(o, tri); },
                                  last_dt);
   }
 
-  int addBody(const std::string& name, std::unique_ptr<btCollisionObject> obj, bool is_static) {
+  int addBody(const std::string& name, std::unique_ptr<btCollisionObject> obj, bool is_static,
+              const std::string& group = "") {
+    contact_names.push_back(group.empty() ? name : group);
+    if (!group.empty()) obj->setUserIndex2(groups.try_emplace(group, static_cast<int>(groups.size()) + 1).first->second);
     if (is_static) {
       obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
       world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
@@ -119,13 +136,21 @@ struct PhysicsWorld::Impl {
     } else {
       world.addRigidBody(static_cast<btRigidBody*>(obj.get()));
     }
+    obj->setUserIndex(static_cast<int>(bodies.size()));
     bodies.push_back(std::move(obj));
     body_names.push_back(name);
+    in_world.push_back(true);
     body_regions.emplace_back();
     return static_cast<int>(bodies.size()) - 1;
   }
 
   explicit Impl(const PhysicsDef& d) : def(d) {
+    // Bullet's contact breaking threshold is one process-wide value: it widens every AABB and,
+    // with the dispatcher's relative flag off, is each manifold's breaking (and speculative
+    // contact) distance. 2 mm instead of 2 cm, which is tuned for metre-sized bodies.
+    gContactBreakingThreshold = d.contact_breaking_threshold;
+    dispatcher.setDispatcherFlags(dispatcher.getDispatcherFlags() &
+                                  ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
     world.setGravity(bt(d.gravity));
     world.getSolverInfo().m_numIterations = d.solver_iterations;
   }
@@ -137,9 +162,10 @@ struct PhysicsWorld::Impl {
       for (auto& c : r.colliders) world.removeCollisionObject(c.get());
       world.removeMultiBody(r.body.get());
     }
-    for (auto& b : bodies) {
-      if (auto* rb = btRigidBody::upcast(b.get())) world.removeRigidBody(rb);
-      else world.removeCollisionObject(b.get());
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      if (!in_world[i]) continue;
+      if (auto* rb = btRigidBody::upcast(bodies[i].get())) world.removeRigidBody(rb);
+      else world.removeCollisionObject(bodies[i].get());
     }
   }
 
@@ -316,14 +342,51 @@ bool PhysicsWorld::linkAabb(int robot, int link, Eigen::Vector3d& min, Eigen::Ve
 }
 
 int PhysicsWorld::addDynamicSphere(const std::string& name, double radius, double mass, const Eigen::Vector3d& p) {
-  auto* shape = impl_->shapes.keep(new btSphereShape(radius));
+  SphereDef d;
+  d.radius = radius;
+  d.mass = mass;
+  d.sleep_linear = 0.8;  // Bullet's defaults
+  d.sleep_angular = 1.0;
+  return addDynamicSphere(name, d, p);
+}
+
+int PhysicsWorld::addDynamicSphere(const std::string& name, const SphereDef& d, const Eigen::Vector3d& p) {
+  btCollisionShape* shape = impl_->sphereShape(d.radius);
   btVector3 inertia(0, 0, 0);
-  shape->calculateLocalInertia(mass, inertia);
+  shape->calculateLocalInertia(d.mass, inertia);
   btTransform T = btTransform::getIdentity();
   T.setOrigin(bt(p));
-  auto& ms = impl_->motion_states.emplace_back(std::make_unique<btDefaultMotionState>(T));
-  btRigidBody::btRigidBodyConstructionInfo info(mass, ms.get(), shape, inertia);
-  return impl_->addBody(name, std::make_unique<btRigidBody>(info), false);
+  btRigidBody::btRigidBodyConstructionInfo info(d.mass, nullptr, shape, inertia);
+  info.m_startWorldTransform = T;
+  info.m_friction = d.friction;
+  info.m_rollingFriction = d.rolling_friction;
+  info.m_spinningFriction = d.spinning_friction;
+  info.m_restitution = d.restitution;
+  info.m_linearSleepingThreshold = d.sleep_linear;
+  info.m_angularSleepingThreshold = d.sleep_angular;
+  return impl_->addBody(name, std::make_unique<btRigidBody>(info), false, d.contact_group);
+}
+
+void PhysicsWorld::removeBody(int body) {
+  btCollisionObject* o = impl_->bodies[static_cast<size_t>(body)].get();
+  if (!impl_->in_world[static_cast<size_t>(body)]) return;
+  if (auto* rb = btRigidBody::upcast(o)) impl_->world.removeRigidBody(rb);
+  else impl_->world.removeCollisionObject(o);
+  impl_->in_world[static_cast<size_t>(body)] = false;
+}
+
+bool PhysicsWorld::bodyInWorld(int body) const { return impl_->in_world[static_cast<size_t>(body)]; }
+
+Eigen::Vector3d PhysicsWorld::bodyVelocity(int body) const {
+  const auto* rb = btRigidBody::upcast(impl_->bodies[static_cast<size_t>(body)].get());
+  if (!rb) return Eigen::Vector3d::Zero();
+  const btVector3& v = rb->getLinearVelocity();
+  return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
+
+bool PhysicsWorld::bodyAwake(int body) const {
+  const btCollisionObject* o = impl_->bodies[static_cast<size_t>(body)].get();
+  return impl_->in_world[static_cast<size_t>(body)] && !o->isStaticOrKinematicObject() && o->isActive();
 }
 
 Eigen::Isometry3d PhysicsWorld::bodyPose(int body) const {
@@ -358,7 +421,7 @@ int PhysicsWorld::addStaticMesh(const std::string& name, const std::vector<geom:
   std::vector<std::pair<int, std::string>> ends;
   for (const geom::TriMesh& r : regions) {
     geom::append(all, r);
-    ends.emplace_back(static_cast<int>(all.triangles.size()), r.name);
+    ends.emplace_back(static_cast<int>(all.triangles.size()), r.name.empty() || r.name == name ? name : name + "/" + r.name);
   }
   const int id = addStaticMesh(name, all, T);
   impl_->body_regions[static_cast<size_t>(id)] = std::move(ends);
