@@ -24,7 +24,8 @@ TEST(Scene, DefaultSceneLoadsCompilesAndPopulatesAWorld) {
   PhysicsWorld world;
   auto b = populateWorld(s.value(), world);
   ASSERT_TRUE(b) << b.error().message;
-  EXPECT_EQ(world.staticBodyCount(), 3);
+  EXPECT_EQ(world.staticBodyCount(), 4);  // table, plate floor (a cylinder), plate wall and rim, head
+  EXPECT_EQ(world.bodyName(b->plate_floor), "plate/floor");
   EXPECT_TRUE(world.jointPositions(b->robot).isApprox(s->home));
 }
 
@@ -76,7 +77,7 @@ TEST(Scene, PlateAndMouthAreReachableFromHome) {
 TEST(Scene, DemoPrintsTheSummaryAndReach) {
   const auto r = test::run("feedsim", "demo");
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  for (const char* s : {"scene 'default'", "6 actuated joints", "3 static bodies", "scoop        reachable",
+  for (const char* s : {"scene 'default'", "6 actuated joints", "4 static bodies", "scoop        reachable",
                         "mouth        reachable"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
 }

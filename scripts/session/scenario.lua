@@ -26,6 +26,9 @@ global("set_scene", function(field, value) sim_set_scene(field, value) end)
 
 global("now", function() ensure() return sim_now() end)
 global("robot", function() ensure() return sim_robot() end)
+-- the food now: nil without food, else { initial, on_plate, on_spoon, delivered, spilled, on_face,
+-- central (share of the food on the plate within its central third), bites, successful, awake }
+global("food", function() ensure() return sim_food() end)
 global("state", function() ensure() return sim_state() end)
 global("recorded", function() ensure() return sim_recorded() end)
 global("scene", function() ensure() return sim_scene() end)
@@ -158,6 +161,12 @@ function expect.max_force(a, b, newtons) sim_expect("max_force", a, b, newtons) 
 function expect.max_penetration(a, b, metres) sim_expect("max_penetration", a, b, metres) end
 -- The safety monitor never stopped the arm / did stop it at least once.
 function expect.no_safety_stop() sim_expect("no_safety_stop") end
+-- at least n particles delivered to the mouth by the end
+function expect.food_delivered_at_least(n) sim_expect("food_delivered_at_least", nil, nil, n) end
+-- at most this share (0..1) of the initial food spilled (table, floor)
+function expect.max_spilled(share) sim_expect("max_spilled", nil, nil, share) end
+-- at most this share (0..1) of the initial food neither delivered nor spilled (left on the plate, spoon or face)
+function expect.max_left(share) sim_expect("max_left", nil, nil, share) end
 function expect.safety_stop() sim_expect("safety_stop") end
 global("expect", expect)
 

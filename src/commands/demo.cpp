@@ -54,7 +54,7 @@ int cmdDemo(int argc, const char* const* argv, int first) {
   std::printf("feedsim demo: scene '%s' (%s)\n\n", s.def.name.c_str(), s.def.source.c_str());
   std::printf("arm      %s from %s: %zu links, %d actuated joints, %.3f kg, %zu meshes\n", m.name.c_str(),
               m.source.c_str(), m.links.size(), m.nq, m.totalMass(), m.meshes.size());
-  std::printf("bullet   %d multibody links, %d collision shapes; %d static bodies (table, plate, head)\n",
+  std::printf("bullet   %d multibody links, %d collision shapes; %d static bodies (table, plate floor, plate, head)\n",
               info.bullet_links, info.collision_shapes, world.staticBodyCount());
   printVec("mount    base at ", s.def.arm.mount.xyz);
   std::printf(" m\n");

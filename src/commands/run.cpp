@@ -81,6 +81,24 @@ Json reportJson(const RunResult& r) {
   Json stops = Json::array();
   for (const SafetyStop& s : r.safety_stops)
     stops.push(Json::object().set("t", s.t).set("a", s.a).set("b", s.b).set("force_n", s.force_n).set("rule", s.rule));
+  const MealStats& m = r.meal;
+  Json per_bite = Json::array();
+  for (const Bite& b : m.bites) per_bite.push(b.delivered);
+  Json regroups = Json::array();
+  for (const RegroupShare& g : m.regroups)
+    regroups.push(Json::object()
+                      .set("t_start", g.t_start)
+                      .set("t_end", g.t_end)
+                      .set("central_before", g.central_before)
+                      .set("central_after", g.central_after));
+  Json food = r.has_food ? Json::object()
+                               .set("initial", m.food.initial)
+                               .set("on_plate", m.food.on_plate)
+                               .set("on_spoon", m.food.on_spoon)
+                               .set("delivered", m.food.delivered)
+                               .set("spilled", m.food.spilled)
+                               .set("on_face", m.food.on_face)
+                         : Json();
   Json expectations = Json::array();
   for (const auto& e : r.expectations) expectations.push(Json::object().set("name", e.name).set("ok", e.ok).set("detail", e.detail));
   return Json::object()
@@ -98,6 +116,11 @@ Json reportJson(const RunResult& r) {
       .set("recorded", recorded)
       .set("contacts", contacts)
       .set("safety_stops", stops)
+      .set("food", food)
+      .set("bites", Json::object().set("attempted", static_cast<int>(m.bites.size())).set("successful", m.successfulBites()))
+      .set("particles_per_bite", per_bite)
+      .set("bites_per_min", m.bitesPerMinute())
+      .set("regroups", regroups)
       .set("expectations", expectations)
       .set("errors", errors)
       .set("trace_sha256", r.trace_sha256);
@@ -124,6 +147,21 @@ void printSummary(const char* cmd, const RunResult& r) {
     std::printf("  plate centre at (%.4f, %.4f, %.4f)%s", r.record.plate_centre->x(), r.record.plate_centre->y(),
                 r.record.plate_centre->z(), r.record.plate_radius ? "" : "\n");
   if (r.record.plate_radius) std::printf(", inner radius %.4f m\n", *r.record.plate_radius);
+  if (r.has_food) {
+    const MealStats& m = r.meal;
+    const FoodCounts& f = m.food;
+    auto pct = [&](int n) { return f.initial ? 100.0 * n / f.initial : 0.0; };
+    std::printf("  %-10s %8s %8s %8s %8s %8s %8s\n", "food", "initial", "on plate", "on spoon", "delivered", "spilled", "on face");
+    std::printf("  %-10s %8d %8d %8d %9d %8d %8d\n", "particles", f.initial, f.on_plate, f.on_spoon, f.delivered, f.spilled, f.on_face);
+    std::printf("  %-10s %7.1f%% %7.1f%% %7.1f%% %8.1f%% %7.1f%% %7.1f%%\n", "share", 100.0, pct(f.on_plate), pct(f.on_spoon),
+                pct(f.delivered), pct(f.spilled), pct(f.on_face));
+    std::printf("  bites %zu attempted, %d successful, %.2f per minute", m.bites.size(), m.successfulBites(), m.bitesPerMinute());
+    if (!m.bites.empty()) std::printf(", %.1f particles per bite", static_cast<double>(f.delivered) / static_cast<double>(m.bites.size()));
+    std::printf("\n");
+    for (const RegroupShare& g : m.regroups)
+      std::printf("  regroup at %.1f s: central third %.1f%% -> %.1f%% of the food on the plate\n", g.t_start,
+                  100.0 * g.central_before, 100.0 * g.central_after);
+  }
   for (const SafetyStop& s : r.safety_stops)
     std::printf("  SAFETY STOP at %.2f s: %s (%s / %s, %.2f N)\n", s.t, s.rule.c_str(), s.a.c_str(), s.b.c_str(), s.force_n);
   if (!r.contacts.empty()) {
@@ -161,8 +199,15 @@ Result<RunOptions> runOptions(const ParsedArgs& args) {
   if (!args.has("quiet") && !args.has("no-progress") && (args.has("progress") || tty))
     o.progress = [tty](const Session& s) {
       const StepCounts n = countSteps(s.events());
-      std::printf("%s  %8.1f s simulated, %d steps, %d cycles, state %-12s%s", tty ? "\r" : "", s.time(), n.steps, n.cycles,
-                  s.state().c_str(), tty ? "" : "\n");
+      const MealStats& m = s.meal();
+      std::string bar;
+      if (s.food()) {  // a bar of the food left on the plate
+        const int left = m.food.initial ? (20 * (m.food.initial - m.food.delivered) + m.food.initial / 2) / m.food.initial : 0;
+        bar = " [" + std::string(static_cast<size_t>(left), '#') + std::string(static_cast<size_t>(20 - left), '.') + "] " +
+              std::to_string(m.successfulBites()) + " bites, " + std::to_string(m.food.delivered) + " eaten";
+      }
+      std::printf("%s  %8.1f s simulated, %d steps, %d cycles, state %-12s%s%s", tty ? "\r" : "", s.time(), n.steps, n.cycles,
+                  s.state().c_str(), bar.c_str(), tty ? "" : "\n");
       std::fflush(stdout);
     };
   for (const auto& s : args.all("set")) {

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,6 +41,9 @@ struct SphereDef {
   // Contact name of every sphere given this group ("food"): contacts and summaries name the
   // group instead of the body, and pairs within one group are not reported. Empty: the body's name.
   std::string contact_group;
+  // Cohesion (N): each step, every touching pair of this group's bodies is pulled together by
+  // this force along the contact normal (sticky food). 0 = none.
+  double cohesion_n = 0.0;
 };
 
 // What was built for one robot, for summaries and tests.
@@ -71,6 +75,10 @@ class PhysicsWorld {
   // false when the link has no collision shape.
   bool linkAabb(int robot, int link, Eigen::Vector3d& min, Eigen::Vector3d& max) const;
 
+  // The link's collision shapes as world-frame oriented boxes: {T_world_box, half extents (m)},
+  // each the local bounding box of one compound child, margins included.
+  std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> linkBoxes(int robot, int link) const;
+
   // Sets the joint velocity motors' targets (size nq, rad/s or m/s), each clamped to its URDF
   // velocity limit (when the URDF gives one). Every actuated joint has a
   // velocity motor limited by its URDF effort (or 100 N m / N when none is given); targets start
@@ -90,6 +98,18 @@ class PhysicsWorld {
   bool bodyInWorld(int body) const;
   // Linear velocity of a dynamic body (world, m/s); zero for static bodies.
   Eigen::Vector3d bodyVelocity(int body) const;
+  // Angular velocity of a dynamic body (world, rad/s); zero for static bodies.
+  Eigen::Vector3d bodyAngularVelocity(int body) const;
+  // Freezes a dynamic body where it is: it becomes a fixed obstacle (zero velocity, no gravity,
+  // no contact with static or other frozen bodies) until thawBody(). The food's own sleeping
+  // (food.hpp): Bullet's island sleeping wakes a whole heap whenever anything touches it.
+  void freezeBody(int body);
+  // Makes a frozen body dynamic again, at rest.
+  void thawBody(int body);
+  bool bodyFrozen(int body) const;
+  // Bodies of contact group `group` (SphereDef) touching a body outside the group after the last
+  // step (closest points within 0.1 mm): {body id, the other side's contact name}, in manifold order.
+  std::vector<std::pair<int, std::string>> groupContacts(const std::string& group) const;
   // True while Bullet simulates the body (false when it sleeps, or is static or removed).
   bool bodyAwake(int body) const;
   // Pose of a static or dynamic body in the world.
@@ -101,6 +121,10 @@ class PhysicsWorld {
   int addStaticMesh(const std::string& name, const geom::TriMesh& mesh, const Eigen::Isometry3d& T_world_body);
   // Adds a static box (full extents, m) at T_world_body; returns its body id.
   int addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& T_world_body);
+  // Adds a static cylinder (radius, full height, m) about the z axis of T_world_body, centred on
+  // its origin; returns its body id. (A flat floor as a cylinder: one cheap convex contact per
+  // particle instead of a triangle-mesh query.)
+  int addStaticCylinder(const std::string& name, double radius, double height, const Eigen::Isometry3d& T_world_body);
   // Number of static bodies.
   int staticBodyCount() const;
   // Number of bodies (static and dynamic); body ids are 0 .. bodyCount()-1.

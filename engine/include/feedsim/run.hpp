@@ -49,6 +49,8 @@ struct RunResult {
   std::vector<ContactPairSummary> contacts;  // every pair that touched (contacts.hpp)
   std::vector<ContactEvent> contact_events;  // every begin and end
   std::vector<SafetyStop> safety_stops;
+  bool has_food = false;               // the scene had food (food.volume_ml > 0)
+  MealStats meal;                      // food fates, bites, regroupings (session.hpp)
   struct Expectation {
     std::string name;                  // e.g. "no_contact(j2n6s300_link_*, head)"
     bool ok = false;

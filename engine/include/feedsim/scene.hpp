@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "feedsim/error.hpp"
+#include "feedsim/food.hpp"
 #include "feedsim/limits.hpp"
 #include "feedsim/plate.hpp"
 
@@ -88,6 +89,7 @@ struct SceneDef {
   ControlLimits limits;                  // the arm's Cartesian limits (limits.hpp)
   UserDef user;
   SafetyDef safety;
+  FoodDef food;                          // the meal on the plate (food.hpp)
 
   // Resolves a path written in the scene (resolvePath from the scene's folder).
   std::string resolve(const std::string& path) const;

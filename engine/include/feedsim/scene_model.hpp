@@ -30,9 +30,11 @@ Result<SceneModel> compileScene(const SceneDef& def);
 struct SceneBodies {
   int robot = -1;                 // PhysicsWorld robot id
   int table = -1, plate = -1, head = -1;  // static body ids
+  int plate_floor = -1;           // a generated plate's floor (cylinder "plate/floor"); -1 for a mesh plate
 };
 
 // Adds the arm at its mount in the home pose, the table, the plate and the head to `world`.
+// A generated plate's floor is a cylinder body "plate/floor" (its wall and rim stay a mesh).
 Result<SceneBodies> populateWorld(const SceneModel& scene, PhysicsWorld& world);
 
 }  // namespace feedsim

@@ -20,6 +20,7 @@
 
 #include "feedsim/controller.hpp"
 #include "feedsim/error.hpp"
+#include "feedsim/food_state.hpp"
 #include "feedsim/keys.hpp"
 #include "feedsim/profile.hpp"
 #include "feedsim/scene_model.hpp"
@@ -66,6 +67,31 @@ struct SafetyStop {
   std::string rule;     // "arm touches the head", "utensil presses the head", "utensil presses the mouth"
 };
 
+// One eating attempt: a scoop ("start scoop"), and the food delivered until the next scoop.
+struct Bite {
+  double t = 0.0;      // the scoop's start (s)
+  int delivered = 0;   // particles delivered
+};
+
+// A regrouping's effect (paper Section III.C): the share of the food on the plate within a third
+// of the plate's inner radius of its centre, when the regroup step started and when it ended.
+struct RegroupShare {
+  double t_start = 0.0, t_end = 0.0;          // s
+  double central_before = 0.0, central_after = 0.0;  // 0..1
+};
+
+// The meal so far (FoodState, bites, regroupings).
+struct MealStats {
+  FoodCounts food;                    // particles per fate now (all zero without food)
+  std::vector<Bite> bites;            // one per scoop started
+  std::vector<RegroupShare> regroups; // one per regroup step that ended, stopped or was interrupted
+  double first_eat_t = -1.0;          // first Eat press (s); -1 = none yet
+  double last_delivery_t = -1.0;      // last delivery (s); -1 = none yet
+  int successfulBites() const;        // bites that delivered at least one particle
+  // Successful bites per minute from the first Eat press to the last delivery (0 without both).
+  double bitesPerMinute() const;
+};
+
 class Session {
  public:
   // Builds the world from `scene`, loads the user profile named by the scene (if any) and starts
@@ -108,6 +134,10 @@ class Session {
   std::vector<ContactPairSummary> contactSummaries() const;
   const std::set<std::tuple<std::string, std::string, std::string>>& contactStates() const;
   const std::vector<SafetyStop>& safetyStops() const;
+
+  // The food (nullptr when the scene has none: food.volume_ml = 0) and the meal's numbers.
+  const FoodState* food() const;
+  const MealStats& meal() const;
 
   // The user profile the session started from; nullopt when the scene names none.
   const std::optional<UserProfile>& initialProfile() const;

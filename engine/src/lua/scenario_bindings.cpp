@@ -154,6 +154,31 @@ Result<int> robot(lua_State* L) {
   return 1;
 }
 
+// sim_food() -> nil without food, else { initial, on_plate, on_spoon, delivered, spilled, on_face,
+// central (share of the food on the plate in its central third), bites, successful, awake }
+Result<int> food(lua_State* L) {
+  auto s = sessionOf(L, "food");
+  if (!s) return s.error();
+  const Session& session = *s.value();
+  const FoodState* f = session.food();
+  if (!f) {
+    lua_pushnil(L);
+    return 1;
+  }
+  const MealStats& m = session.meal();
+  lua_createtable(L, 0, 10);
+  for (auto [key, v] : {std::pair{"initial", m.food.initial}, std::pair{"on_plate", m.food.on_plate},
+                        std::pair{"on_spoon", m.food.on_spoon}, std::pair{"delivered", m.food.delivered},
+                        std::pair{"spilled", m.food.spilled}, std::pair{"on_face", m.food.on_face},
+                        std::pair{"bites", static_cast<int>(m.bites.size())}, std::pair{"successful", m.successfulBites()},
+                        std::pair{"awake", f->awake(session.world())}}) {
+    lua_pushinteger(L, v);
+    lua_setfield(L, -2, key);
+  }
+  setNumber(L, "central", f->centralShare(session.world()));
+  return 1;
+}
+
 Result<int> eventCount(lua_State* L) {
   auto s = sessionOf(L, "events");
   if (!s) return s.error();
@@ -275,7 +300,7 @@ Status bindScenario(LuaState& lua, ScenarioHost& host) {
       {"sim_event_count", guarded<&eventCount>}, {"sim_events", guarded<&events>},
       {"sim_recorded", guarded<&recorded>},  {"sim_scene", guarded<&scene>},
       {"sim_log", guarded<&log>},            {"sim_traceback", coroutineTraceback},
-      {"sim_expect", guarded<&expect>}};
+      {"sim_expect", guarded<&expect>},       {"sim_food", guarded<&food>}};
   for (const auto& [name, f] : fns)
     if (Status s = lua.setFunction(name, f, &host)) return s;
   return std::nullopt;

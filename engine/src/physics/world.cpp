@@ -84,6 +84,8 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> bodies;  // static and dynamic, by body id
   std::vector<std::string> body_names;
   std::vector<bool> in_world;  // by body id: false once removed
+  std::vector<bool> frozen;    // by body id: freezeBody()
+  std::vector<double> frozen_mass;  // by body id: the mass to give back on thawBody() (kg)
   std::map<double, btCollisionShape*> spheres;  // one shape per radius, shared
 
   btCollisionShape* sphereShape(double radius) {
@@ -96,6 +98,33 @@ struct PhysicsWorld::Impl {
   std::vector<std::vector<std::pair<int, std::string>>> body_regions;
   std::vector<std::string> contact_names;  // by body id: its name, or its contact group's
   std::map<std::string, int> groups;       // contact group -> user index 2 (1, 2, ...)
+  std::map<int, double> cohesion;          // user index 2 -> cohesion force (N), when > 0
+
+  // Pulls touching cohesive bodies together (SphereDef::cohesion_n), from the last step's manifolds.
+  void applyCohesion() {
+    if (cohesion.empty()) return;
+    for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+      btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+      const int g0 = m->getBody0()->getUserIndex2(), g1 = m->getBody1()->getUserIndex2();
+      const auto c0 = g0 > 0 ? cohesion.find(g0) : cohesion.end(), c1 = g1 > 0 ? cohesion.find(g1) : cohesion.end();
+      if (c0 == cohesion.end() || c1 != c0) continue;  // within one cohesive group only
+      const double f = c0->second;
+      for (int k = 0; k < m->getNumContacts(); ++k) {
+        const btManifoldPoint& p = m->getContactPoint(k);
+        if (p.getDistance() >= 1e-4) continue;
+        const btVector3 pull = p.m_normalWorldOnB * f;  // the normal points from body 1 to body 0
+        if (auto* a = btRigidBody::upcast(const_cast<btCollisionObject*>(m->getBody0())); a && a->getInvMass() > 0) {
+          a->applyCentralForce(-pull);
+          a->activate();
+        }
+        if (auto* b = btRigidBody::upcast(const_cast<btCollisionObject*>(m->getBody1())); b && b->getInvMass() > 0) {
+          b->applyCentralForce(pull);
+          b->activate();
+        }
+        break;  // one pull per pair
+      }
+    }
+  }
   int static_count = 0;
   double time = 0.0;       // sum of the steps' dt (s)
   double last_dt = 0.0;    // the last step's dt (s)
@@ -125,9 +154,10 @@ struct PhysicsWorld::Impl {
   }
 
   int addBody(const std::string& name, std::unique_ptr<btCollisionObject> obj, bool is_static,
-              const std::string& group = "") {
+              const std::string& group = "", double cohesion_n = 0.0) {
     contact_names.push_back(group.empty() ? name : group);
     if (!group.empty()) obj->setUserIndex2(groups.try_emplace(group, static_cast<int>(groups.size()) + 1).first->second);
+    if (!group.empty() && cohesion_n > 0.0) cohesion[obj->getUserIndex2()] = cohesion_n;
     if (is_static) {
       obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
       world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
@@ -140,6 +170,8 @@ struct PhysicsWorld::Impl {
     bodies.push_back(std::move(obj));
     body_names.push_back(name);
     in_world.push_back(true);
+    frozen.push_back(false);
+    frozen_mass.push_back(0.0);
     body_regions.emplace_back();
     return static_cast<int>(bodies.size()) - 1;
   }
@@ -153,6 +185,7 @@ struct PhysicsWorld::Impl {
                                   ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
     world.setGravity(bt(d.gravity));
     world.getSolverInfo().m_numIterations = d.solver_iterations;
+    world.setForceUpdateAllAabbs(false);  // static bodies never move: only active bodies' AABBs are updated
   }
 
   ~Impl() {
@@ -341,6 +374,23 @@ bool PhysicsWorld::linkAabb(int robot, int link, Eigen::Vector3d& min, Eigen::Ve
   return true;
 }
 
+std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> PhysicsWorld::linkBoxes(int robot, int link) const {
+  std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> out;
+  const Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
+  const btMultiBodyLinkCollider* col = link == 0 ? r.body->getBaseCollider() : r.body->getLink(link - 1).m_collider;
+  if (!col) return out;
+  const auto* compound = static_cast<const btCompoundShape*>(col->getCollisionShape());
+  for (int i = 0; i < compound->getNumChildShapes(); ++i) {
+    btVector3 lo, hi;
+    compound->getChildShape(i)->getAabb(btTransform::getIdentity(), lo, hi);
+    const btVector3 c = (lo + hi) / 2, h = (hi - lo) / 2;
+    btTransform T_child = compound->getChildTransform(i);
+    T_child.setOrigin(T_child * c);
+    out.emplace_back(fromBt(col->getWorldTransform() * T_child), Eigen::Vector3d(h.x(), h.y(), h.z()));
+  }
+  return out;
+}
+
 int PhysicsWorld::addDynamicSphere(const std::string& name, double radius, double mass, const Eigen::Vector3d& p) {
   SphereDef d;
   d.radius = radius;
@@ -364,7 +414,7 @@ int PhysicsWorld::addDynamicSphere(const std::string& name, const SphereDef& d, 
   info.m_restitution = d.restitution;
   info.m_linearSleepingThreshold = d.sleep_linear;
   info.m_angularSleepingThreshold = d.sleep_angular;
-  return impl_->addBody(name, std::make_unique<btRigidBody>(info), false, d.contact_group);
+  return impl_->addBody(name, std::make_unique<btRigidBody>(info), false, d.contact_group, d.cohesion_n);
 }
 
 void PhysicsWorld::removeBody(int body) {
@@ -382,6 +432,66 @@ Eigen::Vector3d PhysicsWorld::bodyVelocity(int body) const {
   if (!rb) return Eigen::Vector3d::Zero();
   const btVector3& v = rb->getLinearVelocity();
   return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
+
+Eigen::Vector3d PhysicsWorld::bodyAngularVelocity(int body) const {
+  const auto* rb = btRigidBody::upcast(impl_->bodies[static_cast<size_t>(body)].get());
+  if (!rb) return Eigen::Vector3d::Zero();
+  const btVector3& w = rb->getAngularVelocity();
+  return Eigen::Vector3d(w.x(), w.y(), w.z());
+}
+
+void PhysicsWorld::freezeBody(int body) {
+  const size_t i = static_cast<size_t>(body);
+  auto* rb = btRigidBody::upcast(impl_->bodies[i].get());
+  if (!rb || !impl_->in_world[i] || impl_->frozen[i]) return;
+  impl_->world.removeRigidBody(rb);
+  impl_->frozen[i] = true;
+  impl_->frozen_mass[i] = 1.0 / rb->getInvMass();
+  rb->setLinearVelocity(btVector3(0, 0, 0));
+  rb->setAngularVelocity(btVector3(0, 0, 0));
+  rb->setMassProps(0.0, btVector3(0, 0, 0));  // also marks it static
+  rb->updateInertiaTensor();
+  impl_->world.addRigidBody(rb, btBroadphaseProxy::StaticFilter, btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+}
+
+void PhysicsWorld::thawBody(int body) {
+  const size_t i = static_cast<size_t>(body);
+  auto* rb = btRigidBody::upcast(impl_->bodies[i].get());
+  if (!rb || !impl_->in_world[i] || !impl_->frozen[i]) return;
+  impl_->world.removeRigidBody(rb);
+  impl_->frozen[i] = false;
+  btVector3 inertia(0, 0, 0);
+  rb->getCollisionShape()->calculateLocalInertia(impl_->frozen_mass[i], inertia);
+  rb->setMassProps(impl_->frozen_mass[i], inertia);
+  rb->updateInertiaTensor();
+  rb->setLinearVelocity(btVector3(0, 0, 0));
+  rb->setAngularVelocity(btVector3(0, 0, 0));
+  impl_->world.addRigidBody(rb);
+  rb->activate(true);
+}
+
+bool PhysicsWorld::bodyFrozen(int body) const { return impl_->frozen[static_cast<size_t>(body)]; }
+
+std::vector<std::pair<int, std::string>> PhysicsWorld::groupContacts(const std::string& group) const {
+  std::vector<std::pair<int, std::string>> out;
+  const auto g = impl_->groups.find(group);
+  if (g == impl_->groups.end()) return out;
+  const btDispatcher& d = impl_->dispatcher;
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = const_cast<btDispatcher&>(d).getManifoldByIndexInternal(i);
+    const bool in0 = m->getBody0()->getUserIndex2() == g->second, in1 = m->getBody1()->getUserIndex2() == g->second;
+    if (in0 == in1) continue;
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const btManifoldPoint& p = m->getContactPoint(k);
+      if (p.getDistance() >= 1e-4) continue;
+      const btCollisionObject* member = in0 ? m->getBody0() : m->getBody1();
+      const btCollisionObject* other = in0 ? m->getBody1() : m->getBody0();
+      out.emplace_back(member->getUserIndex(), impl_->nameOf(other, in0 ? p.m_index1 : p.m_index0));
+      break;
+    }
+  }
+  return out;
 }
 
 bool PhysicsWorld::bodyAwake(int body) const {
@@ -405,6 +515,15 @@ int PhysicsWorld::addStaticMesh(const std::string& name, const geom::TriMesh& me
 int PhysicsWorld::addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& T) {
   auto obj = std::make_unique<btCollisionObject>();
   auto* shape = impl_->shapes.keep(new btBoxShape(bt(size / 2)));
+  shape->setMargin(impl_->def.collision_margin);
+  obj->setCollisionShape(shape);
+  obj->setWorldTransform(toBt(T));
+  return impl_->addBody(name, std::move(obj), true);
+}
+
+int PhysicsWorld::addStaticCylinder(const std::string& name, double radius, double height, const Eigen::Isometry3d& T) {
+  auto obj = std::make_unique<btCollisionObject>();
+  auto* shape = impl_->shapes.keep(new btCylinderShapeZ(btVector3(radius, radius, height / 2)));
   shape->setMargin(impl_->def.collision_margin);
   obj->setCollisionShape(shape);
   obj->setWorldTransform(toBt(T));
@@ -447,6 +566,7 @@ void PhysicsWorld::step(double dt) {
     const Eigen::VectorXd tau = gravityTorques(*r.model, r.kin, r.T_world_root.linear().transpose() * impl_->def.gravity);
     for (size_t k = 0; k < r.q_link.size(); ++k) r.body->addJointTorque(r.q_link[k], tau[static_cast<Eigen::Index>(k)]);
   }
+  impl_->applyCohesion();
   impl_->world.stepSimulation(dt, 0, dt);
   impl_->time += dt;
   impl_->last_dt = dt;

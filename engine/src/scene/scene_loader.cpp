@@ -122,6 +122,17 @@ Status readScene(TableReader& t, SceneDef& s) {
         return std::nullopt;
       }))
     return e;
+  if (Status e = t.table("food", [&](TableReader& a) -> Status {
+        FoodDef& f = s.food;
+        for (auto [key, field] : {std::pair{"volume_ml", &f.volume_ml}, std::pair{"diameter", &f.diameter},
+                                  std::pair{"packing", &f.packing}, std::pair{"density", &f.density},
+                                  std::pair{"friction", &f.friction}, std::pair{"rolling_friction", &f.rolling_friction},
+                                  std::pair{"spinning_friction", &f.spinning_friction}, std::pair{"spread", &f.spread}, std::pair{"cohesion", &f.cohesion},
+                                  std::pair{"mouth_reach", &f.mouth_reach}})
+          if (Status e2 = a.number(key, *field)) return e2;
+        return std::nullopt;
+      }))
+    return e;
   if (Status e = t.table("head", [&](TableReader& a) -> Status {
         if (Status e2 = a.string("mesh", s.head.mesh)) return e2;
         if (Status e2 = readPose(a, "pose", s.head.pose)) return e2;
@@ -151,6 +162,7 @@ Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneS
   if (Status s = readScene(t, def)) return *s;
   if (Status s = validate(def.plate.shape, "plate")) return fail(path, s->message);
   if (Status s = validate(def.limits, "limits")) return fail(path, s->message);
+  if (Status s = validate(def.food, "food")) return fail(path, s->message);
   for (const auto& [field, file] : {std::pair{"arm.urdf", def.arm.urdf}, std::pair{"plate.mesh", def.plate.mesh},
                                     std::pair{"head.mesh", def.head.mesh}}) {
     if (file.empty()) continue;

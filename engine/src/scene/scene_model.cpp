@@ -50,7 +50,18 @@ Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
   Eigen::Isometry3d T_table = s.def.table.top.transform();
   T_table.translate(Eigen::Vector3d(0, 0, -s.def.table.size.z() / 2));  // box centre below the top surface
   b.table = world.addStaticBox("table", s.def.table.size, T_table);
-  b.plate = world.addStaticMesh("plate", s.plate_regions, s.def.plate.pose.transform());
+  const Eigen::Isometry3d T_plate = s.def.plate.pose.transform();
+  if (s.def.plate.mesh.empty()) {  // generated: the flat floor as a cylinder, the wall and rim as a mesh
+    std::vector<geom::TriMesh> rest;
+    for (const geom::TriMesh& r : s.plate_regions)
+      if (r.name != "floor") rest.push_back(r);
+    const double t = s.def.plate.shape.thickness;
+    b.plate_floor = world.addStaticCylinder("plate/floor", s.def.plate.shape.inner_radius, t,
+                                            T_plate * Eigen::Translation3d(0, 0, -t / 2));
+    b.plate = world.addStaticMesh("plate", rest, T_plate);
+  } else {
+    b.plate = world.addStaticMesh("plate", s.plate_regions, T_plate);
+  }
   b.head = world.addStaticMesh("head", s.head_regions, s.def.head.pose.transform());
   return b;
 }

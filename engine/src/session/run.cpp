@@ -99,7 +99,9 @@ struct Runner final : lua::ScenarioHost {
   std::vector<Expect> expects;
   Status expect(const std::string& kind, const std::string& a, const std::string& b, double value,
                 const std::string& state) override {
-    static const char* kKinds[] = {"no_contact", "contact", "max_force", "max_penetration", "no_safety_stop", "safety_stop"};
+    static const char* kKinds[] = {"no_contact",     "contact",     "max_force",           "max_penetration",
+                                   "no_safety_stop", "safety_stop", "food_delivered_at_least", "max_spilled",
+                                   "max_left"};
     bool known = false;
     for (const char* k : kKinds) known = known || kind == k;
     if (!known) return Error{"expect: unknown expectation '" + kind + "'"};
@@ -116,11 +118,29 @@ struct Runner final : lua::ScenarioHost {
     };
     for (const Expect& e : expects) {
       RunResult::Expectation out;
+      const bool food_kind = e.kind == "food_delivered_at_least" || e.kind == "max_spilled" || e.kind == "max_left";
       out.name = e.kind + "(" + e.a + (e.b.empty() ? "" : ", " + e.b) +
                  (e.kind == "max_force" || e.kind == "max_penetration" ? ", " + shortestNumber(e.value) : "") +
+                 (food_kind ? shortestNumber(e.value) : "") +
                  (e.state.empty() ? "" : ", during " + e.state) + ")";
       if (!session_) {
         out.detail = "the simulation did not start";
+        result.expectations.push_back(out);
+        continue;
+      }
+      if (food_kind) {
+        const FoodCounts& f = session_->meal().food;
+        if (!session_->food()) {
+          out.detail = "the scene has no food";
+        } else if (e.kind == "food_delivered_at_least") {
+          out.ok = f.delivered >= e.value;
+          out.detail = std::to_string(f.delivered) + " delivered";
+        } else {  // max_spilled, max_left: a share of the initial food
+          const int n = e.kind == "max_spilled" ? f.spilled : f.initial - f.delivered - f.spilled;
+          const double share = f.initial ? static_cast<double>(n) / f.initial : 0.0;
+          out.ok = share <= e.value;
+          out.detail = std::to_string(n) + " of " + std::to_string(f.initial) + " (" + shortestNumber(share) + ")";
+        }
         result.expectations.push_back(out);
         continue;
       }
@@ -199,6 +219,8 @@ struct Runner final : lua::ScenarioHost {
       result.contacts = session_->contactSummaries();
       result.contact_events = session_->contactEvents();
       result.safety_stops = session_->safetyStops();
+      result.has_food = session_->food() != nullptr;
+      result.meal = session_->meal();
     }
     result.keys.scene = result.scene.empty() ? std::nullopt : std::optional<std::string>(result.scene);
     result.keys.seed = result.seed;

@@ -20,6 +20,17 @@ namespace feedsim {
 
 constexpr std::size_t kKeyCount = std::size(kAllKeys);
 
+int MealStats::successfulBites() const {
+  int n = 0;
+  for (const Bite& b : bites) n += b.delivered > 0;
+  return n;
+}
+
+double MealStats::bitesPerMinute() const {
+  if (first_eat_t < 0.0 || last_delivery_t <= first_eat_t) return 0.0;
+  return successfulBites() / ((last_delivery_t - first_eat_t) / 60.0);
+}
+
 StepCounts countSteps(const std::vector<SessionEvent>& events) {
   StepCounts n;
   for (const SessionEvent& e : events)
@@ -61,6 +72,47 @@ struct Session::Impl final : lua::FeedingHost {
   std::set<std::pair<std::string, std::string>> violating;  // pairs breaking a safety rule last tick
   std::vector<SafetyStop> safety_stops;
   size_t contact_events_seen = 0;
+  std::optional<FoodState> food;
+  MealStats meal;
+  int spoon_tip = -1;                          // link index of the spoon_tip frame
+  std::optional<RegroupShare> regrouping;      // the regroup step running
+
+  // After a tick: the food's fates, deliveries and sleeping.
+  void watchFood() {
+    if (!food) return;
+    FoodView view;
+    view.T_world_spoon_tip = world->linkPose(bodies.robot, spoon_tip);
+    view.mouth = scene.def.mouthPose().translation();
+    for (int l = 0; l < static_cast<int>(scene.arm.links.size()); ++l) {
+      FoodView::Link link;
+      if (!world->linkAabb(bodies.robot, l, link.min, link.max)) continue;
+      link.boxes = world->linkBoxes(bodies.robot, l);
+      view.links.push_back(std::move(link));
+    }
+    const int delivered = food->update(*world, view, controller->def().control_dt);
+    if (delivered > 0) {
+      if (meal.bites.empty()) meal.bites.push_back({controller->time(), 0});
+      meal.bites.back().delivered += delivered;
+      meal.last_delivery_t = controller->time();
+    }
+    meal.food = food->counts();
+  }
+
+  // Bites and regroupings from the sequencer's events.
+  void countMeal(const std::string& kind, const std::string& detail) {
+    const double t = controller->time();
+    if (kind == "start" && detail == "scoop") meal.bites.push_back({t, 0});
+    if (!food) return;
+    if (kind == "start" && detail == "regroup") {
+      regrouping = RegroupShare{t, t, food->centralShare(*world), 0.0};
+    } else if (regrouping && (kind == "end" || kind == "stopped" || kind == "interrupted") &&
+               detail.rfind("regroup", 0) == 0) {
+      regrouping->t_end = t;
+      regrouping->central_after = food->centralShare(*world);
+      meal.regroups.push_back(*regrouping);
+      regrouping.reset();
+    }
+  }
 
   // The safety rule `c` breaks, or "" (SceneDef::safety).
   std::string brokenRule(const Contact& c) const {
@@ -122,6 +174,7 @@ struct Session::Impl final : lua::FeedingHost {
   // FeedingHost
   void emit(const std::string& kind, const std::string& detail) override {
     events.push_back({controller->time(), kind, detail});
+    countMeal(kind, detail);
   }
   double now() const override { return controller->time(); }
   void setState(const std::string& s) override {
@@ -201,6 +254,12 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   for (const Link& l : s.scene.arm.links)
     if (l.name != "spoon" && l.name != "pusher") s.arm_links.insert(l.name);
   s.last_tip = s.controller->tipPose().translation();
+  s.spoon_tip = s.scene.arm.linkIndex("spoon_tip");
+  if (foodParticleCount(s.scene.def.food) > 0) {
+    if (s.spoon_tip < 0) return fail(s.scene.def.source, "food needs the arm's spoon_tip link (the arm has none)");
+    s.food.emplace(s.scene.def.food, s.scene.def.plate.shape, s.scene.def.plate.pose.transform(), s.scene.def.seed, *s.world);
+    s.meal.food = s.food->counts();
+  }
 
   const std::string& file = s.scene.def.user.profile;
   if (!file.empty()) {
@@ -262,6 +321,7 @@ void Session::tick() {
   Impl& s = *impl_;
   for (const KeyEvent& e : s.pending) {
     s.down[static_cast<std::size_t>(e.key)] = e.down;
+    if (e.key == Key::Eat && e.down && s.meal.first_eat_t < 0.0) s.meal.first_eat_t = e.t;
     s.delivered.push_back(e);
     s.callMode("key", 2, [&](lua_State* L) {
       lua_pushstring(L, keyName(e.key));
@@ -272,6 +332,7 @@ void Session::tick() {
   s.callMode("tick", 0, [](lua_State*) {});
   s.controller->tick();
   s.watchContacts();
+  s.watchFood();
   const Eigen::Vector3d tip = s.controller->tipPose().translation();
   s.speed = (tip - s.last_tip).norm() / s.controller->def().control_dt;
   s.last_tip = tip;
@@ -291,6 +352,8 @@ bool Session::atRest() const { return impl_->controller->atRest() && impl_->spee
 const SceneModel& Session::scene() const { return impl_->scene; }
 const ArmController& Session::arm() const { return *impl_->controller; }
 const PhysicsWorld& Session::world() const { return *impl_->world; }
+const FoodState* Session::food() const { return impl_->food ? &*impl_->food : nullptr; }
+const MealStats& Session::meal() const { return impl_->meal; }
 const std::optional<UserProfile>& Session::initialProfile() const { return impl_->initial_profile; }
 const std::vector<ContactEvent>& Session::contactEvents() const { return impl_->world->contactEvents(); }
 std::vector<ContactPairSummary> Session::contactSummaries() const { return impl_->world->contactSummaries(); }

@@ -1,0 +1,185 @@
+// FoodState: fates, delivery and the food's sleeping.
+#include "feedsim/food_state.hpp"
+
+#include <cmath>
+#include <unordered_map>
+
+namespace feedsim {
+
+namespace {
+
+// The bowl's inside in the spoon_tip frame (z forward along the bowl, y out of its opening), with
+// a particle radius of slack: |x| < 16 mm + r, z within 23.5 mm + r of the centre 17.45 mm behind
+// the tip, y from the underside to a heaped particle and a half above the rim
+// (tools/assetgen/tool_geometry.hpp).
+bool inBowl(const Eigen::Vector3d& p, double r) {
+  constexpr double kHalfWidth = 0.016, kCentreZ = -0.01745, kHalfLength = 0.0235, kRimY = 0.012;
+  return std::abs(p.x()) < kHalfWidth + r && std::abs(p.z() - kCentreZ) < kHalfLength + r && p.y() > -0.0015 &&
+         p.y() < kRimY + 3.0 * r;
+}
+
+bool nearLink(const Eigen::Vector3d& p, const FoodView::Link& l, double margin) {
+  if (!((p.array() > l.min.array() - margin).all() && (p.array() < l.max.array() + margin).all())) return false;
+  for (const auto& [T, half] : l.boxes)
+    if (((T.inverse() * p).array().abs() < half.array() + margin).all()) return true;
+  return false;
+}
+
+// Sleeping (docs/food.md): a particle still for kStillS freezes unless an arm link is within
+// kLinkMargin; a frozen one thaws when an arm link comes that near, or a particle moving faster
+// than kWakeSpeed comes within kWakeDistance diameters.
+constexpr double kStillSpeed = 0.005;   // m/s
+constexpr double kStillSpin = 1.0;      // rad/s
+constexpr double kStillS = 0.2;         // s
+constexpr double kWakeSpeed = 0.02;     // m/s
+constexpr double kWakeDistance = 1.6;   // particle diameters, centre to centre
+constexpr double kLinkMargin = 0.01;    // m, from a link's collision boxes
+
+std::int64_t cellKey(const Eigen::Vector3d& p, double cell) {
+  const auto c = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)) & 0x1FFFFF; };
+  return (c(p.x()) << 42) | (c(p.y()) << 21) | c(p.z());
+}
+
+}  // namespace
+
+const char* foodFateName(FoodFate f) {
+  switch (f) {
+    case FoodFate::OnPlate: return "on_plate";
+    case FoodFate::OnSpoon: return "on_spoon";
+    case FoodFate::Delivered: return "delivered";
+    case FoodFate::Spilled: return "spilled";
+    case FoodFate::OnFace: return "on_face";
+  }
+  return "?";
+}
+
+FoodState::FoodState(const FoodDef& def, const PlateDef& plate, const Eigen::Isometry3d& T_world_plate, std::uint64_t seed,
+                     PhysicsWorld& world)
+    : def_(def), plate_(plate), T_world_plate_(T_world_plate) {
+  SphereDef s;
+  s.radius = def.diameter / 2;
+  s.mass = foodParticleMass(def);
+  s.friction = def.friction;
+  s.rolling_friction = def.rolling_friction;
+  s.spinning_friction = def.spinning_friction;
+  s.contact_group = "food";
+  s.cohesion_n = def.cohesion * s.mass * 9.81;
+  const std::vector<Eigen::Vector3d> at = foodLayout(def, plate, T_world_plate, seed);
+  bodies_.reserve(at.size());
+  for (size_t i = 0; i < at.size(); ++i) bodies_.push_back(world.addDynamicSphere("food/" + std::to_string(i), s, at[i]));
+  for (int b : bodies_) world.freezeBody(b);  // the layout is a resting heap: it sleeps until something comes near
+  fates_.assign(at.size(), FoodFate::OnPlate);
+  still_s_.assign(at.size(), 0.0);
+}
+
+int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
+  const size_t n = bodies_.size();
+  if (n == 0) return 0;
+  const double r = def_.diameter / 2, outer = plateTopRadius(plate_) + plate_.rim_width;
+  std::vector<char> on_head(n, 0), on_table(n, 0);
+  for (const auto& [body, other] : world.groupContacts("food")) {
+    const size_t i = static_cast<size_t>(body - bodies_.front());
+    if (i >= n) continue;
+    if (nameMatches("head", other)) on_head[i] = 1;
+    else if (other == "table") on_table[i] = 1;
+  }
+  const Eigen::Isometry3d T_tip_world = view.T_world_spoon_tip.inverse(), T_plate_world = T_world_plate_.inverse();
+  int delivered = 0;
+  std::vector<Eigen::Vector3d> pos(n);
+  for (size_t i = 0; i < n; ++i) {
+    FoodFate& f = fates_[i];
+    if (f == FoodFate::Delivered) continue;
+    pos[i] = world.bodyPose(bodies_[i]).translation();
+    if (f == FoodFate::Spilled) {
+      if ((T_plate_world * pos[i]).z() < -0.5 && world.bodyInWorld(bodies_[i])) world.removeBody(bodies_[i]);  // on the floor
+      continue;
+    }
+    const Eigen::Vector3d q = T_plate_world * pos[i];
+    if (on_table[i] || std::hypot(q.x(), q.y()) > outer || q.z() < -0.02) {
+      f = FoodFate::Spilled;
+    } else if (inBowl(T_tip_world * pos[i], r)) {
+      f = FoodFate::OnSpoon;
+      if ((pos[i] - view.mouth).norm() < def_.mouth_reach) {
+        f = FoodFate::Delivered;
+        world.removeBody(bodies_[i]);
+        ++delivered;
+      }
+    } else {
+      f = on_head[i] ? FoodFate::OnFace : FoodFate::OnPlate;
+    }
+  }
+
+  // Sleeping: thaw first (in particle order, for determinism), then freeze.
+  const double d = def_.diameter, wake2 = kWakeDistance * d * kWakeDistance * d;
+  std::unordered_map<std::int64_t, std::vector<size_t>> moving;  // cells of fast particles
+  for (size_t i = 0; i < n; ++i) {
+    if (!world.bodyInWorld(bodies_[i]) || world.bodyFrozen(bodies_[i])) continue;
+    if (world.bodyVelocity(bodies_[i]).norm() > kWakeSpeed) moving[cellKey(pos[i], kWakeDistance * d)].push_back(i);
+  }
+  auto nearArm = [&](const Eigen::Vector3d& p) {
+    for (const auto& link : view.links)
+      if (nearLink(p, link, kLinkMargin)) return true;
+    return false;
+  };
+  auto nearMoving = [&](const Eigen::Vector3d& p) {
+    const double cell = kWakeDistance * d;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = moving.find(cellKey(p + cell * Eigen::Vector3d(dx, dy, dz), cell));
+          if (it == moving.end()) continue;
+          for (size_t j : it->second)
+            if ((pos[j] - p).squaredNorm() < wake2) return true;
+        }
+    return false;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const int b = bodies_[i];
+    if (!world.bodyInWorld(b)) continue;
+    if (world.bodyFrozen(b)) {
+      if (nearArm(pos[i]) || (!moving.empty() && nearMoving(pos[i]))) {
+        world.thawBody(b);
+        still_s_[i] = 0.0;
+      }
+      continue;
+    }
+    const bool still = world.bodyVelocity(b).norm() < kStillSpeed && world.bodyAngularVelocity(b).norm() < kStillSpin;
+    still_s_[i] = still ? still_s_[i] + dt : 0.0;
+    if (still_s_[i] >= kStillS && fates_[i] != FoodFate::OnSpoon && !nearArm(pos[i])) world.freezeBody(b);
+  }
+  return delivered;
+}
+
+FoodCounts FoodState::counts() const {
+  FoodCounts c;
+  c.initial = static_cast<int>(fates_.size());
+  for (FoodFate f : fates_) switch (f) {
+      case FoodFate::OnPlate: ++c.on_plate; break;
+      case FoodFate::OnSpoon: ++c.on_spoon; break;
+      case FoodFate::Delivered: ++c.delivered; break;
+      case FoodFate::Spilled: ++c.spilled; break;
+      case FoodFate::OnFace: ++c.on_face; break;
+    }
+  return c;
+}
+
+double FoodState::centralShare(const PhysicsWorld& world) const {
+  const Eigen::Isometry3d T_plate_world = T_world_plate_.inverse();
+  const double third = plate_.inner_radius / 3;
+  int on = 0, central = 0;
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    if (fates_[i] != FoodFate::OnPlate) continue;
+    const Eigen::Vector3d q = T_plate_world * world.bodyPose(bodies_[i]).translation();
+    ++on;
+    central += std::hypot(q.x(), q.y()) < third;
+  }
+  return on ? static_cast<double>(central) / on : 0.0;
+}
+
+int FoodState::awake(const PhysicsWorld& world) const {
+  int a = 0;
+  for (int b : bodies_) a += world.bodyInWorld(b) && !world.bodyFrozen(b);
+  return a;
+}
+
+}  // namespace feedsim
