@@ -41,9 +41,11 @@ struct SphereDef {
   // Contact name of every sphere given this group ("food"): contacts and summaries name the
   // group instead of the body, and pairs within one group are not reported. Empty: the body's name.
   std::string contact_group;
-  // Cohesion (N): each step, every touching pair of this group's bodies is pulled together by
-  // this force along the contact normal (sticky food). 0 = none.
+  // Cohesion (N): each step, every touching pair of this group's bodies, and a body of it and a
+  // robot link named in cohesive_links, is pulled together by this force along the contact
+  // normal (sticky food). 0 = none.
   double cohesion_n = 0.0;
+  std::vector<std::string> cohesive_links;  // URDF link names ("spoon")
 };
 
 // What was built for one robot, for summaries and tests.

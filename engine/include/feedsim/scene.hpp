@@ -62,6 +62,7 @@ struct UserDef {
   double move_speed = 0.15;           // m/s cap of the sequencer's moves (to the plate, to the mouth, to the bottom); the limits still apply
   double scoop_spacing = 0.02;        // m between successive scoop targets (the sideways pattern of Fig. 2)
   double scoop_margin = 0.035;        // m: scoop targets stay this far inside the plate's inner radius
+  double scoop_clearance = 0.003;     // m: the spoon tip's height where the scoop curve ends, above the recorded plate centre, in [-0.01, 0.05]
   double regroup_clearance = 0.03;    // m: the regroup arc's radius is the plate's inner radius minus this
   double regroup_speed = 0.05;        // m/s along the regroup arc
   int regroup_passes = 1;             // regroup sequences per third Gather press; extra passes shrink the radius (Section VII.A)

@@ -30,10 +30,10 @@ bool nearLink(const Eigen::Vector3d& p, const FoodView::Link& l, double margin) 
 // than kWakeSpeed comes within kWakeDistance diameters.
 constexpr double kStillSpeed = 0.005;   // m/s
 constexpr double kStillSpin = 1.0;      // rad/s
-constexpr double kStillS = 0.2;         // s
-constexpr double kWakeSpeed = 0.02;     // m/s
+constexpr double kStillS = 0.1;         // s
+constexpr double kWakeSpeed = 0.05;     // m/s
 constexpr double kWakeDistance = 1.6;   // particle diameters, centre to centre
-constexpr double kLinkMargin = 0.01;    // m, from a link's collision boxes
+constexpr double kLinkMargin = 0.006;   // m, from a link's collision boxes
 
 std::int64_t cellKey(const Eigen::Vector3d& p, double cell) {
   const auto c = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)) & 0x1FFFFF; };
@@ -64,6 +64,7 @@ FoodState::FoodState(const FoodDef& def, const PlateDef& plate, const Eigen::Iso
   s.spinning_friction = def.spinning_friction;
   s.contact_group = "food";
   s.cohesion_n = def.cohesion * s.mass * 9.81;
+  s.cohesive_links = {"spoon"};  // oatmeal sticks to the spoon; the pusher pushes it
   const std::vector<Eigen::Vector3d> at = foodLayout(def, plate, T_world_plate, seed);
   bodies_.reserve(at.size());
   for (size_t i = 0; i < at.size(); ++i) bodies_.push_back(world.addDynamicSphere("food/" + std::to_string(i), s, at[i]));
@@ -95,15 +96,15 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
       continue;
     }
     const Eigen::Vector3d q = T_plate_world * pos[i];
-    if (on_table[i] || std::hypot(q.x(), q.y()) > outer || q.z() < -0.02) {
-      f = FoodFate::Spilled;
-    } else if (inBowl(T_tip_world * pos[i], r)) {
+    if (inBowl(T_tip_world * pos[i], r)) {
       f = FoodFate::OnSpoon;
       if ((pos[i] - view.mouth).norm() < def_.mouth_reach) {
         f = FoodFate::Delivered;
         world.removeBody(bodies_[i]);
         ++delivered;
       }
+    } else if (on_table[i] || q.z() < -0.02 || (std::hypot(q.x(), q.y()) > outer && q.z() < plate_.rim_height + r)) {
+      f = FoodFate::Spilled;  // on the table, fallen, or off the plate at the plate's height
     } else {
       f = on_head[i] ? FoodFate::OnFace : FoodFate::OnPlate;
     }

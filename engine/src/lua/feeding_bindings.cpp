@@ -74,7 +74,7 @@ Result<int> config(lua_State* L) {
                         std::pair{"regroup_speed", u.regroup_speed}, std::pair{"regroup_pass_step", u.regroup_pass_step},
                         std::pair{"regroup_passes", static_cast<double>(u.regroup_passes)},
                         std::pair{"table_z", s.table.top.transform().translation().z()},
-                        std::pair{"scoop_start_height", motion::ScoopDef{}.depth + 0.003},
+                        std::pair{"scoop_start_height", motion::ScoopDef{}.depth + u.scoop_clearance},
                         std::pair{"scoop_speed", motion::ScoopDef{}.speed},
                         std::pair{"linear_speed", s.limits.linear_speed}, std::pair{"angular_speed", s.limits.angular_speed},
                         std::pair{"linear_accel", s.limits.linear_accel}, std::pair{"angular_accel", s.limits.angular_accel}})

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <optional>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -100,6 +101,13 @@ struct PhysicsWorld::Impl {
   std::map<std::string, int> groups;       // contact group -> user index 2 (1, 2, ...)
   std::map<int, double> cohesion;          // user index 2 -> cohesion force (N), when > 0
 
+  std::map<int, std::set<std::string>> cohesive_links;  // user index 2 -> link names its bodies stick to
+  bool cohesiveLink(int group, const btCollisionObject* o) const {
+    if (!btMultiBodyLinkCollider::upcast(o)) return false;
+    const auto it = cohesive_links.find(group);
+    return it != cohesive_links.end() && it->second.count(nameOf(o, -1)) > 0;
+  }
+
   // Pulls touching cohesive bodies together (SphereDef::cohesion_n), from the last step's manifolds.
   void applyCohesion() {
     if (cohesion.empty()) return;
@@ -107,8 +115,11 @@ struct PhysicsWorld::Impl {
       btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
       const int g0 = m->getBody0()->getUserIndex2(), g1 = m->getBody1()->getUserIndex2();
       const auto c0 = g0 > 0 ? cohesion.find(g0) : cohesion.end(), c1 = g1 > 0 ? cohesion.find(g1) : cohesion.end();
-      if (c0 == cohesion.end() || c1 != c0) continue;  // within one cohesive group only
-      const double f = c0->second;
+      double f = 0.0;
+      if (c0 != cohesion.end() && c0 == c1) f = c0->second;  // within one cohesive group
+      else if (c0 != cohesion.end() && g1 <= 0 && cohesiveLink(g0, m->getBody1())) f = c0->second;
+      else if (c1 != cohesion.end() && g0 <= 0 && cohesiveLink(g1, m->getBody0())) f = c1->second;
+      if (f <= 0.0) continue;
       for (int k = 0; k < m->getNumContacts(); ++k) {
         const btManifoldPoint& p = m->getContactPoint(k);
         if (p.getDistance() >= 1e-4) continue;
@@ -154,10 +165,11 @@ struct PhysicsWorld::Impl {
   }
 
   int addBody(const std::string& name, std::unique_ptr<btCollisionObject> obj, bool is_static,
-              const std::string& group = "", double cohesion_n = 0.0) {
+              const std::string& group = "", double cohesion_n = 0.0, const std::vector<std::string>& links = {}) {
     contact_names.push_back(group.empty() ? name : group);
     if (!group.empty()) obj->setUserIndex2(groups.try_emplace(group, static_cast<int>(groups.size()) + 1).first->second);
     if (!group.empty() && cohesion_n > 0.0) cohesion[obj->getUserIndex2()] = cohesion_n;
+    for (const std::string& l : links) cohesive_links[obj->getUserIndex2()].insert(l);
     if (is_static) {
       obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
       world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
@@ -414,7 +426,8 @@ int PhysicsWorld::addDynamicSphere(const std::string& name, const SphereDef& d, 
   info.m_restitution = d.restitution;
   info.m_linearSleepingThreshold = d.sleep_linear;
   info.m_angularSleepingThreshold = d.sleep_angular;
-  return impl_->addBody(name, std::make_unique<btRigidBody>(info), false, d.contact_group, d.cohesion_n);
+  return impl_->addBody(name, std::make_unique<btRigidBody>(info), false, d.contact_group, d.cohesion_n,
+                        d.cohesive_links);
 }
 
 void PhysicsWorld::removeBody(int body) {

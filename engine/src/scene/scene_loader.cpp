@@ -103,10 +103,13 @@ Status readScene(TableReader& t, SceneDef& s) {
           if (!(*field > 0.0)) return a.invalid(key, "must be > 0");
         }
         for (auto [key, field] : {std::pair{"scoop_margin", &u.scoop_margin}, std::pair{"regroup_clearance", &u.regroup_clearance},
+
                                   std::pair{"regroup_pass_step", &u.regroup_pass_step}}) {
           if (Status e2 = a.number(key, *field)) return e2;
           if (!(*field >= 0.0)) return a.invalid(key, "must be >= 0 (m)");
         }
+        if (Status e2 = a.number("scoop_clearance", u.scoop_clearance)) return e2;
+        if (!(u.scoop_clearance >= -0.01 && u.scoop_clearance <= 0.05)) return a.invalid("scoop_clearance", "must be in [-0.01, 0.05] (m)");
         if (Status e2 = a.integer("regroup_passes", u.regroup_passes)) return e2;
         if (u.regroup_passes < 1 || u.regroup_passes > 5) return a.invalid("regroup_passes", "must be in 1..5");
         return std::nullopt;

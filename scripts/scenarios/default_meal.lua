@@ -1,0 +1,62 @@
+-- The default meal (`make demo`): the paper's 1.5 cups of oatmeal (350 mL, 1,857 particles)
+-- eaten by a simulated user who initializes the feeding mode with Record (plate centre, three
+-- edge points, mouth) and then presses only Eat, one step per press, held until the step ends
+-- (hold-to-move), waiting 2 s at the mouth for each bite. When the centre of the plate runs low
+-- (less food there than a spoonful) or two bites in a row brought almost nothing, three Gather
+-- presses regroup the food from the edge. The meal ends when at most 10 % of the food is left
+-- on the plate, or after MAX_BITES. The scoop scrapes the floor (user.scoop_clearance = 0.5 mm)
+-- to reach the food's bottom layer.
+set_scene("food.volume_ml", 350)
+set_scene("user.scoop_clearance", 0.0005)
+local user = require("session.user")
+
+local MAX_BITES = 80
+local SPOONFUL = 40   -- particles: below this in the central third, the user regroups
+local MEAGRE = 5      -- particles: two bites in a row below this, the user regroups
+
+expect.no_safety_stop()
+expect.no_contact("j2n6s300_*", "head")
+expect.max_force("spoon", "head/mouth", 2)
+expect.max_spilled(0.05)
+expect.max_left(0.10)
+
+user.initialize()
+
+local function central_count()
+  local f = food()
+  return f.central * f.on_plate
+end
+
+local function bite()
+  for _, name in ipairs({ "to_plate", "scoop", "to_mouth" }) do
+    local e = step("eat", 60)
+    assert(e.kind == "end" and e.detail == name, "expected " .. name .. " to end, got " .. e.kind .. " " .. e.detail)
+  end
+  wait(2)
+end
+
+local function regroup()
+  for _, name in ipairs({ "go_back", "to_bottom", "regroup" }) do
+    local e = step("gather", 120)
+    assert(e.kind == "end" and e.detail == name, "expected " .. name .. " to end, got " .. e.kind .. " " .. e.detail)
+  end
+end
+
+local regroups, meagre = 0, 0
+for n = 1, MAX_BITES do
+  local f = food()
+  if f.on_plate <= 0.10 * f.initial then break end
+  if central_count() < SPOONFUL or meagre >= 2 then
+    regroup()
+    regroups, meagre = regroups + 1, 0
+  end
+  local before = food().delivered
+  bite()
+  f = food()
+  meagre = f.delivered - before < MEAGRE and meagre + 1 or 0
+  log(string.format("bite %d: %d particles (%d eaten, %d on the plate, %.0f in the centre, %d spilled, %d awake)", n,
+                    f.delivered - before, f.delivered, f.on_plate, central_count(), f.spilled, f.awake))
+end
+local f = food()
+log(string.format("meal over: %d of %d particles eaten in %d bites (%d regroupings), %.0f s", f.delivered, f.initial,
+                  f.bites, regroups, now()))
