@@ -27,20 +27,20 @@ local function central_count()
   return f.central * f.on_plate
 end
 
-local function bite()
-  for _, name in ipairs({ "to_plate", "scoop", "to_mouth" }) do
-    local e = step("eat", 60)
+-- Presses `button` once per step in `names`, each held until its step ends.
+local function steps(button, names, timeout)
+  for _, name in ipairs(names) do
+    local e = step(button, timeout)
     assert(e.kind == "end" and e.detail == name, "expected " .. name .. " to end, got " .. e.kind .. " " .. e.detail)
   end
+end
+
+local function bite()
+  steps("eat", { "to_plate", "scoop", "to_mouth" }, 60)
   wait(2)
 end
 
-local function regroup()
-  for _, name in ipairs({ "go_back", "to_bottom", "regroup" }) do
-    local e = step("gather", 120)
-    assert(e.kind == "end" and e.detail == name, "expected " .. name .. " to end, got " .. e.kind .. " " .. e.detail)
-  end
-end
+local function regroup() steps("gather", { "go_back", "to_bottom", "regroup" }, 120) end
 
 local regroups, meagre = 0, 0
 for n = 1, MAX_BITES do
