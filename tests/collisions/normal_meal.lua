@@ -1,11 +1,11 @@
 -- A normal meal in the default scene with the paper's 350 mL of food, the scoop reaching the
--- food's bottom layer: initialization, three bites, a regrouping. Nothing of the arm or the tool holder may
--- touch the head, no utensil may press the mouth above 2 N, the safety monitor must never stop
--- the arm, the pusher must stay off the table, the spoon goes into the food while scooping
--- without pressing the plate, and the three bites deliver food. (The spoon rides on the food's
--- bottom layer: it does not touch the floor itself.)
+-- food's bottom layer: initialization, three bites, a regrouping. Nothing of the arm or the
+-- tool holder may touch the head, no utensil may press the mouth above 2 N, the safety monitor
+-- must never stop the arm, the pusher must stay off the table, the spoon goes into the food
+-- while scooping without pressing the plate, and the three bites deliver food. (The spoon rides
+-- on the food's bottom layer: it does not touch the floor itself.)
 set_scene("food.volume_ml", 350)
-set_scene("user.scoop_clearance", 0.0005)  -- as the default meal: 3.6 mm above the floor (the recorded centre is 3.1 mm up)
+set_scene("user.scoop_clearance", 0.0005)  -- as the default meal: 3.6 mm above the floor
 expect.contact("spoon", "food", { during = "scoop" })
 expect.max_force("spoon", "plate/*", 20)
 expect.food_delivered_at_least(60)
