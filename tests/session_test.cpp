@@ -356,3 +356,37 @@ TEST(Keys, SettingsAndDurationHeadersRoundTrip) {
 
 }  // namespace
 }  // namespace feedsim
+
+namespace feedsim {
+namespace {
+
+// Food expectations: a scene without food fails them by name; a limit that is not a number is
+// an error at its line; a small meal reports its food in the JSON report.
+TEST(Run, FoodExpectationsAndTheFoodReport) {
+  const std::string dir = test::tempDir();
+  const std::string none = test::writeFile(dir + "/none.lua", "expect.food_delivered_at_least(1)\nwait(0.1)\n");
+  auto r = test::run("feedsim", "run " + none + " --no-progress");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("food_delivered_at_least(1)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the scene has no food"), std::string::npos) << r.out;
+  const std::string bad = test::writeFile(dir + "/bad.lua", "expect.max_spilled('a lot')\n");
+  r = test::run("feedsim", "run " + bad + " --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.lua:1: expect.max_spilled: the limit must be a number (got string)"), std::string::npos) << r.err;
+  const std::string small = test::writeFile(dir + "/small.lua",
+                                            "set_scene('food.volume_ml', 10)\n"
+                                            "expect.max_spilled(0)\nexpect.max_left(0.5)\nwait(0.5)\n"
+                                            "assert(food().initial == 53 and food().on_plate == 53, food().on_plate)\n");
+  r = test::run("feedsim", "run " + small + " --quiet --report " + dir + "/s.json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // nothing eaten: max_left(0.5) fails
+  std::string json = test::readFile(dir + "/s.json");
+  std::erase_if(json, [](char c) { return c == ' ' || c == '\n'; });  // the report is pretty-printed
+  EXPECT_NE(json.find("\"food\":{\"initial\":53,\"on_plate\":53,\"on_spoon\":0,\"delivered\":0,\"spilled\":0,\"on_face\":0}"),
+            std::string::npos) << json;
+  EXPECT_NE(json.find("\"bites\":{\"attempted\":0,\"successful\":0}"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"name\":\"max_spilled(0)\",\"ok\":true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"name\":\"max_left(0.5)\",\"ok\":false"), std::string::npos) << json;
+}
+
+}  // namespace
+}  // namespace feedsim

@@ -161,12 +161,19 @@ function expect.max_force(a, b, newtons) sim_expect("max_force", a, b, newtons) 
 function expect.max_penetration(a, b, metres) sim_expect("max_penetration", a, b, metres) end
 -- The safety monitor never stopped the arm / did stop it at least once.
 function expect.no_safety_stop() sim_expect("no_safety_stop") end
+-- The limit of a food expectation: a number, or an error naming the expectation.
+local function limit(name, v)
+  if type(v) ~= "number" then error("expect." .. name .. ": the limit must be a number (got " .. type(v) .. ")", 3) end
+  return v
+end
 -- at least n particles delivered to the mouth by the end
-function expect.food_delivered_at_least(n) sim_expect("food_delivered_at_least", nil, nil, n) end
+function expect.food_delivered_at_least(n)
+  sim_expect("food_delivered_at_least", nil, nil, limit("food_delivered_at_least", n))
+end
 -- at most this share (0..1) of the initial food spilled (table, floor)
-function expect.max_spilled(share) sim_expect("max_spilled", nil, nil, share) end
+function expect.max_spilled(share) sim_expect("max_spilled", nil, nil, limit("max_spilled", share)) end
 -- at most this share (0..1) of the initial food neither delivered nor spilled (left on the plate, spoon or face)
-function expect.max_left(share) sim_expect("max_left", nil, nil, share) end
+function expect.max_left(share) sim_expect("max_left", nil, nil, limit("max_left", share)) end
 function expect.safety_stop() sim_expect("safety_stop") end
 global("expect", expect)
 
