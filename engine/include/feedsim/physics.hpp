@@ -36,7 +36,7 @@ struct SphereDef {
   double rolling_friction = 0.0;    // m: Bullet's rolling resistance, a lever arm on the normal force
   double spinning_friction = 0.0;   // m: the same about the contact normal
   double restitution = 0.0;
-  double sleep_linear = 0.005;      // m/s: below this (and sleep_angular) for sleep_time_s, it may sleep
+  double sleep_linear = 0.005;      // m/s: below this (and sleep_angular) for Bullet's deactivation time (2 s), it may sleep
   double sleep_angular = 0.5;       // rad/s
   // Contact name of every sphere given this group ("food"): contacts and summaries name the
   // group instead of the body, and pairs within one group are not reported. Empty: the body's name.
@@ -104,7 +104,8 @@ class PhysicsWorld {
   Eigen::Vector3d bodyAngularVelocity(int body) const;
   // Freezes a dynamic body where it is: it becomes a fixed obstacle (zero velocity, no gravity,
   // no contact with static or other frozen bodies) until thawBody(). The food's own sleeping
-  // (food.hpp): Bullet's island sleeping wakes a whole heap whenever anything touches it.
+  // (food_state.hpp, docs/food.md §2): Bullet's island sleeping wakes a whole heap whenever
+  // anything touches it.
   void freezeBody(int body);
   // Makes a frozen body dynamic again, at rest.
   void thawBody(int body);
@@ -112,8 +113,6 @@ class PhysicsWorld {
   // Bodies of contact group `group` (SphereDef) touching a body outside the group after the last
   // step (closest points within 0.1 mm): {body id, the other side's contact name}, in manifold order.
   std::vector<std::pair<int, std::string>> groupContacts(const std::string& group) const;
-  // True while Bullet simulates the body (false when it sleeps, or is static or removed).
-  bool bodyAwake(int body) const;
   // Pose of a static or dynamic body in the world.
   Eigen::Isometry3d bodyPose(int body) const;
   // Name given when the body was added.

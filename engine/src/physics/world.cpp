@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 #include <optional>
+#include <set>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -507,10 +507,6 @@ std::vector<std::pair<int, std::string>> PhysicsWorld::groupContacts(const std::
   return out;
 }
 
-bool PhysicsWorld::bodyAwake(int body) const {
-  const btCollisionObject* o = impl_->bodies[static_cast<size_t>(body)].get();
-  return impl_->in_world[static_cast<size_t>(body)] && !o->isStaticOrKinematicObject() && o->isActive();
-}
 
 Eigen::Isometry3d PhysicsWorld::bodyPose(int body) const {
   return fromBt(impl_->bodies[static_cast<size_t>(body)]->getWorldTransform());
