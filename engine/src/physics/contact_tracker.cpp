@@ -73,7 +73,8 @@ std::vector<Contact> scanContacts(btCollisionDispatcher& d, const ContactNamer& 
     out.push_back(std::move(c));
   }
   std::sort(out.begin(), out.end(), [](const Contact& x, const Contact& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
-  // Two bodies of one name (two "food" groups, say) may give the same pair twice: merge them.
+  // Two bodies of one name (two spheres both named "ball" outside any group, say) give the same
+  // pair under two keys: merge them.
   std::vector<Contact> merged;
   for (Contact& c : out) {
     if (!merged.empty() && merged.back().a == c.a && merged.back().b == c.b) {

@@ -2,6 +2,7 @@
 #include "feedsim/physics.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <map>
 #include <optional>
 #include <set>
@@ -83,7 +84,7 @@ struct PhysicsWorld::Impl {
   };
   std::vector<Robot> robots;
   std::vector<std::unique_ptr<btCollisionObject>> bodies;  // static and dynamic, by body id
-  std::vector<std::string> body_names;
+  std::deque<std::string> body_names;  // by body id (a deque: references stay valid as it grows)
   std::vector<bool> in_world;  // by body id: false once removed
   std::vector<bool> frozen;    // by body id: freezeBody()
   std::vector<double> frozen_mass;  // by body id: the mass to give back on thawBody() (kg)
@@ -97,7 +98,9 @@ struct PhysicsWorld::Impl {
   // Region bodies: per body id, the triangle index each region ends at and its contact name
   // ("plate/floor"; a region named as its body is the body itself).
   std::vector<std::vector<std::pair<int, std::string>>> body_regions;
-  std::vector<std::string> contact_names;  // by body id: its name, or its contact group's
+  // By body id: the name contacts give it, the body's own or its contact group's. The members
+  // of a group share the group's one string, so a contact scan sees one name, not one per body.
+  std::vector<const std::string*> contact_names;
   std::map<std::string, int> groups;       // contact group -> user index 2 (1, 2, ...)
   std::map<int, double> cohesion;          // user index 2 -> cohesion force (N), when > 0
 
@@ -157,7 +160,7 @@ struct PhysicsWorld::Impl {
     const size_t i = static_cast<size_t>(id);
     for (const auto& [end, region] : body_regions[i])
       if (triangle < end) return region;
-    return contact_names[i];
+    return *contact_names[i];
   }
   std::vector<Contact> scan() {
     return physics::scanContacts(dispatcher, [this](const btCollisionObject* o, int tri) -> const std::string& { return nameOf(o, tri); },
@@ -166,10 +169,14 @@ struct PhysicsWorld::Impl {
 
   int addBody(const std::string& name, std::unique_ptr<btCollisionObject> obj, bool is_static,
               const std::string& group = "", double cohesion_n = 0.0, const std::vector<std::string>& links = {}) {
-    contact_names.push_back(group.empty() ? name : group);
-    if (!group.empty()) obj->setUserIndex2(groups.try_emplace(group, static_cast<int>(groups.size()) + 1).first->second);
-    if (!group.empty() && cohesion_n > 0.0) cohesion[obj->getUserIndex2()] = cohesion_n;
-    for (const std::string& l : links) cohesive_links[obj->getUserIndex2()].insert(l);
+    const std::string* contact_name = nullptr;  // set below for a body outside any group
+    if (!group.empty()) {
+      const auto g = groups.try_emplace(group, static_cast<int>(groups.size()) + 1).first;
+      obj->setUserIndex2(g->second);
+      contact_name = &g->first;
+      if (cohesion_n > 0.0) cohesion[g->second] = cohesion_n;
+      for (const std::string& l : links) cohesive_links[g->second].insert(l);
+    }
     if (is_static) {
       obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
       world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
@@ -181,6 +188,7 @@ struct PhysicsWorld::Impl {
     obj->setUserIndex(static_cast<int>(bodies.size()));
     bodies.push_back(std::move(obj));
     body_names.push_back(name);
+    contact_names.push_back(contact_name ? contact_name : &body_names.back());
     in_world.push_back(true);
     frozen.push_back(false);
     frozen_mass.push_back(0.0);
