@@ -160,6 +160,57 @@ TEST(Motion, RegroupArcFollowsTheCircleAndLastsPiROverV) {
   }
 }
 
+// user.regroup_sweep_to: after the arc the pusher lifts, comes down behind the pile past the
+// arc's end with the blade facing the centre, pushes straight in to the given radius, and lifts.
+TEST(Motion, RegroupSweepPushesThePileAtTheArcsEndIntoTheCentre) {
+  for (bool left : {true, false}) {
+    Bench b;
+    RegroupPlan plan;
+    plan.regroup.radius = 0.07;
+    plan.centre = b.plate() + Eigen::Vector3d(0, 0, 0.002);
+    plan.phi0 = plateBottomAngle(plan.centre, b.mouth());
+    plan.regroup.direction = regroupDirection(plan.centre, b.mouth(), left);
+    plan.sweep_to = 0.02;
+    plan.sweep_from = 0.09;
+    auto motions = planRegroup(b.arm, plan);
+    ASSERT_TRUE(motions) << motions.error().message;
+    std::vector<std::string> states;
+    for (const auto& m : motions.value()) states.push_back(m.state);
+    EXPECT_EQ(states, (std::vector<std::string>{"approach", "approach", "regroup", "lift", "over", "down", "sweep", "lift"}));
+    Status s = b.arm.run(motions.value());
+    ASSERT_FALSE(s) << s->message;
+    b.runToEnd();
+    ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
+    const auto arc = b.rows("regroup"), sweep = b.rows("sweep");
+    ASSERT_GT(sweep.size(), 50u);
+    // The sweep runs in along the radius sweep_lead (2.5 cm) past the arc's end, 2 mm above the
+    // floor, from sweep_from to sweep_to, with the blade facing the centre (its normal, tip x,
+    // along the radius).
+    const Eigen::Vector3d arc_end = arc.back()->tip.translation() - plan.centre;
+    const Eigen::Vector3d first = sweep.front()->tip.translation() - plan.centre;
+    const double lead = std::atan2(arc_end.cross(first).z(), arc_end.dot(first)) * plan.regroup.direction;
+    EXPECT_NEAR(lead, plan.sweep_lead / plan.regroup.radius, 0.03) << "rad past the arc's end, in its direction";
+    EXPECT_NEAR(std::hypot(first.x(), first.y()), 0.09, 2e-3);
+    const Eigen::Vector3d out = Eigen::Vector3d(first.x(), first.y(), 0.0).normalized();
+    for (const TraceRow* r : sweep) {
+      const Eigen::Vector3d d = r->tip.translation() - plan.centre;
+      EXPECT_LE((d - d.dot(out) * out).norm(), 2e-3) << "off the radius";
+      EXPECT_LE(std::abs(d.z()), 2e-3) << "height";
+      EXPECT_GT(std::abs(r->tip.linear().col(0).dot(out)), 0.99) << "the blade faces the centre";
+    }
+    const Eigen::Vector3d end = sweep.back()->tip.translation() - plan.centre;
+    EXPECT_NEAR(std::hypot(end.x(), end.y()), 0.02, 2e-3);
+    expectWithinLimits(b.trace, b.arm.def().limits, left ? "sweep left" : "sweep right");
+  }
+  Bench b;
+  RegroupPlan bad;
+  bad.regroup.radius = 0.07;
+  bad.sweep_to = 0.1;
+  auto refused = planRegroup(b.arm, bad);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().message, "regroup.sweep_to must be < regroup.sweep_from (m)");
+}
+
 TEST(Motion, OutOfReachIsRefusedBeforeAnythingMoves) {
   Bench b;
   const Eigen::Isometry3d before = b.arm.tipPose();

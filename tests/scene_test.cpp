@@ -138,6 +138,7 @@ TEST_F(BadScene, LimitsAndUserSettingsAreReadAndChecked) {
   expectError("return { user = { regroup_passes = 0 } }", "s.lua: user.regroup_passes must be in 1..5");
   expectError("return { user = { scoop_spacing = 0 } }", "s.lua: user.scoop_spacing must be > 0");
   expectError("return { user = { regroup_clearance = -0.01 } }", "s.lua: user.regroup_clearance must be >= 0 (m)");
+  expectError("return { user = { regroup_sweep_to = 0.06 } }", "s.lua: user.regroup_sweep_to must be <= 0.05 (m; < 0 = no inward push)");
   // The default scene says what the defaults are.
   auto d = loadSceneFile(defaultScenePath());
   ASSERT_TRUE(d) << d.error().message;

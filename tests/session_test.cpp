@@ -376,9 +376,17 @@ TEST(Run, FoodExpectationsAndTheFoodReport) {
   const std::string small = test::writeFile(dir + "/small.lua",
                                             "set_scene('food.volume_ml', 10)\n"
                                             "expect.max_spilled(0)\nexpect.max_left(0.5)\nwait(0.5)\n"
-                                            "assert(food().initial == 53 and food().on_plate == 53, food().on_plate)\n");
+                                            "assert(food().initial == 53 and food().on_plate == 53, food().on_plate)\n"
+                                            "local ps, c = food_particles(), scene().plate_centre\n"
+                                            "assert(#ps == 53, #ps)\n"
+                                            "for _, p in ipairs(ps) do\n"
+                                            "  assert(p.fate == 'on_plate', p.fate)\n"
+                                            "  assert(math.sqrt((p.x - c[1])^2 + (p.y - c[2])^2) < 0.105, 'off the floor')\n"
+                                            "  assert(p.z > c[3] and p.z < c[3] + 0.03, p.z)\n"
+                                            "end\n");
   r = test::run("feedsim", "run " + small + " --quiet --report " + dir + "/s.json");
   EXPECT_EQ(r.exit_code, 1) << r.err;  // nothing eaten: max_left(0.5) fails
+  EXPECT_EQ(r.err.find("small.lua"), std::string::npos) << "the script's own checks failed: " << r.err;
   std::string json = test::readFile(dir + "/s.json");
   std::erase_if(json, [](char c) { return c == ' ' || c == '\n'; });  // the report is pretty-printed
   EXPECT_NE(json.find("\"food\":{\"initial\":53,\"on_plate\":53,\"on_spoon\":0,\"delivered\":0,\"spilled\":0,\"on_face\":0}"),

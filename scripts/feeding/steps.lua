@@ -83,8 +83,11 @@ function steps.go_back(seq)
   return steps.to_plate(seq)
 end
 
--- One regroup arc of pass `pass` (1 = along the inner edge) on the user's left or right half.
-local function arc(seq, pass, left, approach_only)
+local SWEEP_WALL_GAP = 0.01  -- m: the inward push starts this far inside the inner radius
+
+-- One regroup arc of pass `pass` (1 = along the inner edge) on the user's left or right half;
+-- `sweep`: then the inward push (user.regroup_sweep_to).
+local function arc(seq, pass, left, approach_only, sweep)
   local cfg, plate = seq.config, seq.plate
   local radius = plate.radius - cfg.regroup_clearance - (pass - 1) * cfg.regroup_pass_step
   if radius < 0.02 then return false, string.format("regroup radius %.3f m is too small", radius) end
@@ -98,7 +101,8 @@ local function arc(seq, pass, left, approach_only)
   local speed = math.min(cfg.regroup_speed, math.pi * radius / (1.01 * t_min))
   return arm.regroup{ centre = centre, radius = radius, start_deg = host.bottom_angle(centre, seq.mouth.xyz),
                       direction = host.regroup_direction(centre, seq.mouth.xyz, left), speed = speed,
-                      approach_speed = cfg.move_speed, approach_only = approach_only }
+                      approach_speed = cfg.move_speed, approach_only = approach_only, blade_angle_deg = cfg.regroup_blade_angle_deg,
+                      sweep_to = sweep and cfg.regroup_sweep_to or nil, sweep_from = plate.radius - SWEEP_WALL_GAP }
 end
 
 -- Gather's second press: the pusher to the bottom of the plate, facing left (Section III.C, 1).
@@ -108,14 +112,19 @@ end
 
 -- Gather's third press: the regrouping sequence (Section III.C): the arc along the inner edge
 -- on the left, back to the bottom facing right, the arc on the right; with user.regroup_passes
--- > 1, again on smaller radii (Section VII.A).
+-- > 1, again on smaller radii (Section VII.A); with user.regroup_sweep_to >= 0 the last arc
+-- ends with the inward push: both arcs leave their food piled past the far end of the plate,
+-- and the pusher, come down behind that pile facing the centre, pushes it in.
 function steps.regroup(seq)
   for pass = 1, seq.config.regroup_passes do
     for _, left in ipairs({ true, false }) do
-      local ok, why = follow(seq, arc(seq, pass, left, false))
+      local last = pass == seq.config.regroup_passes and not left
+      local ok, why = follow(seq, arc(seq, pass, left, false, last and seq.config.regroup_sweep_to >= 0))
       if not ok then return false, why end
     end
   end
+  -- The inward push left the food at the centre: the scoop pattern starts again there.
+  if seq.config.regroup_sweep_to >= 0 then seq.cycle_target = 0 end
   return true
 end
 

@@ -29,6 +29,8 @@ global("robot", function() ensure() return sim_robot() end)
 -- the food now: nil without food, else { initial, on_plate, on_spoon, delivered, spilled, on_face,
 -- central (share of the food on the plate within its central third), bites, successful, awake }
 global("food", function() ensure() return sim_food() end)
+-- every particle: { {x, y, z, fate}, ... } (world, m; fate "on_plate", "on_spoon", ...), nil without food
+global("food_particles", function() ensure() return sim_food_particles() end)
 global("state", function() ensure() return sim_state() end)
 global("recorded", function() ensure() return sim_recorded() end)
 global("scene", function() ensure() return sim_scene() end)

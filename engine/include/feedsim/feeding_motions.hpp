@@ -43,13 +43,23 @@ struct RegroupPlan {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double phi0 = M_PI;
   motion::RegroupDef regroup;          // radius, speed, direction
+  double blade_angle = 0.0;            // rad in (-pi/3, pi/3): the blade's outer end ahead of perpendicular to the edge (motion::arcPath)
   double approach_speed = 0.15;        // m/s
   double approach_height = 0.05;       // m: the pusher comes down onto the start from this high
   bool approach_only = false;          // plan only the approach (Gather's "go to the bottom of the plate")
+  // The inward push after the arc (< 0 = none: the paper's arc alone). The arc leaves the food it
+  // gathered piled ahead of the blade, past the arc's end: the pusher lifts, comes down behind
+  // that pile, sweep_lead further on along the edge and sweep_from from the centre, with the
+  // blade facing the centre, and pushes straight in until the tip is sweep_to from the centre.
+  double sweep_to = -1.0;   // m, >= 0 to push; < sweep_from
+  double sweep_from = 0.095;  // m from the centre (keep the blade's corners off the wall)
+  double sweep_lead = 0.025;  // m along the edge past the arc's end (the blade's half width)
 };
 
 // Motions "approach" (above the start, then down; none when the pusher is already there),
-// "regroup" (the arc, lasting pi R / v) and "lift" (straight up), for the pusher.
+// "regroup" (the arc, lasting pi R / v), "lift" (straight up); with sweep_to >= 0 then "over"
+// (above the sweep's start, turning the blade to face the centre), "down", "sweep" (straight in
+// at the arc's speed) and "lift"; for the pusher.
 Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan);
 
 // The regroup direction (+1 counter-clockwise seen from above) that sweeps the user's left half

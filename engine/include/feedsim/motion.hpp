@@ -41,7 +41,10 @@ std::unique_ptr<Path> curvePath(const ToolCurve& curve, const Eigen::Isometry3d&
 // The tip's z axis points down, its y axis towards the centre (the spoon, along the holder's +y,
 // sticks out over the plate, above its floor) and its x axis (the blade normal) along the line of
 // motion: the blade is perpendicular to the edge, and the tool yaws at v / R = pi / t. u = arc length (m).
-std::unique_ptr<Path> arcPath(const Eigen::Vector3d& centre, double radius, double phi0, int direction);
+// blade_angle (rad) yaws the tip about the vertical so the blade's outer end runs ahead by that
+// angle: it ploughs the food inwards (0 = perpendicular to the edge, as in the paper).
+std::unique_ptr<Path> arcPath(const Eigen::Vector3d& centre, double radius, double phi0, int direction,
+                              double blade_angle = 0.0);
 
 // Trapezoidal profile of u: from rest to rest over [0, U] with |du/dt| <= vmax, |d2u/dt2| <= amax.
 struct Profile {

@@ -65,6 +65,10 @@ struct UserDef {
   double scoop_clearance = 0.003;     // m: the spoon tip's height where the scoop curve ends, above the recorded plate centre, in [-0.01, 0.05]
   double regroup_clearance = 0.03;    // m: the regroup arc's radius is the plate's inner radius minus this
   double regroup_speed = 0.05;        // m/s along the regroup arc
+  // m: after each regroup arc the pusher, turned to face the centre, pushes the food it gathered
+  // straight in until its tip is this far from the centre; < 0 = no inward push (the paper's arcs alone)
+  double regroup_sweep_to = -1.0;
+  double regroup_blade_angle_deg = 0.0;  // deg in (-60, 60): the blade's outer end ahead of perpendicular to the edge on the arcs (ploughs food inwards); 0 = the paper's
   int regroup_passes = 1;             // regroup sequences per third Gather press; extra passes shrink the radius (Section VII.A)
   double regroup_pass_step = 0.015;   // m: radius decrease of each extra pass
 };

@@ -142,6 +142,15 @@ Result<int> regroup(lua_State* L) {
   plan.phi0 = start.value() * M_PI / 180.0;
   plan.regroup.direction = dir.value() == "ccw" ? 1 : -1;
   plan.regroup.speed = speed.value();
+  auto sweep_to = number(L, fn, "sweep_to", plan.sweep_to);
+  if (!sweep_to) return sweep_to.error();
+  auto sweep_from = number(L, fn, "sweep_from", plan.sweep_from);
+  if (!sweep_from) return sweep_from.error();
+  plan.sweep_to = sweep_to.value();
+  plan.sweep_from = sweep_from.value();
+  auto blade = number(L, fn, "blade_angle_deg", 0.0);
+  if (!blade) return blade.error();
+  plan.blade_angle = blade.value() * M_PI / 180.0;
   if (Status s = readApproach(L, fn, plan)) return *s;
   return pushStatus(L, armOf(L).regroup(plan));
 }

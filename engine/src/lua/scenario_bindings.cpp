@@ -154,6 +154,12 @@ Result<int> robot(lua_State* L) {
   return 1;
 }
 
+// Pushes nil: one result.
+int pushNil(lua_State* L) {
+  lua_pushnil(L);
+  return 1;
+}
+
 // sim_food() -> nil without food, else { initial, on_plate, on_spoon, delivered, spilled, on_face,
 // central (share of the food on the plate in its central third), bites, successful, awake }
 Result<int> food(lua_State* L) {
@@ -161,10 +167,7 @@ Result<int> food(lua_State* L) {
   if (!s) return s.error();
   const Session& session = *s.value();
   const FoodState* f = session.food();
-  if (!f) {
-    lua_pushnil(L);
-    return 1;
-  }
+  if (!f) return pushNil(L);
   const MealStats& m = session.meal();
   lua_createtable(L, 0, 10);
   for (auto [key, v] : {std::pair{"initial", m.food.initial}, std::pair{"on_plate", m.food.on_plate},
@@ -176,6 +179,29 @@ Result<int> food(lua_State* L) {
     lua_setfield(L, -2, key);
   }
   setNumber(L, "central", f->centralShare(session.world()));
+  return 1;
+}
+
+// sim_food_particles() -> nil without food, else one { x, y, z, fate } per particle in index
+// order: the particle's world position (m; a delivered one's last) and its fate (foodFateName).
+Result<int> foodParticles(lua_State* L) {
+  auto s = sessionOf(L, "food_particles");
+  if (!s) return s.error();
+  const Session& session = *s.value();
+  const FoodState* f = session.food();
+  if (!f) return pushNil(L);
+  const auto& bodies = f->bodies();
+  lua_createtable(L, static_cast<int>(bodies.size()), 0);
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const Eigen::Vector3d p = session.world().bodyPose(bodies[i]).translation();
+    lua_createtable(L, 0, 4);
+    setNumber(L, "x", p.x());
+    setNumber(L, "y", p.y());
+    setNumber(L, "z", p.z());
+    lua_pushstring(L, foodFateName(f->fate(i)));
+    lua_setfield(L, -2, "fate");
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
+  }
   return 1;
 }
 
@@ -300,7 +326,8 @@ Status bindScenario(LuaState& lua, ScenarioHost& host) {
       {"sim_event_count", guarded<&eventCount>}, {"sim_events", guarded<&events>},
       {"sim_recorded", guarded<&recorded>},  {"sim_scene", guarded<&scene>},
       {"sim_log", guarded<&log>},            {"sim_traceback", coroutineTraceback},
-      {"sim_expect", guarded<&expect>},       {"sim_food", guarded<&food>}};
+      {"sim_expect", guarded<&expect>},       {"sim_food", guarded<&food>},
+      {"sim_food_particles", guarded<&foodParticles>}};
   for (const auto& [name, f] : fns)
     if (Status s = lua.setFunction(name, f, &host)) return s;
   return std::nullopt;

@@ -82,9 +82,13 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   if (Status s = motion::validate(plan.regroup, "regroup")) return *s;
   if (!plan.centre.allFinite() || !std::isfinite(plan.phi0)) return Error{"regroup.centre and phi0 must be finite"};
   if (!(plan.approach_height >= 0.0)) return Error{"regroup.approach_height must be >= 0"};
+  if (plan.sweep_to >= 0.0 && !(plan.sweep_to < plan.sweep_from && std::isfinite(plan.sweep_from)))
+    return Error{"regroup.sweep_to must be < regroup.sweep_from (m)"};
+  if (!std::isfinite(plan.sweep_lead)) return Error{"regroup.sweep_lead must be finite (m)"};
+  if (!(std::abs(plan.blade_angle) < M_PI / 3.0)) return Error{"regroup.blade_angle must be in (-60, 60) deg"};
   const motion::MotionLimits lim = limitsOf(arm);
   auto arc = std::shared_ptr<const motion::Path>(
-      motion::arcPath(plan.centre, plan.regroup.radius, plan.phi0, plan.regroup.direction));
+      motion::arcPath(plan.centre, plan.regroup.radius, plan.phi0, plan.regroup.direction, plan.blade_angle));
   const Eigen::Isometry3d start = arc->at(0.0).T, end = arc->at(arc->length()).T;
   const Eigen::Isometry3d above = raised(start, plan.approach_height);
   if (arm.busy()) return Error{"regroup: plan it while the arm is idle"};
@@ -99,6 +103,26 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   if (plan.approach_only) return out;
   out.push_back(timed.value());
   out.push_back(motion::makeMotion("lift", "pusher", motion::linePath(end, raised(end, plan.approach_height)), 0.05, lim));
+  if (plan.sweep_to < 0.0) return out;
+  // On the arc the blade normal (tip x) lies along the motion; at the sweep's angle, a quarter
+  // turn further about world z (the tip's z is down) lays it along the radius: the blade faces
+  // the centre.
+  const int dir = plan.regroup.direction;
+  const double lead = plan.sweep_lead / plan.regroup.radius;  // rad past the arc's end
+  const double phi = plan.phi0 + dir * (M_PI + lead);
+  const Eigen::Vector3d radial(std::cos(phi), std::sin(phi), 0.0);
+  Eigen::Isometry3d from_pose = end, to_pose = end;
+  from_pose.linear() = Eigen::AngleAxisd(dir * (M_PI / 2.0 + lead - plan.blade_angle), Eigen::Vector3d::UnitZ()) * end.linear();
+  to_pose.linear() = from_pose.linear();
+  from_pose.translation() = plan.centre + plan.sweep_from * radial;
+  to_pose.translation() = plan.centre + plan.sweep_to * radial;
+  out.push_back(motion::makeMotion("over", "pusher", motion::linePath(raised(end, plan.approach_height),
+                                                                      raised(from_pose, plan.approach_height)),
+                                   plan.approach_speed, lim));
+  out.push_back(motion::makeMotion("down", "pusher", motion::linePath(raised(from_pose, plan.approach_height), from_pose),
+                                   0.05, lim));
+  out.push_back(motion::makeMotion("sweep", "pusher", motion::linePath(from_pose, to_pose), plan.regroup.speed, lim));
+  out.push_back(motion::makeMotion("lift", "pusher", motion::linePath(to_pose, raised(to_pose, plan.approach_height)), 0.05, lim));
   return out;
 }
 

@@ -66,8 +66,9 @@ class CurvePath : public Path {
 
 class ArcPath : public Path {
  public:
-  ArcPath(const Eigen::Vector3d& centre, double R, double phi0, int dir)
-      : c_(centre), R_(R), phi0_(phi0), dir_(dir >= 0 ? 1.0 : -1.0) {}
+  ArcPath(const Eigen::Vector3d& centre, double R, double phi0, int dir, double blade_angle)
+      : c_(centre), R_(R), phi0_(phi0), dir_(dir >= 0 ? 1.0 : -1.0),
+        yaw_(Eigen::AngleAxisd(dir_ * blade_angle, Eigen::Vector3d::UnitZ()).toRotationMatrix()) {}
   PathPoint at(double s) const override {
     s = std::clamp(s, 0.0, length());
     const double phi = phi0_ + dir_ * s / R_;
@@ -78,6 +79,7 @@ class ArcPath : public Path {
     pt.T.linear().col(2) = -Eigen::Vector3d::UnitZ();    // z: down (the pusher points at the floor)
     pt.T.linear().col(1) = -radial;                      // y: towards the centre (tool and hand over the plate)
     pt.T.linear().col(0) = pt.T.linear().col(1).cross(pt.T.linear().col(2));  // x = y x z: the blade normal, along the motion's line
+    pt.T.linear() = yaw_ * pt.T.linear();                // the blade's outer end ahead by blade_angle
     pt.dp = tangent;
     pt.dw = Eigen::Vector3d(0.0, 0.0, dir_ / R_);        // eq. (11): omega = v / R = pi / t
     return pt;
@@ -87,6 +89,7 @@ class ArcPath : public Path {
  private:
   Eigen::Vector3d c_;
   double R_, phi0_, dir_;
+  Eigen::Matrix3d yaw_;
 };
 
 }  // namespace
@@ -100,8 +103,9 @@ std::unique_ptr<Path> curvePath(const ToolCurve& curve, const Eigen::Isometry3d&
   return std::make_unique<CurvePath>(curve, T_world_C, R_tangent_tip);
 }
 
-std::unique_ptr<Path> arcPath(const Eigen::Vector3d& centre, double radius, double phi0, int direction) {
-  return std::make_unique<ArcPath>(centre, radius, phi0, direction);
+std::unique_ptr<Path> arcPath(const Eigen::Vector3d& centre, double radius, double phi0, int direction,
+                              double blade_angle) {
+  return std::make_unique<ArcPath>(centre, radius, phi0, direction, blade_angle);
 }
 
 double Profile::duration() const {

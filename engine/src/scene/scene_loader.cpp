@@ -1,4 +1,5 @@
 // Scene files (Lua) -> SceneDef.
+#include <cmath>
 #include <filesystem>
 
 #include "feedsim/rpy.hpp"
@@ -108,6 +109,11 @@ Status readScene(TableReader& t, SceneDef& s) {
           if (Status e2 = a.number(key, *field)) return e2;
           if (!(*field >= 0.0)) return a.invalid(key, "must be >= 0 (m)");
         }
+        if (Status e2 = a.number("regroup_sweep_to", u.regroup_sweep_to)) return e2;
+        if (!std::isfinite(u.regroup_sweep_to) || u.regroup_sweep_to > 0.05)
+          return a.invalid("regroup_sweep_to", "must be <= 0.05 (m; < 0 = no inward push)");
+        if (Status e2 = a.number("regroup_blade_angle_deg", u.regroup_blade_angle_deg)) return e2;
+        if (!(std::abs(u.regroup_blade_angle_deg) < 60.0)) return a.invalid("regroup_blade_angle_deg", "must be in (-60, 60) (deg)");
         if (Status e2 = a.number("scoop_clearance", u.scoop_clearance)) return e2;
         if (!(u.scoop_clearance >= -0.01 && u.scoop_clearance <= 0.05)) return a.invalid("scoop_clearance", "must be in [-0.01, 0.05] (m)");
         if (Status e2 = a.integer("regroup_passes", u.regroup_passes)) return e2;
