@@ -85,6 +85,8 @@ class ArmController {
   // command was below 0.1 mm/s and 1 mrad/s.
   bool atRest() const;
   bool busy() const { return !queue_.empty(); }
+  // The motions still to run, the running one first (empty when none runs): their paths are the plan.
+  const std::vector<motion::Motion>& queued() const { return queue_; }
   // Clears every queued motion and decelerates to rest.
   void stop(const std::string& reason);
 

@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -78,6 +79,13 @@ struct SafetyDef {
   double mouth_force_n = 2.0;   // N: utensil on head/mouth (eating touches the lips)
 };
 
+// How the interactive viewer (`feedsim view`, docs/viewer.md) shows the scene and which keys it
+// reads; no effect on a headless run or its trace.
+struct ViewerDef {
+  std::vector<std::pair<std::string, std::string>> keys;  // action -> key name ({"eat", "E"}), overriding the defaults; sorted by action
+  std::string camera = "side";                            // starting camera: "side", "top" or "user"
+};
+
 struct SceneDef {
   std::string name = "scene";
   std::string source;                    // file it was read from
@@ -91,6 +99,7 @@ struct SceneDef {
   UserDef user;
   SafetyDef safety;
   FoodDef food;                          // the meal on the plate (food.hpp)
+  ViewerDef viewer;                      // the interactive viewer's keys and camera
 
   // Resolves a path written in the scene (resolvePath from the scene's folder).
   std::string resolve(const std::string& path) const;

@@ -1,5 +1,6 @@
 #include "lua/table_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace feedsim::lua {
@@ -116,6 +117,33 @@ Status TableReader::strings(const char* key, std::vector<std::string>& out) {
     v.emplace_back(lua_tostring(L_, -1));
     lua_pop(L_, 1);
   }
+  out = std::move(v);
+  return std::nullopt;
+}
+
+Status TableReader::stringMap(const char* key, std::vector<std::pair<std::string, std::string>>& out) {
+  const int t = push(key);
+  Pop pop{L_};
+  if (t == LUA_TNIL) return std::nullopt;
+  if (t != LUA_TTABLE) return invalid(key, "must be a table of names to strings (got " + typeName(L_, t) + ")");
+  std::vector<std::pair<std::string, std::string>> v;
+  lua_pushnil(L_);
+  while (lua_next(L_, -2) != 0) {
+    if (lua_type(L_, -2) != LUA_TSTRING) {
+      const std::string kt = typeName(L_, lua_type(L_, -2));
+      lua_pop(L_, 2);
+      return fail(file_, field(key) + " must have names as keys (got a " + kt + " key)");
+    }
+    const std::string k = lua_tostring(L_, -2);
+    if (lua_type(L_, -1) != LUA_TSTRING) {
+      const std::string vt = typeName(L_, lua_type(L_, -1));
+      lua_pop(L_, 2);
+      return fail(file_, field(key) + "." + k + " must be a string (got " + vt + ")");
+    }
+    v.emplace_back(k, lua_tostring(L_, -1));
+    lua_pop(L_, 1);
+  }
+  std::sort(v.begin(), v.end());
   out = std::move(v);
   return std::nullopt;
 }

@@ -7,6 +7,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,6 +29,8 @@ class TableReader {
   Status vec3(const char* key, Eigen::Vector3d& out);
   Status numbers(const char* key, std::vector<double>& out);
   Status strings(const char* key, std::vector<std::string>& out);
+  // A table of string keys to string values ({ eat = "E" }), as {key, value} pairs sorted by key.
+  Status stringMap(const char* key, std::vector<std::pair<std::string, std::string>>& out);
   // Calls `read` with a reader for the sub-table `key` when present (must be a table).
   Status table(const char* key, const std::function<Status(TableReader&)>& read);
   // Error for a field's value: "FILE: PATH.key must be ...".

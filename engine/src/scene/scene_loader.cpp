@@ -142,6 +142,14 @@ Status readScene(TableReader& t, SceneDef& s) {
         return readPose(a, "mouth", s.head.mouth);
       }))
     return e;
+  if (Status e = t.table("viewer", [&](TableReader& a) -> Status {
+        if (Status e2 = a.stringMap("keys", s.viewer.keys)) return e2;
+        if (Status e2 = a.string("camera", s.viewer.camera)) return e2;
+        if (s.viewer.camera != "side" && s.viewer.camera != "top" && s.viewer.camera != "user")
+          return a.invalid("camera", "must be \"side\", \"top\" or \"user\" (got \"" + s.viewer.camera + "\")");
+        return std::nullopt;
+      }))
+    return e;
   return t.finish();
 }
 
