@@ -9,6 +9,7 @@
 #include "cli/common.hpp"
 #include "cli/json.hpp"
 #include "commands/commands.hpp"
+#include "commands/run_options.hpp"
 #include "feedsim/golden.hpp"
 #include "feedsim/keys.hpp"
 #include "feedsim/number_text.hpp"
@@ -183,41 +184,6 @@ Status writeText(const std::string& path, const std::string& text, const char* w
   return std::nullopt;
 }
 
-Result<RunOptions> runOptions(const ParsedArgs& args) {
-  RunOptions o;
-  o.scene = args.get("scene");
-  o.trace_path = args.get("trace");
-  o.allow_io = args.has("allow-io");
-  if (args.has("seed")) {
-    const std::string text = args.get("seed");
-    char* end = nullptr;
-    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || text[0] == '-') return Error{"--seed: expected a non-negative integer (got '" + text + "')"};
-    o.seed = v;
-  }
-  const bool tty = isatty(fileno(stdout)) != 0;
-  if (!args.has("quiet") && !args.has("no-progress") && (args.has("progress") || tty))
-    o.progress = [tty](const Session& s) {
-      const StepCounts n = countSteps(s.events());
-      const MealStats& m = s.meal();
-      std::string bar;
-      if (s.food()) {  // a bar of the food left on the plate
-        const int left = m.food.initial ? (20 * (m.food.initial - m.food.delivered) + m.food.initial / 2) / m.food.initial : 0;
-        bar = " [" + std::string(static_cast<size_t>(left), '#') + std::string(static_cast<size_t>(20 - left), '.') + "] " +
-              std::to_string(m.successfulBites()) + " bites, " + std::to_string(m.food.delivered) + " eaten";
-      }
-      std::printf("%s  %8.1f s simulated, %d steps, %d cycles, state %-12s%s%s", tty ? "\r" : "", s.time(), n.steps, n.cycles,
-                  s.state().c_str(), bar.c_str(), tty ? "" : "\n");
-      std::fflush(stdout);
-    };
-  for (const auto& s : args.all("set")) {
-    auto setting = parseSceneSetting(s);
-    if (!setting) return Error{"--set " + s + ": " + setting.error().message};
-    o.settings.push_back(setting.value());
-  }
-  return o;
-}
-
 // Whether runOptions() turned the progress line on (it ends without a newline on a terminal).
 bool progressShown(const ParsedArgs& args) {
   return !args.has("quiet") && !args.has("no-progress") && isatty(fileno(stdout)) != 0;
@@ -265,6 +231,41 @@ int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
 }
 
 }  // namespace
+
+Result<RunOptions> runOptions(const ParsedArgs& args) {
+  RunOptions o;
+  o.scene = args.get("scene");
+  o.trace_path = args.get("trace");
+  o.allow_io = args.has("allow-io");
+  if (args.has("seed")) {
+    const std::string text = args.get("seed");
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || text[0] == '-') return Error{"--seed: expected a non-negative integer (got '" + text + "')"};
+    o.seed = v;
+  }
+  const bool tty = isatty(fileno(stdout)) != 0;
+  if (!args.has("quiet") && !args.has("no-progress") && (args.has("progress") || tty))
+    o.progress = [tty](const Session& s) {
+      const StepCounts n = countSteps(s.events());
+      const MealStats& m = s.meal();
+      std::string bar;
+      if (s.food()) {  // a bar of the food left on the plate
+        const int left = m.food.initial ? (20 * (m.food.initial - m.food.delivered) + m.food.initial / 2) / m.food.initial : 0;
+        bar = " [" + std::string(static_cast<size_t>(left), '#') + std::string(static_cast<size_t>(20 - left), '.') + "] " +
+              std::to_string(m.successfulBites()) + " bites, " + std::to_string(m.food.delivered) + " eaten";
+      }
+      std::printf("%s  %8.1f s simulated, %d steps, %d cycles, state %-12s%s%s", tty ? "\r" : "", s.time(), n.steps, n.cycles,
+                  s.state().c_str(), bar.c_str(), tty ? "" : "\n");
+      std::fflush(stdout);
+    };
+  for (const auto& s : args.all("set")) {
+    auto setting = parseSceneSetting(s);
+    if (!setting) return Error{"--set " + s + ": " + setting.error().message};
+    o.settings.push_back(setting.value());
+  }
+  return o;
+}
 
 int cmdRun(int argc, const char* const* argv, int first) {
   ParsedArgs args;

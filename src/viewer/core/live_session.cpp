@@ -1,0 +1,84 @@
+// Starting the viewer's session and writing its key log.
+#include "viewer/core/live_session.hpp"
+
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "feedsim/profile.hpp"
+
+namespace fs = std::filesystem;
+
+namespace feedsim::viewer {
+
+Result<std::unique_ptr<LiveSession>> LiveSession::start(const LiveOptions& o) {
+  std::unique_ptr<LiveSession> live(new LiveSession());
+  const std::string base_dir = fs::path(o.playback_source).parent_path().string();
+  std::string scene_path = o.scene;
+  if (scene_path.empty() && o.playback && o.playback->scene) scene_path = resolvePath(base_dir, *o.playback->scene);
+  if (scene_path.empty()) scene_path = defaultScenePath();
+
+  std::vector<SceneSetting> settings;
+  SessionOptions so;
+  so.trace_path = o.trace_path;
+  std::optional<std::uint64_t> seed = o.seed;
+  if (o.playback) {
+    const KeyLog& log = *o.playback;
+    for (std::size_t i = 0; i < log.settings.size(); ++i) {
+      auto s = parseSceneSetting(log.settings[i]);
+      const int line = i < log.setting_lines.size() ? log.setting_lines[i] : 0;
+      if (!s) return Error{o.playback_source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + s.error().message};
+      settings.push_back(s.value());
+    }
+    if (!seed) seed = log.seed;
+    if (log.profile) {
+      std::string text;
+      for (const std::string& line : *log.profile) text += line + "\n";
+      auto p = parseProfile(text, o.playback_source + " (# profile:)");
+      if (!p) return p.error();
+      so.initial_profile = p.value();
+    }
+    so.write_profile = false;  // as a replay: the user's files are not changed
+    live->playback_ = log.events;
+  }
+  for (const SceneSetting& s : o.settings) settings.push_back(s);
+
+  auto def = loadSceneFile(scene_path, settings);
+  if (!def) return def.error();
+  if (seed) {
+    if (*seed > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+      return Error{"seed " + std::to_string(*seed) + " is too large (at most " + std::to_string(std::numeric_limits<int>::max()) + ")"};
+    def->seed = static_cast<int>(*seed);
+  }
+  auto scene = compileScene(def.value());
+  if (!scene) return scene.error();
+  live->scene_ = std::move(scene.value());
+  so.seed = static_cast<std::uint64_t>(live->scene_.def.seed);
+  auto session = Session::create(live->scene_, so);
+  if (!session) return session.error();
+  live->session_ = std::move(session.value());
+
+  KeyLog& h = live->header_;
+  std::error_code ec;
+  h.scene = fs::weakly_canonical(fs::absolute(scene_path, ec), ec).string();
+  h.seed = so.seed;
+  for (const SceneSetting& s : settings) h.settings.push_back(formatSceneSetting(s));
+  if (const auto& profile = live->session_->initialProfile()) {
+    auto text = formatProfile(*profile, "profile");
+    if (!text) return text.error();
+    h.profile.emplace();
+    std::istringstream lines(text.value());
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty() && line[0] != '#') h.profile->push_back(line);
+  }
+  return live;
+}
+
+KeyLog LiveSession::recording() const {
+  KeyLog log = header_;
+  log.events = session_->keyEvents();
+  log.duration = session_->time();
+  return log;
+}
+
+}  // namespace feedsim::viewer
