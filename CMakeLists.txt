@@ -52,9 +52,6 @@ if(FEEDSIM_TESTS)
 endif()
 
 # Planned parts (their issues add the sources): say what the options do today.
-if(FEEDSIM_VIEWER AND NOT EXISTS ${PROJECT_SOURCE_DIR}/src/viewer)
-  message(STATUS "feedsim: FEEDSIM_VIEWER is on, but the viewer is not written yet (issue 6)")
-endif()
 if(FEEDSIM_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 elseif(FEEDSIM_BENCH)

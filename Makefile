@@ -3,7 +3,7 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: setup configure build demo test asan clean assets goldens
+.PHONY: setup configure build demo test asan clean assets goldens screenshots
 
 setup:
 	@tools/setup.sh
@@ -46,6 +46,18 @@ goldens: build
 	  n=$$(basename $$s .lua); \
 	  $(BUILD)/bin/feedsim run $$s --quiet --write-golden tests/collisions/golden/$$n.golden || exit 1; \
 	  echo "tests/collisions/golden/$$n.golden"; \
+	done
+
+# Regenerate the viewer's pictures in docs/images/ (docs/viewer.md): the default meal with 120 mL
+# of food, seen mid-scoop of the first bite (52.3 s) from each named camera, drawn off screen
+# under Xvfb; the scenario runs once headless and its key log drives the three pictures.
+SHOT_FRAMES = 523
+screenshots: build
+	@$(BUILD)/bin/feedsim run scripts/scenarios/lunch.lua --set food.volume_ml=120 --keys-out $(BUILD)/screenshots.keys --quiet >/dev/null
+	@for c in side top user; do \
+	  xvfb-run -a -s '-screen 0 1024x640x24' $(BUILD)/bin/feedsim view $(BUILD)/screenshots.keys --frames $(SHOT_FRAMES) \
+	    --ticks-per-frame 10 --camera $$c --size 1024x640 --screenshot docs/images/viewer-$$c.png --quiet || exit 1; \
+	  echo "docs/images/viewer-$$c.png"; \
 	done
 
 clean:

@@ -20,6 +20,7 @@ const Command kCommands[] = {
     {"motion", feedsim::cli::cmdMotion, "run one scoop or one regroup arc headless, with a trace"},
     {"run", feedsim::cli::cmdRun, "run a scenario script (a simulated user) headless: report, trace, key log"},
     {"replay", feedsim::cli::cmdReplay, "replay a key log (.keys) headless, with the same outputs as run"},
+    {"view", feedsim::cli::cmdView, "open a window on a scene, a scenario or a key log: drive it with E, G, R; screenshots"},
     {"plot", feedsim::cli::cmdPlot, "plot the scoop curve (paper Fig. 1) with an executed trace, as SVG"},
 };
 

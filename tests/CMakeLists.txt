@@ -42,6 +42,16 @@ target_link_libraries(arm_bindings_test PRIVATE PkgConfig::LUA)
 feedsim_add_test(session_test SOURCES session_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(session_test PRIVATE PkgConfig::LUA)
 add_dependencies(session_test feedsim)
+feedsim_add_test(viewer_core_test SOURCES viewer_core_test.cpp)
+target_link_libraries(viewer_core_test PRIVATE feedsim_viewer_core)
+# The viewer's window and pictures, under xvfb-run (Xvfb and Mesa's software OpenGL); only in a
+# build with the viewer.
+if(FEEDSIM_HAVE_VIEWER)
+  find_package(PNG REQUIRED)
+  feedsim_add_test(viewer_render_test SOURCES viewer_render_test.cpp)
+  target_link_libraries(viewer_render_test PRIVATE PNG::PNG)
+  add_dependencies(viewer_render_test feedsim)
+endif()
 
 # Scenario tests: every scripts/scenarios/*.lua is a simulated user whose asserts must hold
 # (`feedsim run` exits non-zero on any Lua error, with file:line).

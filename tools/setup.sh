@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages feedsim needs, only those that are missing.
-# Idempotent and quiet when everything is present. Usage: tools/setup.sh [--viewer]
+# Idempotent and quiet when everything is present. Usage: tools/setup.sh [--no-viewer]
+# The viewer's packages (GLFW, Dear ImGui, OpenGL, libpng, and Xvfb with Mesa's software OpenGL
+# for its tests and screenshots) are installed unless --no-viewer is given.
 set -euo pipefail
 
 packages=(
@@ -9,8 +11,8 @@ packages=(
   libassimp-dev liblua5.4-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
-if [[ "${1:-}" == "--viewer" ]]; then
-  packages+=(libglfw3-dev libimgui-dev libgl-dev xvfb xauth libgl1-mesa-dri)
+if [[ "${1:-}" != "--no-viewer" ]]; then
+  packages+=(libglfw3-dev libimgui-dev libgl-dev libpng-dev xvfb xauth libgl1-mesa-dri)
 fi
 
 missing=()

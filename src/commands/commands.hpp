@@ -11,5 +11,7 @@ int cmdPlot(int argc, const char* const* argv, int first);
 int cmdMotion(int argc, const char* const* argv, int first);
 int cmdRun(int argc, const char* const* argv, int first);
 int cmdReplay(int argc, const char* const* argv, int first);
+// src/viewer/view_command.cpp, or src/viewer/view_unavailable.cpp in a build without the viewer.
+int cmdView(int argc, const char* const* argv, int first);
 
 }  // namespace feedsim::cli

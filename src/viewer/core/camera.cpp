@@ -74,7 +74,7 @@ std::optional<Camera> namedCamera(const std::string& name, const SceneDef& scene
   const Eigen::Vector3d mount = scene.arm.mount.xyz;
   if (name == "side") {
     const Eigen::Vector3d target = (plate + head + mount) / 3.0 + Eigen::Vector3d(0.05, 0, 0.05);
-    return Camera::lookAt(target + Eigen::Vector3d(0.25, -1.75, 0.45), target);
+    return Camera::lookAt(target + Eigen::Vector3d(0.2, -1.3, 0.3), target);
   }
   if (name == "top") {
     // straight down over the plate; the eye a hair behind (-x) so that +x is up the picture

@@ -40,6 +40,7 @@ class ViewerCore {
   std::vector<ActionKind> takeViewRequests();
   bool paused() const { return paused_; }
   double speed() const { return pacing_.speed; }
+  const Pacing& pacing() const { return pacing_; }
   bool quitRequested() const { return quit_; }
   // Simulated seconds per wall second over about the last second (0 before a second has passed).
   double realTimeFactor() const { return rtf_; }
