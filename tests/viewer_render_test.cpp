@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <regex>
 
+#include <unistd.h>
+
 #include "test_util.hpp"
 
 namespace feedsim {
@@ -49,11 +51,13 @@ bool armColour(int r, int g, int b) { return std::max({r, g, b}) < 90 && std::ma
 // The food on the plate: orange.
 bool foodColour(int r, int g, int b) { return r > 100 && r > 1.45 * g && g > b + 25; }
 
-const char* kXvfb = "xvfb-run -a -s '-screen 0 640x480x24' ";
-
-test::CommandResult view(const std::string& args) {
-  return test::shell(std::string(kXvfb) + FEEDSIM_BIN_DIR "/feedsim view " + args);
+// xvfb-run on a free display from one that depends on the process: tests running at once (ctest -j)
+// do not race for the same display number.
+std::string xvfb() {
+  return "xvfb-run -a -n " + std::to_string(200 + getpid() % 700) + " -s '-screen 0 640x480x24' ";
 }
+
+test::CommandResult view(const std::string& args) { return test::shell(xvfb() + FEEDSIM_BIN_DIR "/feedsim view " + args); }
 
 std::string traceHash(const std::string& out) {
   std::smatch m;

@@ -6,7 +6,7 @@ namespace feedsim::cli {
 
 int cmdView(int, const char* const*, int) {
   return reportError(
-      "feedsim view: this feedsim was built without the viewer (FEEDSIM_VIEWER=OFF, or GLFW, OpenGL, Dear ImGui or "
+      "feedsim view: this build has no viewer (FEEDSIM_VIEWER=OFF, or GLFW, OpenGL, Dear ImGui or "
       "libpng not found: tools/setup.sh installs them; then reconfigure)");
 }
 
