@@ -43,4 +43,11 @@ Error fail(const std::string& file, int line, const std::string& what);
 // Builds an Error without a line: fail("file.urdf", "no <robot> element") -> "file.urdf: no <robot> element".
 Error fail(const std::string& file, const std::string& what);
 
+// A bad field of a definition: fieldError("plate", "rim_height", "must be > 0", "-1") ->
+// "plate.rim_height must be > 0 (got -1)".
+Error fieldError(const std::string& prefix, const std::string& field, const std::string& rule, const std::string& got);
+// One real field: finite ("must be finite"), then `ok`, else fieldError with `rule`; the value
+// is shown as its shortest round-trip text.
+Status checkReal(const std::string& prefix, const std::string& field, double v, bool ok, const std::string& rule);
+
 }  // namespace feedsim

@@ -1,5 +1,9 @@
 #include "feedsim/error.hpp"
 
+#include <cmath>
+
+#include "feedsim/number_text.hpp"
+
 namespace feedsim {
 
 Error fail(const std::string& file, int line, const std::string& what) {
@@ -12,6 +16,16 @@ Error fail(const std::string& file, const std::string& what) {
   std::string m = file;
   m.append(": ").append(what);
   return Error{m};
+}
+
+Error fieldError(const std::string& prefix, const std::string& field, const std::string& rule, const std::string& got) {
+  return Error{prefix + "." + field + " " + rule + " (got " + got + ")"};
+}
+
+Status checkReal(const std::string& prefix, const std::string& field, double v, bool ok, const std::string& rule) {
+  if (!std::isfinite(v)) return fieldError(prefix, field, "must be finite", shortestNumber(v));
+  if (!ok) return fieldError(prefix, field, rule, shortestNumber(v));
+  return std::nullopt;
 }
 
 }  // namespace feedsim

@@ -25,9 +25,7 @@ struct SplitMix {
 }  // namespace
 
 Status validate(const FoodDef& d, const std::string& p) {
-  auto bad = [&](const char* field, const std::string& rule, double v) {
-    return Error{p + "." + field + " must be " + rule + " (got " + shortestNumber(v) + ")"};
-  };
+  auto bad = [&](const char* field, const std::string& rule, double v) { return fieldError(p, field, "must be " + rule, shortestNumber(v)); };
   if (!(d.volume_ml >= 0.0 && d.volume_ml <= 5000.0)) return bad("volume_ml", "in [0, 5000] mL", d.volume_ml);
   if (!(d.diameter >= 0.002 && d.diameter <= 0.02)) return bad("diameter", "in [0.002, 0.02] m", d.diameter);
   if (!(d.packing > 0.1 && d.packing <= 0.74)) return bad("packing", "in (0.1, 0.74]", d.packing);

@@ -11,32 +11,12 @@
 // Rb = Ro - (H + T) tan(a) (so the wall is at least T thick, measured normal to it).
 #include <cmath>
 #include <limits>
-#include <locale>
 #include <numbers>
-#include <sstream>
 
 #include "feedsim/plate.hpp"
 
 namespace feedsim {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.imbue(std::locale::classic());
-  os << v;
-  return os.str();
-}
-
-Error fieldError(const std::string& prefix, const char* field, const std::string& rule, const std::string& got) {
-  return Error{prefix + "." + field + " " + rule + " (got " + got + ")"};
-}
-
-// Checks one real field: finite, then `ok`; `rule` describes the allowed range.
-Status checkReal(const std::string& prefix, const char* field, double v, bool ok, const char* rule) {
-  if (!std::isfinite(v)) return fieldError(prefix, field, "must be finite", num(v));
-  if (!ok) return fieldError(prefix, field, rule, num(v));
-  return std::nullopt;
-}
 
 struct ProfilePoint {
   double r;          // distance from the plate axis (m)

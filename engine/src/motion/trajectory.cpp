@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <locale>
 #include <numbers>
-#include <sstream>
 
 #include "feedsim/trajectory.hpp"
+
+#include "feedsim/number_text.hpp"
 
 namespace feedsim::motion {
 namespace {
@@ -82,24 +82,6 @@ double arcRate(const ToolCurve& c, double z) {
 
 // --- Validation messages ----------------------------------------------------------------------
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.imbue(std::locale::classic());
-  os << v;
-  return os.str();
-}
-
-Error fieldError(const std::string& prefix, const std::string& field, const std::string& rule, const std::string& got) {
-  return Error{prefix + "." + field + " " + rule + " (got " + got + ")"};
-}
-
-// One real field: finite, then `ok`; `rule` describes the allowed range.
-Status checkReal(const std::string& prefix, const std::string& field, double v, bool ok, const char* rule) {
-  if (!std::isfinite(v)) return fieldError(prefix, field, "must be finite", num(v));
-  if (!ok) return fieldError(prefix, field, rule, num(v));
-  return std::nullopt;
-}
-
 Status checkSpeed(const std::string& prefix, double v) {
   return checkReal(prefix, "speed", v, v > 0.0 && v <= 0.20, "must be in (0, 0.20] m/s");
 }
@@ -107,7 +89,7 @@ Status checkSpeed(const std::string& prefix, double v) {
 Status checkPolynomial(const std::string& prefix, const std::string& name, const Polynomial& p) {
   for (size_t i = 0; i < p.a.size(); ++i)
     if (!std::isfinite(p.a[i]))
-      return fieldError(prefix, name + ".a[" + std::to_string(i) + "]", "must be finite", num(p.a[i]));
+      return fieldError(prefix, name + ".a[" + std::to_string(i) + "]", "must be finite", shortestNumber(p.a[i]));
   return std::nullopt;
 }
 
@@ -227,7 +209,7 @@ Status validate(const ScoopDef& d, const std::string& prefix) {
   if (auto e = checkReal(prefix, "depth", d.depth, d.depth > 0.0, "must be > 0")) return e;
   if (auto e = checkReal(prefix, "length", d.length, d.length > 0.0, "must be > 0")) return e;
   if (d.depth > d.length)
-    return fieldError(prefix, "depth", "must be <= " + prefix + ".length = " + num(d.length), num(d.depth));
+    return fieldError(prefix, "depth", "must be <= " + prefix + ".length = " + shortestNumber(d.length), shortestNumber(d.depth));
   if (auto e = checkSpeed(prefix, d.speed)) return e;
   return checkReal(prefix, "lift", d.lift, d.lift >= 0.0, "must be >= 0");
 }
