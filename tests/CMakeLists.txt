@@ -25,6 +25,7 @@ feedsim_add_test(tool_geometry_test SOURCES tool_geometry_test.cpp ${PROJECT_SOU
                  INCLUDES ${PROJECT_SOURCE_DIR}/tools/assetgen)
 feedsim_add_test(physics_test SOURCES physics_test.cpp)
 feedsim_add_test(food_test SOURCES food_test.cpp)
+feedsim_add_test(world_log_test SOURCES world_log_test.cpp)
 feedsim_add_test(urdf_test SOURCES urdf_test.cpp)
 feedsim_add_test(trajectory_test SOURCES trajectory_test.cpp)
 feedsim_add_test(plot_test SOURCES plot_test.cpp)

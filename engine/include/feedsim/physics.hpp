@@ -55,6 +55,8 @@ struct RobotBuildInfo {
   int hull_vertices = 0;        // total vertices of the simplified convex hulls
 };
 
+class WorldLog;
+
 class PhysicsWorld {
  public:
   explicit PhysicsWorld(const PhysicsDef& def = {});
@@ -148,6 +150,13 @@ class PhysicsWorld {
 
   // Advances the simulation by dt seconds (one fixed physics step).
   void step(double dt);
+
+  // Records every change made through this interface from now on (joint positions and velocity
+  // targets, freeze, thaw, remove) and every step into `log` (world_log.hpp), until setLog(nullptr)
+  // or the world's end; nullptr: records nothing (the default). `log` must outlive the recording.
+  void setLog(WorldLog* log);
+  // Number of robots; robot ids are 0 .. robotCount()-1.
+  int robotCount() const;
 
  private:
   struct Impl;

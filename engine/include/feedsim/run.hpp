@@ -30,6 +30,11 @@ struct RunOptions {
   bool write_profile = true;
   // Called about every simulated second with the session (progress display); may be empty.
   std::function<void(const Session&)> progress;
+  // Called after every tick with the session; returning false ends the run there, as a scenario
+  // that returned or a key log that ran out (benchmarks: time per sequencer state, a segment of
+  // a long run). May be empty.
+  std::function<bool(const Session&)> after_tick;
+  WorldLog* world_log = nullptr;       // SessionOptions::world_log
 };
 
 // What a run did: the report's content.
@@ -40,6 +45,7 @@ struct RunResult {
   std::vector<SceneSetting> settings;  // every scene setting applied, in order
   double sim_time = 0.0;               // s of simulated time
   double wall_time = 0.0;              // s of wall-clock time the run took
+  double setup_time = 0.0;             // s of it before the first tick (scenario, scene, model, food, sequencer)
   std::vector<SessionEvent> events;
   std::vector<std::string> states_visited;
   SessionRecord record;

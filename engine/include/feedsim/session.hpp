@@ -24,6 +24,7 @@
 #include "feedsim/keys.hpp"
 #include "feedsim/profile.hpp"
 #include "feedsim/scene_model.hpp"
+#include "feedsim/world_log.hpp"
 
 namespace feedsim {
 
@@ -36,6 +37,10 @@ struct SessionOptions {
   // whether recordings are saved to that file (replays never write it).
   std::optional<UserProfile> initial_profile;
   bool write_profile = true;
+  // Records every change the session makes to its world, and every physics step, from when the
+  // world is built (arm at home, food heaped) to the session's end (world_log.hpp; `feedsim
+  // bench`'s floor). nullptr: nothing is recorded. Must outlive the session.
+  WorldLog* world_log = nullptr;
 };
 
 // Something the sequencer reported: a step's start/pause/resume/end, a refusal, a recording...

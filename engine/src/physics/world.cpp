@@ -20,6 +20,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "feedsim/kinematics.hpp"
+#include "feedsim/world_log.hpp"
 #include "physics/shapes.hpp"
 
 namespace feedsim {
@@ -145,6 +146,7 @@ struct PhysicsWorld::Impl {
   bool tracking = false;   // contacts tracked after every step
   physics::ContactTracker tracker;
   std::optional<std::vector<Contact>> last_scan;  // the tracked step's contacts (dropped when tracking is switched)
+  WorldLog* log = nullptr;  // setLog(): changes and steps are recorded there
 
   // A contact side's name (contacts.hpp): link, body (or its contact group), or body/region by
   // triangle index.
@@ -246,7 +248,9 @@ struct PhysicsWorld::Impl {
 };
 
 PhysicsWorld::PhysicsWorld(const PhysicsDef& def) : impl_(std::make_unique<Impl>(def)) {}
-PhysicsWorld::~PhysicsWorld() = default;
+PhysicsWorld::~PhysicsWorld() {
+  if (impl_->log) impl_->log->close(*this);
+}
 
 Result<int> PhysicsWorld::addRobot(const RobotModel& m, const Eigen::Isometry3d& T_world_root) {
   if (m.links.empty()) return Error{"addRobot: model '" + m.name + "' has no links"};
@@ -334,6 +338,7 @@ Result<int> PhysicsWorld::addRobot(const RobotModel& m, const Eigen::Isometry3d&
 const RobotBuildInfo& PhysicsWorld::robotInfo(int robot) const { return impl_->robots[static_cast<size_t>(robot)].info; }
 
 void PhysicsWorld::setJointPositions(int robot, const Eigen::VectorXd& q) {
+  if (impl_->log) impl_->log->jointPositions(robot, q);
   Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
   const RobotModel& m = *r.model;
   for (size_t i = 1; i < m.links.size(); ++i) {
@@ -364,6 +369,7 @@ Eigen::Isometry3d PhysicsWorld::linkPose(int robot, int link) const {
 }
 
 void PhysicsWorld::setJointVelocityTargets(int robot, const Eigen::VectorXd& qd) {
+  if (impl_->log) impl_->log->velocityTargets(robot, qd);
   Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
   for (size_t k = 0; k < r.motors.size(); ++k) {
     double v = qd[static_cast<Eigen::Index>(k)];
@@ -439,6 +445,7 @@ int PhysicsWorld::addDynamicSphere(const std::string& name, const SphereDef& d, 
 }
 
 void PhysicsWorld::removeBody(int body) {
+  if (impl_->log) impl_->log->remove(body);
   btCollisionObject* o = impl_->bodies[static_cast<size_t>(body)].get();
   if (!impl_->in_world[static_cast<size_t>(body)]) return;
   if (auto* rb = btRigidBody::upcast(o)) impl_->world.removeRigidBody(rb);
@@ -463,6 +470,7 @@ Eigen::Vector3d PhysicsWorld::bodyAngularVelocity(int body) const {
 }
 
 void PhysicsWorld::freezeBody(int body) {
+  if (impl_->log) impl_->log->freeze(body);
   const size_t i = static_cast<size_t>(body);
   auto* rb = btRigidBody::upcast(impl_->bodies[i].get());
   if (!rb || !impl_->in_world[i] || impl_->frozen[i]) return;
@@ -477,6 +485,7 @@ void PhysicsWorld::freezeBody(int body) {
 }
 
 void PhysicsWorld::thawBody(int body) {
+  if (impl_->log) impl_->log->thaw(body);
   const size_t i = static_cast<size_t>(body);
   auto* rb = btRigidBody::upcast(impl_->bodies[i].get());
   if (!rb || !impl_->in_world[i] || !impl_->frozen[i]) return;
@@ -547,6 +556,14 @@ int PhysicsWorld::addStaticCylinder(const std::string& name, double radius, doub
   return impl_->addBody(name, std::move(obj), true);
 }
 
+void PhysicsWorld::setLog(WorldLog* log) {
+  if (impl_->log) impl_->log->close(*this);
+  impl_->log = log;
+  if (log) log->open(*this);
+}
+
+int PhysicsWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }
+
 int PhysicsWorld::staticBodyCount() const { return impl_->static_count; }
 int PhysicsWorld::bodyCount() const { return static_cast<int>(impl_->bodies.size()); }
 
@@ -575,6 +592,7 @@ std::vector<ContactPairSummary> PhysicsWorld::contactSummaries() const { return 
 double PhysicsWorld::time() const { return impl_->time; }
 
 void PhysicsWorld::step(double dt) {
+  if (impl_->log) impl_->log->step(dt);
   for (size_t ri = 0; ri < impl_->robots.size(); ++ri) {
     Impl::Robot& r = impl_->robots[ri];
     for (size_t k = 0; k < r.motors.size(); ++k) r.motors[k]->setMaxAppliedImpulse(r.motor_force[k] * dt);  // impulse per step

@@ -84,9 +84,11 @@ struct Runner final : lua::ScenarioHost {
     so.instruction_budget = options.instruction_budget;
     so.initial_profile = options.initial_profile;
     so.write_profile = options.write_profile;
+    so.world_log = options.world_log;
     auto s = Session::create(scene.value(), so);
     if (!s) return s.error();
     session_ = std::move(s.value());
+    result.setup_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return result.seed;
   }
   Session* session() override { return session_.get(); }
@@ -194,8 +196,10 @@ struct Runner final : lua::ScenarioHost {
   }
 
   long ticks = 0;
-  void reportProgress() {
+  // After each tick: the progress callback every 100 ticks, and after_tick; false: end the run.
+  bool afterTick() {
     if (options.progress && ++ticks % 100 == 0) options.progress(*session_);
+    return !options.after_tick || options.after_tick(*session_);
   }
 
   // After an error: ticks until the arm rests (at most kSettleTime).
@@ -307,7 +311,7 @@ RunResult runScenario(const std::string& path, const RunOptions& options) {
       break;
     }
     r.session_->tick();
-    r.reportProgress();
+    if (!r.afterTick()) break;
   }
   if (r.session_ && r.session_->failed()) r.settle();
   return r.finish();
@@ -369,7 +373,7 @@ RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOpti
     }
     for (; next < ev.size() && ev[next].t <= s.time(); ++next) s.key(ev[next].key, ev[next].down);
     s.tick();
-    r.reportProgress();
+    if (!r.afterTick()) break;
   }
   if (s.failed()) r.settle();
   return r.finish();

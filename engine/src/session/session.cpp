@@ -260,6 +260,7 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
     s.food.emplace(s.scene.def.food, s.scene.def.plate.shape, s.scene.def.plate.pose.transform(), s.scene.def.seed, *s.world);
     s.meal.food = s.food->counts();
   }
+  if (options.world_log) s.world->setLog(options.world_log);  // from the built world on
 
   const std::string& file = s.scene.def.user.profile;
   if (!file.empty()) {
