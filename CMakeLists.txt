@@ -43,6 +43,7 @@ find_package(assimp REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 
 add_subdirectory(engine)
+add_subdirectory(bench)  # the benchmark kit `feedsim bench` links; the micro-benchmarks with FEEDSIM_BENCH
 add_subdirectory(src)
 add_subdirectory(tools)
 
@@ -54,9 +55,4 @@ endif()
 # Planned parts (their issues add the sources): say what the options do today.
 if(FEEDSIM_VIEWER AND NOT EXISTS ${PROJECT_SOURCE_DIR}/src/viewer)
   message(STATUS "feedsim: FEEDSIM_VIEWER is on, but the viewer is not written yet (issue 6)")
-endif()
-if(FEEDSIM_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-elseif(FEEDSIM_BENCH)
-  message(STATUS "feedsim: FEEDSIM_BENCH is on, but no benchmarks are written yet (issue 7)")
 endif()

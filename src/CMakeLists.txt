@@ -2,6 +2,6 @@
 file(GLOB FEEDSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_library(feedsim_cli STATIC ${FEEDSIM_CLI_SOURCES})
 target_include_directories(feedsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(feedsim_cli PUBLIC feedsim_engine)
+target_link_libraries(feedsim_cli PUBLIC feedsim_engine feedsim_benchkit)
 add_executable(feedsim main.cpp)
 target_link_libraries(feedsim PRIVATE feedsim_cli)

@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"run", feedsim::cli::cmdRun, "run a scenario script (a simulated user) headless: report, trace, key log"},
     {"replay", feedsim::cli::cmdReplay, "replay a key log (.keys) headless, with the same outputs as run"},
     {"plot", feedsim::cli::cmdPlot, "plot the scoop curve (paper Fig. 1) with an executed trace, as SVG"},
+    {"bench", feedsim::cli::cmdBench, "measure the performance figures (meal, floor, scaling, load, contacts): table and JSON"},
 };
 
 void usage(std::ostream& os) {

@@ -43,6 +43,9 @@ target_link_libraries(arm_bindings_test PRIVATE PkgConfig::LUA)
 feedsim_add_test(session_test SOURCES session_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(session_test PRIVATE PkgConfig::LUA)
 add_dependencies(session_test feedsim)
+feedsim_add_test(bench_test SOURCES bench_test.cpp)
+target_link_libraries(bench_test PRIVATE feedsim_benchkit)
+add_dependencies(bench_test feedsim)
 
 # Scenario tests: every scripts/scenarios/*.lua is a simulated user whose asserts must hold
 # (`feedsim run` exits non-zero on any Lua error, with file:line).

@@ -11,5 +11,6 @@ int cmdPlot(int argc, const char* const* argv, int first);
 int cmdMotion(int argc, const char* const* argv, int first);
 int cmdRun(int argc, const char* const* argv, int first);
 int cmdReplay(int argc, const char* const* argv, int first);
+int cmdBench(int argc, const char* const* argv, int first);
 
 }  // namespace feedsim::cli

@@ -1,0 +1,128 @@
+// feedsim bench: the performance figures of docs/performance.md in one process — the default
+// meal's real-time factor, its floor (the same physics replayed bare) and our overhead over it,
+// the per-step cost against the particle count, the load time and the cost of contact
+// reporting — printed as a table and written as JSON (--json).
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "cli/common.hpp"
+#include "cli/json.hpp"
+#include "commands/commands.hpp"
+#include "commands/bench_figures.hpp"
+#include "feedsim/controller.hpp"
+
+namespace feedsim::cli {
+namespace {
+
+using bench_figures::Options;
+namespace fig = bench_figures;
+
+const char* const kFigures[] = {"load", "meal", "scaling", "contacts"};
+
+const CommandSpec kSpec{
+    "bench", "[options]",
+    "Measures, in one process: the default meal's real-time factor (until the scenario ends or at most\n"
+    "10 % of the food is on the plate) and its floor (the meal's world changes replayed into a bare\n"
+    "world: PhysicsWorld::step only) with our overhead over it; the cost per physics step with\n"
+    "0 to 3000 particles, settled and while scooping, and its exponent; the load time of the default\n"
+    "scene; the cost of contact reporting idle and during a scoop. Prints a table; --json writes every\n"
+    "figure (docs/performance.md). The full run takes about as long as the meal and its replay.",
+    {{"json", "FILE", "write the figures as JSON"},
+     {"quick", "", "a short measurement: 3 s of the meal, particle counts 0, 100 and 300 (4 s of a bite each), one repeat (a smoke test)"},
+     {"only", "NAME", "measure only this figure: load, meal, scaling or contacts (repeatable)", true},
+     {"counts", "N,N,...", "particle counts of the scaling sweep (default 0,100,300,1000,1857,3000)"},
+     {"meal-time", "S", "end the meal after S simulated seconds (default: no limit)"}},
+    0, 0};
+
+Result<Options> options(const ParsedArgs& args) {
+  Options o;
+  o.quick = args.has("quick");
+  if (o.quick) {
+    o.counts = {0, 100, 300};
+    o.meal_time = 3.0;
+  }
+  for (const std::string& f : args.all("only")) {
+    bool known = false;
+    for (const char* k : kFigures) known = known || f == k;
+    if (!known) return Error{"--only: unknown figure '" + f + "' (load, meal, scaling, contacts)"};
+    o.only.insert(f);
+  }
+  if (args.has("counts")) {
+    auto list = parseNumberList("counts", args.get("counts"));
+    if (!list) return list.error();
+    o.counts.clear();
+    for (double v : list.value()) {
+      if (!(v >= 0 && v <= 100000 && v == std::floor(v))) return Error{"--counts: expected whole numbers 0..100000"};
+      o.counts.push_back(static_cast<int>(v));
+    }
+  }
+  if (args.has("meal-time")) {
+    auto t = parseNumberList("meal-time", args.get("meal-time"));
+    if (!t) return t.error();
+    if (t->size() != 1 || !(t->front() > 0)) return Error{"--meal-time: expected one number of seconds > 0"};
+    o.meal_time = t->front();
+  }
+  return o;
+}
+
+// The 1-minute load average (other processes on the machine while measuring), or -1.
+double loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double a = -1;
+  in >> a;
+  return in ? a : -1;
+}
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+}  // namespace
+
+int cmdBench(int argc, const char* const* argv, int first) {
+  ParsedArgs args;
+  int code = kExitOk;
+  if (!parseOrExit(kSpec, argc, argv, first, args, code)) return code;
+  auto opt = options(args);
+  if (!opt) return reportError(opt.error().message);
+  const Options& o = opt.value();
+  std::string command = "feedsim bench";
+  for (int i = first; i < argc; ++i) command += std::string(" ") + argv[i];
+  const ControllerDef control;
+  const unsigned cores = std::thread::hardware_concurrency();
+  Json out = Json::object();
+  out.set("command", command).set("quick", o.quick);
+  out.set("machine", Json::object().set("cores", static_cast<int>(cores)).set("cpu", cpuModel()).set("load_average_at_start", loadAverage()));
+  out.set("physics_step_s", control.physics_dt).set("control_step_s", control.control_dt);
+  for (const char* k : {"meal_rtf", "floor_rtf", "overhead_ratio", "scaling_exponent", "step_us", "load_ms", "contacts_idle_us",
+                        "contacts_scoop_us", "meal_rtf_cpu", "floor_rtf_cpu", "overhead_ratio_cpu", "step_cpu_us",
+                        "contacts_idle_cpu_us", "contacts_scoop_cpu_us", "load_warm_ms"})
+    out.set(k, Json());
+  std::printf("feedsim bench%s: %u cores (%s, load average %.2f); physics step %g ms, control tick %g ms\n",
+              o.quick ? " --quick" : "", cores, cpuModel().c_str(), loadAverage(), 1000 * control.physics_dt, 1000 * control.control_dt);
+  fig::row("figure", "value", "target");
+  std::unique_ptr<bench::TimedRun> contact_run;
+  auto section = [&](const char* name, Result<Json> r) {
+    if (!r) return reportError(std::string(name) + ": " + r.error().message);
+    out.set(name, r.value());
+    return kExitOk;
+  };
+  if (o.wants("load") && (code = section("load", fig::load(o.quick ? 1 : 5, out)))) return code;
+  if (o.wants("meal") && (code = section("meal", fig::meal(o, out)))) return code;
+  if (o.wants("scaling") && (code = section("scaling", fig::scaling(o, out, contact_run)))) return code;
+  if (o.wants("contacts") && (code = section("contacts", fig::contacts(o, out, contact_run)))) return code;
+  out.set("load_average_at_end", loadAverage());
+  if (args.has("json")) {
+    std::ofstream f(args.get("json"), std::ios::binary | std::ios::trunc);
+    f << out.dump(2) << "\n";
+    f.close();
+    if (!f) return reportError(fail(args.get("json"), "cannot write the figures").message);
+  }
+  return kExitOk;
+}
+
+}  // namespace feedsim::cli
