@@ -43,17 +43,11 @@ find_package(assimp REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 
 add_subdirectory(engine)
+add_subdirectory(bench)  # the benchmark kit `feedsim bench` links; the micro-benchmarks with FEEDSIM_BENCH
 add_subdirectory(src)
 add_subdirectory(tools)
 
 if(FEEDSIM_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-
-# Planned parts (their issues add the sources): say what the options do today.
-if(FEEDSIM_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-elseif(FEEDSIM_BENCH)
-  message(STATUS "feedsim: FEEDSIM_BENCH is on, but no benchmarks are written yet (issue 7)")
 endif()

@@ -25,6 +25,7 @@ feedsim_add_test(tool_geometry_test SOURCES tool_geometry_test.cpp ${PROJECT_SOU
                  INCLUDES ${PROJECT_SOURCE_DIR}/tools/assetgen)
 feedsim_add_test(physics_test SOURCES physics_test.cpp)
 feedsim_add_test(food_test SOURCES food_test.cpp)
+feedsim_add_test(world_log_test SOURCES world_log_test.cpp)
 feedsim_add_test(urdf_test SOURCES urdf_test.cpp)
 feedsim_add_test(trajectory_test SOURCES trajectory_test.cpp)
 feedsim_add_test(plot_test SOURCES plot_test.cpp)
@@ -52,6 +53,9 @@ if(FEEDSIM_HAVE_VIEWER)
   target_link_libraries(viewer_render_test PRIVATE PNG::PNG)
   add_dependencies(viewer_render_test feedsim)
 endif()
+feedsim_add_test(bench_test SOURCES bench_test.cpp)
+target_link_libraries(bench_test PRIVATE feedsim_benchkit)
+add_dependencies(bench_test feedsim)
 
 # Scenario tests: every scripts/scenarios/*.lua is a simulated user whose asserts must hold
 # (`feedsim run` exits non-zero on any Lua error, with file:line).

@@ -13,5 +13,6 @@ int cmdRun(int argc, const char* const* argv, int first);
 int cmdReplay(int argc, const char* const* argv, int first);
 // src/viewer/view_command.cpp, or src/viewer/view_unavailable.cpp in a build without the viewer.
 int cmdView(int argc, const char* const* argv, int first);
+int cmdBench(int argc, const char* const* argv, int first);
 
 }  // namespace feedsim::cli
