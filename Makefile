@@ -18,12 +18,13 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
 # Set-up, Release build, the default scene's summary, then the default headless meal
-# (scripts/scenarios/lunch.lua) with its summary; its report, trace and key log go to build/.
+# (scripts/scenarios/default_meal.lua: 350 mL, about 10 minutes) with its summary; its report and
+# key log go to build/ (`feedsim replay build/default_meal.keys --trace FILE` gives its trace).
 demo: setup
 	@$(MAKE) --no-print-directory build
 	@$(BUILD)/bin/feedsim demo
 	@echo
-	@$(BUILD)/bin/feedsim run scripts/scenarios/lunch.lua --report $(BUILD)/lunch.json --trace $(BUILD)/lunch.csv --keys-out $(BUILD)/lunch.keys
+	@$(BUILD)/bin/feedsim run scripts/scenarios/default_meal.lua --report $(BUILD)/default_meal.json --keys-out $(BUILD)/default_meal.keys
 
 # Set-up, build, every test through CTest.
 test: setup

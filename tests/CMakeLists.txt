@@ -59,14 +59,15 @@ add_dependencies(bench_test feedsim)
 
 # Scenario tests: every scripts/scenarios/*.lua is a simulated user whose asserts must hold
 # (`feedsim run` exits non-zero on any Lua error, with file:line).
-# default_meal.lua is not one yet: it does not meet its acceptance (≤ 10 % of the food left;
-# docs/food.md §5) and runs 9 minutes.
 file(GLOB FEEDSIM_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/scenarios/*.lua)
-list(FILTER FEEDSIM_SCENARIOS EXCLUDE REGEX "/default_meal\\.lua$")
 foreach(scenario ${FEEDSIM_SCENARIOS})
   get_filename_component(name ${scenario} NAME_WE)
   add_test(NAME Scenario.${name} COMMAND $<TARGET_FILE:feedsim> run ${scenario} --quiet WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+# The default meal (issue 5's acceptance: ≤ 10 % left, ≥ 80 % of bites deliver, < 5 % spilled,
+# no safety stop, no arm–head contact) simulates ~28 minutes of eating: about 10 minutes of wall
+# time on one core. Scheduled first (COST) so the other tests run beside it under `ctest -j`.
+set_tests_properties(Scenario.default_meal PROPERTIES COST 100000 TIMEOUT 2700)
 feedsim_add_test(docs_examples_test SOURCES docs_examples_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(docs_examples_test PRIVATE PkgConfig::LUA)
 add_dependencies(docs_examples_test feedsim)

@@ -211,6 +211,36 @@ TEST(Motion, RegroupSweepPushesThePileAtTheArcsEndIntoTheCentre) {
   EXPECT_EQ(refused.error().message, "regroup.sweep_to must be < regroup.sweep_from (m)");
 }
 
+// From low over the plate (the spoon at a scoop's start, as after a go-back) the regroup's
+// approach first rises straight up until both tips are approach_height above the arc.
+TEST(Motion, RegroupApproachRisesFirstFromLowOverThePlate) {
+  Bench b;
+  ScoopPlan scoop;
+  scoop.at = b.plate() + Eigen::Vector3d(0.04, 0.0, scoop.scoop.depth + 0.003);
+  scoop.heading = defaultScoopHeading(scoop.at, b.base(), b.mouth());
+  scoop.approach_only = true;
+  auto to_target = planScoop(b.arm, scoop);
+  ASSERT_TRUE(to_target) << to_target.error().message;
+  ASSERT_FALSE(b.arm.run(to_target.value()));
+  b.runToEnd();
+  RegroupPlan plan;
+  plan.regroup.radius = 0.07;
+  plan.centre = b.plate() + Eigen::Vector3d(0, 0, 0.002);
+  plan.phi0 = plateBottomAngle(plan.centre, b.mouth());
+  plan.regroup.direction = regroupDirection(plan.centre, b.mouth(), true);
+  plan.approach_only = true;
+  auto motions = planRegroup(b.arm, plan);
+  ASSERT_TRUE(motions) << motions.error().message;
+  ASSERT_EQ(motions.value().size(), 3u) << "rise, over, down";
+  const motion::Path& rise = *motions.value().front().path;
+  const Eigen::Isometry3d T0 = rise.at(0.0).T, T1 = rise.at(rise.length()).T;
+  const Eigen::Vector3d d = T1.translation() - T0.translation();
+  EXPECT_LE(std::hypot(d.x(), d.y()), 1e-9) << "straight up";
+  EXPECT_LE(Eigen::AngleAxisd(T0.linear().transpose() * T1.linear()).angle(), 1e-9) << "no turn while rising";
+  const double spoon_z = b.arm.toolTipPose("spoon").value().translation().z();
+  EXPECT_NEAR(std::min(spoon_z, T0.translation().z()) + d.z(), plan.centre.z() + plan.approach_height, 1e-6);
+}
+
 TEST(Motion, OutOfReachIsRefusedBeforeAnythingMoves) {
   Bench b;
   const Eigen::Isometry3d before = b.arm.tipPose();

@@ -139,6 +139,7 @@ TEST_F(BadScene, LimitsAndUserSettingsAreReadAndChecked) {
   expectError("return { user = { scoop_spacing = 0 } }", "s.lua: user.scoop_spacing must be > 0");
   expectError("return { user = { regroup_clearance = -0.01 } }", "s.lua: user.regroup_clearance must be >= 0 (m)");
   expectError("return { user = { regroup_sweep_to = 0.06 } }", "s.lua: user.regroup_sweep_to must be <= 0.05 (m; < 0 = no inward push)");
+  expectError("return { user = { regroup_height = 0.03 } }", "s.lua: user.regroup_height must be in [-0.005, 0.02] (m)");
   // The default scene says what the defaults are.
   auto d = loadSceneFile(defaultScenePath());
   ASSERT_TRUE(d) << d.error().message;

@@ -375,7 +375,8 @@ TEST(Run, FoodExpectationsAndTheFoodReport) {
   EXPECT_NE(r.err.find("bad.lua:1: expect.max_spilled: the limit must be a number (got string)"), std::string::npos) << r.err;
   const std::string small = test::writeFile(dir + "/small.lua",
                                             "set_scene('food.volume_ml', 10)\n"
-                                            "expect.max_spilled(0)\nexpect.max_left(0.5)\nwait(0.5)\n"
+                                            "expect.max_spilled(0)\nexpect.max_left(0.5)\nexpect.min_successful_bites(0.8)\n"
+                                            "wait(0.5)\n"
                                             "assert(food().initial == 53 and food().on_plate == 53, food().on_plate)\n"
                                             "local ps, c = food_particles(), scene().plate_centre\n"
                                             "assert(#ps == 53, #ps)\n"
@@ -394,6 +395,9 @@ TEST(Run, FoodExpectationsAndTheFoodReport) {
   EXPECT_NE(json.find("\"bites\":{\"attempted\":0,\"successful\":0}"), std::string::npos) << json;
   EXPECT_NE(json.find("\"name\":\"max_spilled(0)\",\"ok\":true"), std::string::npos) << json;
   EXPECT_NE(json.find("\"name\":\"max_left(0.5)\",\"ok\":false"), std::string::npos) << json;
+  // No bite attempted: the share of successful bites is not met.
+  EXPECT_NE(json.find("\"name\":\"min_successful_bites(0.8)\",\"ok\":false,\"detail\":\"0of0bitesdelivered(0)\""),
+            std::string::npos) << json;
 }
 
 }  // namespace

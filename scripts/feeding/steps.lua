@@ -91,7 +91,7 @@ local function arc(seq, pass, left, approach_only, sweep)
   local cfg, plate = seq.config, seq.plate
   local radius = plate.radius - cfg.regroup_clearance - (pass - 1) * cfg.regroup_pass_step
   if radius < 0.02 then return false, string.format("regroup radius %.3f m is too small", radius) end
-  local centre = { plate.centre[1], plate.centre[2], plate.floor_z + 0.002 }
+  local centre = { plate.centre[1], plate.centre[2], plate.floor_z + cfg.regroup_height }
   -- The arc lasts pi R / v (eq. 10) and turns the pusher by pi: on a small radius, slower than
   -- regroup_speed where the turning rate and acceleration limits need it (motions use 90 % of
   -- the limits; a trapezoid covering X at rate r and acceleration a takes X / r + r / a).

@@ -2,23 +2,33 @@
 -- eaten by a simulated user who initializes the feeding mode with Record (plate centre, three
 -- edge points, mouth) and then presses only Eat, one step per press, held until the step ends
 -- (hold-to-move), waiting 2 s at the mouth for each bite. When the centre of the plate runs low
--- (less food there than a spoonful) or two bites in a row brought almost nothing, three Gather
+-- (less food there than about three spoonfuls) or two bites in a row brought almost nothing, three Gather
 -- presses regroup the food from the edge. The meal ends when at most 10 % of the food is left
 -- on the plate, or after MAX_BITES. The scoop scrapes the floor (user.scoop_clearance = 0.5 mm)
--- to reach the food's bottom layer.
+-- to reach the food's bottom layer. The regroup (docs/feeding-mode.md §6) ploughs the food inwards
+-- (the blade's outer end 45° ahead, its corner 3 mm off the wall), twice (the second pass 1.5 cm
+-- further in), and pushes the pile left past the plate's far end into the centre.
 set_scene("food.volume_ml", 350)
 set_scene("user.scoop_clearance", 0.0005)
+set_scene("user.regroup_blade_angle_deg", 45)
+set_scene("user.regroup_clearance", 0.0226)
+set_scene("user.regroup_passes", 2)
+set_scene("user.regroup_sweep_to", 0.02)
 local user = require("session.user")
 
-local MAX_BITES = 80
-local SPOONFUL = 40   -- particles: below this in the central third, the user regroups
-local MEAGRE = 5      -- particles: two bites in a row below this, the user regroups
+local MAX_BITES = 120
+local SPOONFUL = 60   -- particles: below this in the central third (about three spoonfuls), the user regroups
+local MEAGRE = 8      -- particles: two bites in a row below this, the user regroups
 
 expect.no_safety_stop()
 expect.no_contact("j2n6s300_*", "head")
 expect.max_force("spoon", "head/mouth", 2)
 expect.max_spilled(0.05)
 expect.max_left(0.10)
+expect.min_successful_bites(0.80)
+-- The utensils never strike the plate: the spoon rides on the food, the pusher's corner clears the wall.
+expect.max_force("spoon", "plate/*", 20)
+expect.max_force("pusher", "plate/*", 20)
 
 user.initialize()
 

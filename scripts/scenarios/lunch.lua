@@ -1,4 +1,4 @@
--- The default headless meal (`make demo`): a simulated user initializes the feeding mode by
+-- A short headless meal without food (the motion alone; `make demo` runs default_meal.lua): a simulated user initializes the feeding mode by
 -- Record (plate centre, three edge points, mouth), eats five bites with the Eat button alone,
 -- sends the spoon back once when a scoop "missed" (Gather = go back), regroups the food with
 -- three Gather presses, and eats three more bites. Hold-to-move throughout: each button is held

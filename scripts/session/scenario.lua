@@ -176,6 +176,10 @@ end
 function expect.max_spilled(share) sim_expect("max_spilled", nil, nil, limit("max_spilled", share)) end
 -- at most this share (0..1) of the initial food neither delivered nor spilled (left on the plate, spoon or face)
 function expect.max_left(share) sim_expect("max_left", nil, nil, limit("max_left", share)) end
+-- at least this share (0..1) of the bites attempted delivered at least one particle (and one was attempted)
+function expect.min_successful_bites(share)
+  sim_expect("min_successful_bites", nil, nil, limit("min_successful_bites", share))
+end
 function expect.safety_stop() sim_expect("safety_stop") end
 global("expect", expect)
 

@@ -56,7 +56,9 @@ struct RegroupPlan {
   double sweep_lead = 0.025;  // m along the edge past the arc's end (the blade's half width)
 };
 
-// Motions "approach" (above the start, then down; none when the pusher is already there),
+// Motions "approach" (straight up first while the spoon or the pusher is lower than
+// approach_height above the start, then above the start, then down; none when the pusher is
+// already there),
 // "regroup" (the arc, lasting pi R / v), "lift" (straight up); with sweep_to >= 0 then "over"
 // (above the sweep's start, turning the blade to face the centre), "down", "sweep" (straight in
 // at the arc's speed) and "lift"; for the pusher.

@@ -66,6 +66,7 @@ struct UserDef {
   double scoop_clearance = 0.003;     // m: the spoon tip's height where the scoop curve ends, above the recorded plate centre, in [-0.01, 0.05]
   double regroup_clearance = 0.03;    // m: the regroup arc's radius is the plate's inner radius minus this
   double regroup_speed = 0.05;        // m/s along the regroup arc
+  double regroup_height = 0.002;      // m: the pusher tip's height above the recorded plate floor on the regroup arcs, in [-0.005, 0.02]
   // m: after each regroup arc the pusher, turned to face the centre, pushes the food it gathered
   // straight in until its tip is this far from the centre; < 0 = no inward push (the paper's arcs alone)
   double regroup_sweep_to = -1.0;

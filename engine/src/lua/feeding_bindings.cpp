@@ -71,7 +71,7 @@ Result<int> config(lua_State* L) {
                         std::pair{"jog_speed", u.jog_speed}, std::pair{"jog_angular_speed", u.jog_angular_speed},
                         std::pair{"move_speed", u.move_speed}, std::pair{"scoop_spacing", u.scoop_spacing},
                         std::pair{"scoop_margin", u.scoop_margin}, std::pair{"regroup_clearance", u.regroup_clearance},
-                        std::pair{"regroup_speed", u.regroup_speed}, std::pair{"regroup_sweep_to", u.regroup_sweep_to},
+                        std::pair{"regroup_speed", u.regroup_speed}, std::pair{"regroup_sweep_to", u.regroup_sweep_to}, std::pair{"regroup_height", u.regroup_height},
                         std::pair{"regroup_blade_angle_deg", u.regroup_blade_angle_deg}, std::pair{"regroup_pass_step", u.regroup_pass_step},
                         std::pair{"regroup_passes", static_cast<double>(u.regroup_passes)},
                         std::pair{"table_z", s.table.top.transform().translation().z()},

@@ -97,7 +97,18 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   if (!timed) return timed.error();
   std::vector<motion::Motion> out;
   if (!near(from, start)) {
-    out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(from, above), plan.approach_speed, lim));
+    // From low over the plate (the spoon at a scoop target, say), first straight up, so that the
+    // turn to the pusher's pose does not swing the spoon through the wall or the rim.
+    const double low = start.translation().z() + plan.approach_height;
+    const Result<Eigen::Isometry3d> spoon = arm.toolTipPose("spoon");
+    const double spoon_z = spoon ? spoon.value().translation().z() : low;
+    const double rise = low - std::min(from.translation().z(), spoon_z);
+    Eigen::Isometry3d lifted = from;
+    if (rise > 0.002) {
+      lifted = raised(from, rise);
+      out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(from, lifted), 0.05, lim));
+    }
+    out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(lifted, above), plan.approach_speed, lim));
     out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(above, start), 0.05, lim));
   }
   if (plan.approach_only) return out;

@@ -112,6 +112,8 @@ Status readScene(TableReader& t, SceneDef& s) {
         if (Status e2 = a.number("regroup_sweep_to", u.regroup_sweep_to)) return e2;
         if (!std::isfinite(u.regroup_sweep_to) || u.regroup_sweep_to > 0.05)
           return a.invalid("regroup_sweep_to", "must be <= 0.05 (m; < 0 = no inward push)");
+        if (Status e2 = a.number("regroup_height", u.regroup_height)) return e2;
+        if (!(u.regroup_height >= -0.005 && u.regroup_height <= 0.02)) return a.invalid("regroup_height", "must be in [-0.005, 0.02] (m)");
         if (Status e2 = a.number("regroup_blade_angle_deg", u.regroup_blade_angle_deg)) return e2;
         if (!(std::abs(u.regroup_blade_angle_deg) < 60.0)) return a.invalid("regroup_blade_angle_deg", "must be in (-60, 60) (deg)");
         if (Status e2 = a.number("scoop_clearance", u.scoop_clearance)) return e2;

@@ -103,7 +103,7 @@ struct Runner final : lua::ScenarioHost {
                 const std::string& state) override {
     static const char* kKinds[] = {"no_contact",     "contact",     "max_force",           "max_penetration",
                                    "no_safety_stop", "safety_stop", "food_delivered_at_least", "max_spilled",
-                                   "max_left"};
+                                   "max_left",       "min_successful_bites"};
     bool known = false;
     for (const char* k : kKinds) known = known || kind == k;
     if (!known) return Error{"expect: unknown expectation '" + kind + "'"};
@@ -120,7 +120,8 @@ struct Runner final : lua::ScenarioHost {
     };
     for (const Expect& e : expects) {
       RunResult::Expectation out;
-      const bool food_kind = e.kind == "food_delivered_at_least" || e.kind == "max_spilled" || e.kind == "max_left";
+      const bool food_kind = e.kind == "food_delivered_at_least" || e.kind == "max_spilled" || e.kind == "max_left" ||
+                             e.kind == "min_successful_bites";
       out.name = e.kind + "(" + e.a + (e.b.empty() ? "" : ", " + e.b) +
                  (e.kind == "max_force" || e.kind == "max_penetration" ? ", " + shortestNumber(e.value) : "") +
                  (food_kind ? shortestNumber(e.value) : "") +
@@ -137,6 +138,12 @@ struct Runner final : lua::ScenarioHost {
         } else if (e.kind == "food_delivered_at_least") {
           out.ok = f.delivered >= e.value;
           out.detail = std::to_string(f.delivered) + " delivered";
+        } else if (e.kind == "min_successful_bites") {  // a share of the bites attempted
+          const MealStats& m = session_->meal();
+          const int n = m.successfulBites(), all = static_cast<int>(m.bites.size());
+          const double share = all ? static_cast<double>(n) / all : 0.0;
+          out.ok = all > 0 && share >= e.value;
+          out.detail = std::to_string(n) + " of " + std::to_string(all) + " bites delivered (" + shortestNumber(share) + ")";
         } else {  // max_spilled, max_left: a share of the initial food
           const int n = e.kind == "max_spilled" ? f.spilled : f.initial - f.delivered - f.spilled;
           const double share = f.initial ? static_cast<double>(n) / f.initial : 0.0;
