@@ -166,6 +166,7 @@ TEST(Motion, RegroupSweepPushesThePileAtTheArcsEndIntoTheCentre) {
   for (bool left : {true, false}) {
     Bench b;
     RegroupPlan plan;
+    plan.blade_angle = left ? 0.0 : M_PI / 4.0;  // user.regroup_blade_angle_deg
     plan.regroup.radius = 0.07;
     plan.centre = b.plate() + Eigen::Vector3d(0, 0, 0.002);
     plan.phi0 = plateBottomAngle(plan.centre, b.mouth());
@@ -183,6 +184,18 @@ TEST(Motion, RegroupSweepPushesThePileAtTheArcsEndIntoTheCentre) {
     ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
     const auto arc = b.rows("regroup"), sweep = b.rows("sweep");
     ASSERT_GT(sweep.size(), 50u);
+    // On the arc the blade (along tip y, its inner end towards the centre) is turned by the
+    // blade angle from the radius, its outer end ahead in the direction of motion.
+    for (const TraceRow* r : arc) {
+      const Eigen::Vector3d d = r->tip.translation() - plan.centre;
+      const Eigen::Vector3d inward = -Eigen::Vector3d(d.x(), d.y(), 0.0).normalized();
+      const Eigen::Vector3d y = r->tip.linear().col(1);
+      EXPECT_NEAR(std::acos(std::clamp(y.dot(inward), -1.0, 1.0)), plan.blade_angle, 1.0 * kDeg);
+      const Eigen::Vector3d ahead = plan.regroup.direction * Eigen::Vector3d::UnitZ().cross(-inward);
+      if (plan.blade_angle > 0.0) {
+        EXPECT_GT(-y.dot(ahead), 0.5) << "the outer end (-y) leads";
+      }
+    }
     // The sweep runs in along the radius sweep_lead (2.5 cm) past the arc's end, 2 mm above the
     // floor, from sweep_from to sweep_to, with the blade facing the centre (its normal, tip x,
     // along the radius).
