@@ -40,6 +40,14 @@ void drive(Built& b) {
   }
 }
 
+// drive() in a fresh world, recorded into `log`.
+void record(WorldLog& log) {
+  Built a;
+  a.world.setLog(&log);
+  drive(a);
+  a.world.setLog(nullptr);
+}
+
 TEST(WorldLog, ReplayEndsInTheRecordedStateBitForBit) {
   WorldLog log;
   std::string recorded;
@@ -60,10 +68,7 @@ TEST(WorldLog, ReplayEndsInTheRecordedStateBitForBit) {
 
 TEST(WorldLog, ReplayInPiecesIsTheWholeReplay) {
   WorldLog log;
-  Built a;
-  a.world.setLog(&log);
-  drive(a);
-  a.world.setLog(nullptr);
+  record(log);
   long long seen = 0;
   Built b;
   ASSERT_FALSE(log.replay(b.world, 0, 40, [&](long long i) { EXPECT_EQ(i, seen++); }));
@@ -77,10 +82,7 @@ TEST(WorldLog, ReplayInPiecesIsTheWholeReplay) {
 TEST(WorldLog, WithoutTheChangesTheReplayDiverges) {
   // The digest sees the changes: the same steps without them end elsewhere.
   WorldLog log;
-  Built a;
-  a.world.setLog(&log);
-  drive(a);
-  a.world.setLog(nullptr);
+  record(log);
   Built b;
   for (long long i = 0; i < log.steps(); ++i) b.world.step(0.001);
   EXPECT_NE(worldDigest(b.world), log.endDigest());
@@ -88,10 +90,7 @@ TEST(WorldLog, WithoutTheChangesTheReplayDiverges) {
 
 TEST(WorldLog, ADifferentWorldIsRefused) {
   WorldLog log;
-  Built a;
-  a.world.setLog(&log);
-  drive(a);
-  a.world.setLog(nullptr);
+  record(log);
   Built fewer(11);
   const Status s = log.replay(fewer.world);
   ASSERT_TRUE(s);
