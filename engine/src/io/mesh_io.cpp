@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <sstream>
+
+#include <malloc.h>
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -72,8 +75,22 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], T, separate, out);
 }
 
+// assimp's OBJ reader allocates and zeroes a 16 MB read buffer for every file, whatever its size
+// (IOStreamBuffer). From glibc's default mmap threshold up, each one is fresh pages from the
+// kernel, ~100 ms of page faults on this machine (docs/performance.md §5). Served from the heap
+// instead, and the heap not trimmed back after each, the buffer's pages are faulted in once and
+// reused by every later file. Process-wide; set once, before the first import.
+void keepReadBuffersInTheHeap() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // bytes: glibc's largest allowed value on 64-bit
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  });
+}
+
 Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) {
   if (!isFile(path)) return fail(path, "mesh file not found");
+  keepReadBuffersInTheHeap();
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
