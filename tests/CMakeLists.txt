@@ -24,6 +24,8 @@ feedsim_add_test(plate_test SOURCES plate_test.cpp)
 feedsim_add_test(tool_geometry_test SOURCES tool_geometry_test.cpp ${PROJECT_SOURCE_DIR}/tools/assetgen/tool_geometry.cpp
                  INCLUDES ${PROJECT_SOURCE_DIR}/tools/assetgen)
 feedsim_add_test(physics_test SOURCES physics_test.cpp)
+feedsim_add_test(contact_material_test SOURCES contact_material_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
+target_link_libraries(contact_material_test PRIVATE PkgConfig::BULLET)
 feedsim_add_test(food_test SOURCES food_test.cpp)
 feedsim_add_test(world_log_test SOURCES world_log_test.cpp)
 feedsim_add_test(urdf_test SOURCES urdf_test.cpp)

@@ -14,6 +14,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "physics/contact_material.hpp"
 #include "physics/contact_tracker.hpp"
 #include <btBulletDynamicsCommon.h>
 
@@ -205,6 +206,7 @@ struct PhysicsWorld::Impl {
     gContactBreakingThreshold = d.contact_breaking_threshold;
     dispatcher.setDispatcherFlags(dispatcher.getDispatcherFlags() &
                                   ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
+    gContactAddedCallback = physics::noSpinningAgainstLinks;  // for bodies with CF_CUSTOM_MATERIAL_CALLBACK
     world.setGravity(bt(d.gravity));
     world.getSolverInfo().m_numIterations = d.solver_iterations;
     world.setForceUpdateAllAabbs(false);  // static bodies never move: only active bodies' AABBs are updated
@@ -440,8 +442,10 @@ int PhysicsWorld::addDynamicSphere(const std::string& name, const SphereDef& d, 
   info.m_restitution = d.restitution;
   info.m_linearSleepingThreshold = d.sleep_linear;
   info.m_angularSleepingThreshold = d.sleep_angular;
-  return impl_->addBody(name, std::make_unique<btRigidBody>(info), false, d.contact_group, d.cohesion_n,
-                        d.cohesive_links);
+  auto body = std::make_unique<btRigidBody>(info);
+  if (d.spinning_friction > 0.0)  // physics::noSpinningAgainstLinks
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  return impl_->addBody(name, std::move(body), false, d.contact_group, d.cohesion_n, d.cohesive_links);
 }
 
 void PhysicsWorld::removeBody(int body) {
