@@ -34,7 +34,7 @@ struct SphereDef {
   double mass = 1e-4;               // kg
   double friction = 0.5;            // Coulomb coefficient (Bullet multiplies the two bodies' values)
   double rolling_friction = 0.0;    // m: Bullet's rolling resistance, a lever arm on the normal force
-  double spinning_friction = 0.0;   // m: the same about the contact normal
+  double spinning_friction = 0.0;   // m: the same about the contact normal; not against robot links (physics/contact_material.hpp)
   double restitution = 0.0;
   double sleep_linear = 0.005;      // m/s: below this (and sleep_angular) for Bullet's deactivation time (2 s), it may sleep
   double sleep_angular = 0.5;       // rad/s
