@@ -112,19 +112,20 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
 
   // Sleeping: thaw first (in particle order, for determinism), then freeze.
   const double d = def_.diameter, wake2 = kWakeDistance * d * kWakeDistance * d;
+  const double cell = kWakeDistance * d;  // m: the wake distance, the grid's cell size
   std::unordered_map<std::int64_t, std::vector<size_t>> moving;  // cells of fast particles
   Eigen::Vector3d moving_lo = Eigen::Vector3d::Constant(HUGE_VAL), moving_hi = -moving_lo;  // their bounding box
   for (size_t i = 0; i < n; ++i) {
     if (!world.bodyInWorld(bodies_[i]) || world.bodyFrozen(bodies_[i])) continue;
     if (world.bodyVelocity(bodies_[i]).norm() <= kWakeSpeed) continue;
-    moving[cellKey(pos[i], kWakeDistance * d)].push_back(i);
+    moving[cellKey(pos[i], cell)].push_back(i);
     moving_lo = moving_lo.cwiseMin(pos[i]);
     moving_hi = moving_hi.cwiseMax(pos[i]);
   }
   // Farther than the wake distance from the fast particles' box on some axis: near none of them.
   // The cell search below costs 27 lookups; while the spoon carries food to the mouth, every
   // frozen particle on the plate is rejected here instead.
-  const double reach = kWakeDistance * d * (1.0 + 1e-9);  // a hair over sqrt(wake2): the test stays exact
+  const double reach = cell * (1.0 + 1e-9);  // a hair over sqrt(wake2): the test stays exact
   auto outsideMovingBox = [&](const Eigen::Vector3d& p) {
     return ((p - moving_hi).array() >= reach).any() || ((moving_lo - p).array() >= reach).any();
   };
@@ -134,7 +135,6 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     return false;
   };
   auto nearMoving = [&](const Eigen::Vector3d& p) {
-    const double cell = kWakeDistance * d;
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
