@@ -94,6 +94,34 @@ TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
   EXPECT_LT(world.bodyPose(beside).translation().z(), T_now.translation().z() - 0.05) << "the control sphere fell";
 }
 
+TEST_F(SpoonWorld, FoodSpinsFreelyInTheBowlButNotOnASlab) {
+  // physics::noSpinningAgainstLinks: a sphere with spinning resistance loses it against a robot
+  // link only, also after being frozen and thawed (the food's sleeping re-adds the body).
+  world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
+  run(0.2);
+  const Eigen::Isometry3d T_tip = world.linkPose(robot, tip);
+  world.addStaticBox("slab", {0.2, 0.2, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.6, 0.0)));  // top at z = 0.01
+  SphereDef s;
+  s.radius = 0.00275;
+  s.mass = 9e-5;
+  s.rolling_friction = 1e-5;   // m: Bullet adds the spinning row only with rolling resistance
+  s.spinning_friction = 1e-3;  // m: stops a 30 rad/s spin in ~10 ms where it applies
+  const int in_bowl = world.addDynamicSphere("in_bowl", s, T_tip * Eigen::Vector3d(0, 0.004, -0.01745));
+  const int on_slab = world.addDynamicSphere("on_slab", s, {0.0, 0.6, 0.01 + s.radius + 0.001});
+  run(0.3);
+  world.freezeBody(in_bowl);
+  world.thawBody(in_bowl);
+  ASSERT_FALSE(world.contacts().empty());
+  run(0.05);
+  const Eigen::Vector3d up = T_tip.linear().col(1);  // the bowl's opening: its contact normal
+  for (int b : {in_bowl, on_slab}) world.setBodyVelocity(b, Eigen::Vector3d::Zero(), 30.0 * up);
+  run(0.1);
+  EXPECT_GT(world.bodyAngularVelocity(in_bowl).dot(up), 20.0) << "spinning resistance against the spoon";
+  EXPECT_LT(std::abs(world.bodyAngularVelocity(on_slab).dot(up)), 1.0) << "no spinning resistance on the slab";
+  const Eigen::Vector3d p = world.linkPose(robot, tip).inverse() * world.bodyPose(in_bowl).translation();
+  EXPECT_LT(std::abs(p.z() + 0.01745), 0.01) << "the sphere stayed in the bowl";
+}
+
 TEST_F(SpoonWorld, ContactsNameTheTouchingBodiesAndLinks) {
   world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
   EXPECT_TRUE(world.contacts().empty());

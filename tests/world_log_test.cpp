@@ -27,13 +27,14 @@ struct Built {
   }
 };
 
-// Moves the arm, freezes, thaws and removes spheres, with steps between: the recorded session.
+// Moves the arm, sets a sphere's velocity, freezes, thaws and removes spheres, with steps between: the recorded session.
 void drive(Built& b) {
   const int nq = b.scene.arm.nq;
   for (int k = 0; k < 30; ++k) {
     b.world.setJointVelocityTargets(0, Eigen::VectorXd::Constant(nq, 0.2 * std::sin(0.3 * k)));
     if (k == 5) b.world.thawBody(b.spheres[0]);
     if (k == 9) b.world.freezeBody(b.spheres[1]);
+    if (k == 11) b.world.setBodyVelocity(b.spheres[4], {0.05, 0.0, 0.1}, {0.0, 0.0, 20.0});
     if (k == 14) b.world.removeBody(b.spheres[2]);
     if (k == 20) b.world.setJointPositions(0, b.scene.home);
     for (int s = 0; s < 3; ++s) b.world.step(0.001);

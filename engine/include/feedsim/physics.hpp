@@ -104,6 +104,9 @@ class PhysicsWorld {
   Eigen::Vector3d bodyVelocity(int body) const;
   // Angular velocity of a dynamic body (world, rad/s); zero for static bodies.
   Eigen::Vector3d bodyAngularVelocity(int body) const;
+  // Sets a dynamic body's linear (m/s) and angular (rad/s) velocity, world frame, and wakes it
+  // from Bullet's sleep; does nothing to a static, frozen or removed body.
+  void setBodyVelocity(int body, const Eigen::Vector3d& v_world, const Eigen::Vector3d& w_world);
   // Freezes a dynamic body where it is: it becomes a fixed obstacle (zero velocity, no gravity,
   // no contact with static or other frozen bodies) until thawBody(). The food's own sleeping
   // (food_state.hpp, docs/food.md §2): Bullet's island sleeping wakes a whole heap whenever
@@ -152,8 +155,9 @@ class PhysicsWorld {
   void step(double dt);
 
   // Records every change made through this interface from now on (joint positions and velocity
-  // targets, freeze, thaw, remove) and every step into `log` (world_log.hpp), until setLog(nullptr)
-  // or the world's end; nullptr: records nothing (the default). `log` must outlive the recording.
+  // targets, body velocities, freeze, thaw, remove) and every step into `log` (world_log.hpp),
+  // until setLog(nullptr) or the world's end; nullptr: records nothing (the default). `log` must
+  // outlive the recording.
   void setLog(WorldLog* log);
   // Number of robots; robot ids are 0 .. robotCount()-1.
   int robotCount() const;

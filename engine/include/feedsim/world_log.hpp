@@ -1,5 +1,5 @@
 // A record of what was done to a PhysicsWorld from outside once it was built (the joint
-// positions and velocity targets, each body frozen, thawed or removed) and of the physics steps
+// positions and velocity targets, each body's velocity set, each body frozen, thawed or removed) and of the physics steps
 // between those changes, to replay into a world built the same way: the same physics work
 // without the layers that decided it (`feedsim bench`'s floor, docs/performance.md). Recording
 // is PhysicsWorld::setLog; a world without a log records nothing.
@@ -23,6 +23,7 @@ class WorldLog {
   // PhysicsWorld's side: one call per change or step, in order.
   void jointPositions(int robot, const Eigen::VectorXd& q);     // setJointPositions (rad or m)
   void velocityTargets(int robot, const Eigen::VectorXd& qd);   // setJointVelocityTargets (rad/s or m/s, before clamping)
+  void bodyVelocity(int body, const Eigen::Vector3d& v, const Eigen::Vector3d& w);  // setBodyVelocity (m/s, rad/s, world)
   void freeze(int body);
   void thaw(int body);
   void remove(int body);
@@ -49,7 +50,7 @@ class WorldLog {
                 const std::function<void(long long)>& after_step = {}) const;
 
  private:
-  enum class Kind : std::uint8_t { JointPositions, VelocityTargets, Freeze, Thaw, Remove, Steps };
+  enum class Kind : std::uint8_t { JointPositions, VelocityTargets, BodyVelocity, Freeze, Thaw, Remove, Steps };
   struct Op {
     Kind kind;
     int id;                    // robot or body id
@@ -58,7 +59,7 @@ class WorldLog {
     std::int64_t count = 0;    // Steps: how many
     double dt = 0.0;           // Steps: each step's dt (s)
   };
-  void vector(Kind kind, int robot, const Eigen::VectorXd& v);
+  void vector(Kind kind, int id, const Eigen::VectorXd& v);
   void body(Kind kind, int body);
 
   std::vector<Op> ops_;

@@ -473,6 +473,16 @@ Eigen::Vector3d PhysicsWorld::bodyAngularVelocity(int body) const {
   return Eigen::Vector3d(w.x(), w.y(), w.z());
 }
 
+void PhysicsWorld::setBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+  if (impl_->log) impl_->log->bodyVelocity(body, v, w);
+  const size_t i = static_cast<size_t>(body);
+  auto* rb = btRigidBody::upcast(impl_->bodies[i].get());
+  if (!rb || !impl_->in_world[i] || impl_->frozen[i] || rb->isStaticObject()) return;
+  rb->setLinearVelocity(bt(v));
+  rb->setAngularVelocity(bt(w));
+  rb->activate(true);
+}
+
 void PhysicsWorld::freezeBody(int body) {
   if (impl_->log) impl_->log->freeze(body);
   const size_t i = static_cast<size_t>(body);

@@ -8,8 +8,8 @@
 
 namespace feedsim {
 
-void WorldLog::vector(Kind kind, int robot, const Eigen::VectorXd& v) {
-  Op op{kind, robot};
+void WorldLog::vector(Kind kind, int id, const Eigen::VectorXd& v) {
+  Op op{kind, id};
   op.first = static_cast<std::uint32_t>(values_.size());
   op.size = static_cast<std::uint32_t>(v.size());
   values_.insert(values_.end(), v.data(), v.data() + v.size());
@@ -20,6 +20,11 @@ void WorldLog::body(Kind kind, int body) { ops_.push_back(Op{kind, body}); }
 
 void WorldLog::jointPositions(int robot, const Eigen::VectorXd& q) { vector(Kind::JointPositions, robot, q); }
 void WorldLog::velocityTargets(int robot, const Eigen::VectorXd& qd) { vector(Kind::VelocityTargets, robot, qd); }
+void WorldLog::bodyVelocity(int b, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+  Eigen::VectorXd vw(6);
+  vw << v, w;
+  vector(Kind::BodyVelocity, b, vw);
+}
 void WorldLog::freeze(int b) { body(Kind::Freeze, b); }
 void WorldLog::thaw(int b) { body(Kind::Thaw, b); }
 void WorldLog::remove(int b) { body(Kind::Remove, b); }
@@ -74,6 +79,9 @@ Status WorldLog::replay(PhysicsWorld& world, long long from, long long to,
         else world.setJointVelocityTargets(op.id, v);
         break;
       }
+      case Kind::BodyVelocity:
+        world.setBodyVelocity(op.id, Eigen::Vector3d(values_.data() + op.first), Eigen::Vector3d(values_.data() + op.first + 3));
+        break;
       case Kind::Freeze: world.freezeBody(op.id); break;
       case Kind::Thaw: world.thawBody(op.id); break;
       case Kind::Remove: world.removeBody(op.id); break;
