@@ -30,7 +30,7 @@ const CommandSpec kSpec{
     "figure (docs/performance.md). The full run takes about as long as the meal and its replay.",
     {{"json", "FILE", "write the figures as JSON"},
      {"quick", "", "a short measurement: 3 s of the meal, particle counts 0, 100 and 300 (4 s of a bite each), one repeat (a smoke test)"},
-     {"only", "NAME", "measure only this figure: load, meal, scaling or contacts (repeatable)", true},
+     {"only", "NAME", "measure only this figure: load, meal, scaling or contacts", true},
      {"counts", "N,N,...", "particle counts of the scaling sweep (default 0,100,300,1000,1857,3000)"},
      {"meal-time", "S", "end the meal after S simulated seconds (default: no limit)"}},
     0, 0};

@@ -27,7 +27,7 @@ std::vector<OptionSpec> outputOptions() {
           {"contacts", "FILE.csv", "write every contact event (begin and end of each touching pair)"},
           {"golden", "FILE", "compare the run's contact summary and safety stops with this golden file (mismatch: exit 1, with a diff)"},
           {"write-golden", "FILE", "write the run's contact summary and safety stops as a golden file"},
-          {"set", "FIELD=VALUE", "set a scene field, VALUE as Lua text: --set user.mode='\"toggle\"' (repeatable)", true},
+          {"set", "FIELD=VALUE", "set a scene field, VALUE as Lua text: --set user.mode='\"toggle\"'", true},
           {"progress", "", "show the simulated time, steps and cycles while running (default on a terminal)"},
           {"no-progress", "", "do not show progress"},
           {"quiet", "", "print only errors"}};

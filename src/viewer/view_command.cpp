@@ -21,7 +21,7 @@ const CommandSpec kViewSpec{
     "--screenshot it draws that many frames off screen and writes the last as a PNG (under xvfb-run\n"
     "on a machine without a display).",
     {{"scene", "SCENE.lua", "scene file for a key log or a scenario (default: theirs)"},
-     {"set", "FIELD=VALUE", "set a scene field, VALUE as Lua text (repeatable)", true},
+     {"set", "FIELD=VALUE", "set a scene field, VALUE as Lua text", true},
      {"seed", "N", "seed of everything random (default: the scene's)"},
      {"allow-io", "", "trusted scenario: io, os and require from anywhere"},
      {"record", "FILE.keys", "write every key event of the session as a key log that `feedsim replay` reproduces"},

@@ -120,6 +120,8 @@ class PhysicsWorld {
   std::vector<std::pair<int, std::string>> groupContacts(const std::string& group) const;
   // Pose of a static or dynamic body in the world.
   Eigen::Isometry3d bodyPose(int body) const;
+  // Position of a static or dynamic body's origin in the world (m): bodyPose(body).translation().
+  Eigen::Vector3d bodyPosition(int body) const;
   // Name given when the body was added.
   const std::string& bodyName(int body) const;
 

@@ -1,6 +1,7 @@
 // FoodState: fates, delivery and the food's sleeping.
 #include "feedsim/food_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -34,6 +35,15 @@ constexpr double kStillS = 0.1;         // s
 constexpr double kWakeSpeed = 0.05;     // m/s
 constexpr double kWakeDistance = 1.6;   // particle diameters, centre to centre
 constexpr double kLinkMargin = 0.006;   // m, from a link's collision boxes
+
+// hypot(x, y) > outer, the call spared where the answer is plain (every particle, every tick):
+// hypot is at least the longer leg, and a squared sum this far below outer² cannot round over it.
+bool beyondRadius(double x, double y, double outer) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  if (std::max(ax, ay) > outer) return true;
+  if (ax * ax + ay * ay < outer * outer * (1.0 - 1e-9)) return false;
+  return std::hypot(x, y) > outer;
+}
 
 std::int64_t cellKey(const Eigen::Vector3d& p, double cell) {
   const auto c = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)) & 0x1FFFFF; };
@@ -90,7 +100,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   for (size_t i = 0; i < n; ++i) {
     FoodFate& f = fates_[i];
     if (f == FoodFate::Delivered) continue;
-    pos[i] = world.bodyPose(bodies_[i]).translation();
+    pos[i] = world.bodyPosition(bodies_[i]);
     if (f == FoodFate::Spilled) {
       if ((T_plate_world * pos[i]).z() < -0.5 && world.bodyInWorld(bodies_[i])) world.removeBody(bodies_[i]);  // on the floor
       continue;
@@ -103,7 +113,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
         world.removeBody(bodies_[i]);
         ++delivered;
       }
-    } else if (on_table[i] || q.z() < -0.02 || (std::hypot(q.x(), q.y()) > outer && q.z() < plate_.rim_height + r)) {
+    } else if (on_table[i] || q.z() < -0.02 || (q.z() < plate_.rim_height + r && beyondRadius(q.x(), q.y(), outer))) {
       f = FoodFate::Spilled;  // on the table, fallen, or off the plate at the plate's height
     } else {
       f = on_head[i] ? FoodFate::OnFace : FoodFate::OnPlate;
@@ -115,8 +125,14 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   const double cell = kWakeDistance * d;  // m: the wake distance, the grid's cell size
   std::unordered_map<std::int64_t, std::vector<size_t>> moving;  // cells of fast particles
   Eigen::Vector3d moving_lo = Eigen::Vector3d::Constant(HUGE_VAL), moving_hi = -moving_lo;  // their bounding box
+  Eigen::Vector3d frozen_lo = moving_lo, frozen_hi = moving_hi;  // the frozen particles' bounding box
   for (size_t i = 0; i < n; ++i) {
-    if (!world.bodyInWorld(bodies_[i]) || world.bodyFrozen(bodies_[i])) continue;
+    if (!world.bodyInWorld(bodies_[i])) continue;
+    if (world.bodyFrozen(bodies_[i])) {
+      frozen_lo = frozen_lo.cwiseMin(pos[i]);
+      frozen_hi = frozen_hi.cwiseMax(pos[i]);
+      continue;
+    }
     if (world.bodyVelocity(bodies_[i]).norm() <= kWakeSpeed) continue;
     moving[cellKey(pos[i], cell)].push_back(i);
     moving_lo = moving_lo.cwiseMin(pos[i]);
@@ -134,6 +150,18 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
       if (nearLink(p, link, kLinkMargin)) return true;
     return false;
   };
+  // The links whose box (with the margin, as nearLink tests it) reaches the frozen particles' box:
+  // no other link is near a frozen particle. Over the settled heap that is the hand and the
+  // utensils at most, often none.
+  std::vector<const FoodView::Link*> near_frozen;
+  for (const auto& link : view.links)
+    if (((frozen_lo.array() < link.max.array() + kLinkMargin).all() && (frozen_hi.array() > link.min.array() - kLinkMargin).all()))
+      near_frozen.push_back(&link);
+  auto frozenNearArm = [&](const Eigen::Vector3d& p) {
+    for (const FoodView::Link* link : near_frozen)
+      if (nearLink(p, *link, kLinkMargin)) return true;
+    return false;
+  };
   auto nearMoving = [&](const Eigen::Vector3d& p) {
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
@@ -149,7 +177,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     const int b = bodies_[i];
     if (!world.bodyInWorld(b)) continue;
     if (world.bodyFrozen(b)) {
-      if (nearArm(pos[i]) || (!moving.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i]))) {
+      if (frozenNearArm(pos[i]) || (!moving.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i]))) {
         world.thawBody(b);
         still_s_[i] = 0.0;
       }

@@ -543,6 +543,11 @@ Eigen::Isometry3d PhysicsWorld::bodyPose(int body) const {
   return fromBt(impl_->bodies[static_cast<size_t>(body)]->getWorldTransform());
 }
 
+Eigen::Vector3d PhysicsWorld::bodyPosition(int body) const {
+  const btVector3& p = impl_->bodies[static_cast<size_t>(body)]->getWorldTransform().getOrigin();
+  return Eigen::Vector3d(p.x(), p.y(), p.z());
+}
+
 const std::string& PhysicsWorld::bodyName(int body) const { return impl_->body_names[static_cast<size_t>(body)]; }
 
 int PhysicsWorld::addStaticMesh(const std::string& name, const geom::TriMesh& mesh, const Eigen::Isometry3d& T) {
