@@ -86,6 +86,12 @@ TEST(BenchCommand, QuickWritesEveryFigure) {
   for (const char* n : {"0", "100", "300"})
     EXPECT_TRUE(std::regex_search(text, std::regex("\"step_us\": \\{[^}]*\"" + std::string(n) + "\": -?[0-9]"))) << n;
   EXPECT_NE(text.find("\"floor_identical\": true"), std::string::npos);
+  // A shortened meal and a sweep that misses 300..3000 are not the targets' runs: no verdict.
+  EXPECT_NE(r.out.find("(partial meal)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(counts miss 300..3000)"), std::string::npos) << r.out;
+  for (const char* k : {"meal_rtf", "overhead_ratio", "scaling_exponent"})
+    EXPECT_TRUE(std::regex_search(text, std::regex("\"targets\": \\{[^}]*\"" + std::string(k) + "\": \"no verdict\""))) << k;
+  EXPECT_TRUE(std::regex_search(text, std::regex("\"targets\": \\{[^}]*\"load_ms\": \"(met|short)\"")));
 }
 
 TEST(BenchCommand, OnlyMeasuresWhatIsAskedAndBadOptionsAreErrors) {

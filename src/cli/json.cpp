@@ -29,6 +29,13 @@ Json& Json::set(const std::string& key, Json value) {
   return *this;
 }
 
+Json& Json::at(const std::string& key) {
+  for (auto& m : members_)
+    if (m.first == key) return m.second;
+  members_.emplace_back(key, Json());
+  return members_.back().second;
+}
+
 Json& Json::push(Json value) {
   items_.push_back(std::move(value));
   return *this;

@@ -25,6 +25,8 @@ class Json {
   static Json array();
   // Object: sets key (keeps first insertion position). Returns *this.
   Json& set(const std::string& key, Json value);
+  // Object: the value of key, added as null (at the end) when missing.
+  Json& at(const std::string& key);
   // Array: appends. Returns *this.
   Json& push(Json value);
   // Array of numbers.

@@ -102,6 +102,7 @@ int cmdBench(int argc, const char* const* argv, int first) {
                         "contacts_scoop_us", "meal_rtf_cpu", "floor_rtf_cpu", "overhead_ratio_cpu", "step_cpu_us",
                         "contacts_idle_cpu_us", "contacts_scoop_cpu_us", "load_warm_ms"})
     out.set(k, Json());
+  out.set("targets", Json::object());  // figure -> "met", "short" or "no verdict" (a shortened run), set by each figure
   std::printf("feedsim bench%s: %u cores (%s, load average %.2f); physics step %g ms, control tick %g ms\n",
               o.quick ? " --quick" : "", cores, cpuModel().c_str(), loadAverage(), 1000 * control.physics_dt, 1000 * control.control_dt);
   fig::row("figure", "value", "target");
