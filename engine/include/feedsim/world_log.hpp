@@ -1,8 +1,8 @@
 // A record of what was done to a PhysicsWorld from outside once it was built (the joint
-// positions and velocity targets, each body's velocity set, each body frozen, thawed or removed) and of the physics steps
-// between those changes, to replay into a world built the same way: the same physics work
-// without the layers that decided it (`feedsim bench`'s floor, docs/performance.md). Recording
-// is PhysicsWorld::setLog; a world without a log records nothing.
+// positions and velocity targets, each body's velocity set, each body frozen, thawed or removed)
+// and of the physics steps between those changes, to replay into a world built the same way:
+// the same physics work without the layers that decided it (`feedsim bench`'s floor,
+// docs/performance.md). Recording is PhysicsWorld::setLog; a world without a log records nothing.
 #pragma once
 
 #include <cstdint>
