@@ -178,8 +178,13 @@ Result<Json> scaling(const Options& o, Json& out, std::unique_ptr<bench::TimedRu
     bites.push(Json::object().set("particles", p.particles).set("floor_identical", p.identical).set("phases", phasesJson(*p.run, p.floor)));
   out.set("scaling_exponent", number(worst)).set("step_us", costs(&bench::BitePoint::scoop, false));
   out.set("step_cpu_us", costs(&bench::BitePoint::scoop, true));
-  // The target is about 300..3000 particles: a sweep that does not span them gets no verdict.
-  const bool spans = fit.size() >= 2 && fit.front()->particles <= 300 && fit.back()->particles >= 3000;
+  // The target is about 300..3000 particles: a fit that does not run from 300 to 3000 gets no verdict.
+  bool has300 = false, has3000 = false;
+  for (const bench::BitePoint* p : fit) {
+    has300 = has300 || p->particles == 300;
+    has3000 = has3000 || p->particles == 3000;
+  }
+  const bool spans = has300 && has3000;
   row("scaling exponent", fmt("%.2f", worst) + (scoop_worse ? " (scoop)" : " (settled)"), "<= 1.1",
       verdict(worst <= 1.1, spans, "(counts miss 300..3000)").c_str());
   out.at("targets").set("scaling_exponent", status(worst <= 1.1, spans));
