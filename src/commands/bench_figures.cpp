@@ -14,12 +14,13 @@ namespace {
 
 Json number(double v) { return std::isfinite(v) ? Json(v) : Json(); }
 
-std::string verdict(bool ok) { return ok ? "ok" : "SHORT"; }
-// The verdict of a figure measured as its target asks ("ok" or "SHORT"), else why there is none:
-// a figure from a shortened run is not the target's figure.
-std::string verdict(bool ok, bool target_run, const char* why_not) { return target_run ? verdict(ok) : why_not; }
-// The target's status for the JSON "targets" object: "met", "short", or "no verdict".
-Json status(bool ok, bool target_run) { return Json(target_run ? (ok ? "met" : "short") : "no verdict"); }
+// Judges figure `key` against its target: sets out's "targets" entry ("met", "short", or "no
+// verdict" when the run is not the target's, a figure from a shortened run) and returns the
+// table's mark ("ok", "SHORT", or `why_not`).
+std::string judge(Json& out, const char* key, bool ok, bool target_run = true, const char* why_not = "") {
+  out.at("targets").set(key, Json(target_run ? (ok ? "met" : "short") : "no verdict"));
+  return target_run ? (ok ? "ok" : "SHORT") : why_not;
+}
 std::string fmt(const char* f, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);
@@ -47,8 +48,8 @@ Result<Json> load(int repeats, Json& out) {
   std::sort(later.begin(), later.end(), [](const bench::LoadTime& a, const bench::LoadTime& b) { return a.total() < b.total(); });
   const double warm = later.empty() ? std::nan("") : later[later.size() / 2].total();
   out.set("load_ms", first.total()).set("load_warm_ms", number(warm));
-  row("load, first in the process", fmt("%.1f ms", first.total()), "<= 200 ms", verdict(first.total() <= 200).c_str());
-  out.at("targets").set("load_ms", status(first.total() <= 200, true));
+  row("load, first in the process", fmt("%.1f ms", first.total()), "<= 200 ms",
+      judge(out, "load_ms", first.total() <= 200).c_str());
   row("  scene file / model+meshes / world", fmt("%.1f", first.scene_ms) + " / " + fmt("%.1f", first.compile_ms) + " / " +
                                                  fmt("%.1f ms", first.world_ms));
   if (!later.empty()) row("load, later (median)", fmt("%.1f ms", warm));
@@ -100,11 +101,10 @@ Result<Json> meal(const Options& o, Json& out) {
   const bool whole = m.ended_by != "time";
   const char* partial = "(partial meal)";
   row("meal real-time factor (wall, cpu)", fmt("%.2f", m.rtf()) + fmt(", %.2f", m.rtfCpu()), ">= 20",
-      verdict(m.rtf() >= 20, whole, partial).c_str());
+      judge(out, "meal_rtf", m.rtf() >= 20, whole, partial).c_str());
   row("floor real-time factor (wall, cpu)", fmt("%.2f", m.floorRtf()) + fmt(", %.2f", m.floorRtfCpu()));
   row("overhead meal/floor step (wall, cpu)", fmt("%.3f", m.overhead()) + fmt(", %.3f", m.overheadCpu()), "<= 1.10",
-      verdict(m.overhead() <= 1.10, whole, partial).c_str());
-  out.at("targets").set("meal_rtf", status(m.rtf() >= 20, whole)).set("overhead_ratio", status(m.overhead() <= 1.10, whole));
+      judge(out, "overhead_ratio", m.overhead() <= 1.10, whole, partial).c_str());
   const FoodCounts& f = r.meal.food;
   row("  meal", fmt("%.1f s simulated", m.run->simTime()) + fmt(" in %.1f s", m.run->tick_wall_s));
   row("  ended by", m.ended_by + fmt(", %.1f %% left on the plate", 100 * m.left_share));
@@ -186,8 +186,7 @@ Result<Json> scaling(const Options& o, Json& out, std::unique_ptr<bench::TimedRu
   }
   const bool spans = has300 && has3000;
   row("scaling exponent", fmt("%.2f", worst) + (scoop_worse ? " (scoop)" : " (settled)"), "<= 1.1",
-      verdict(worst <= 1.1, spans, "(counts miss 300..3000)").c_str());
-  out.at("targets").set("scaling_exponent", status(worst <= 1.1, spans));
+      judge(out, "scaling_exponent", worst <= 1.1, spans, "(counts miss 300..3000)").c_str());
   row("  settled, scoop; floor settled, scoop", fmt("%.2f", e_settled) + fmt(", %.2f", e_scoop) + "; " +
                                                     fmt("%.2f", exponent(&bench::BitePoint::floor_settled, false)) +
                                                     fmt(", %.2f", exponent(&bench::BitePoint::floor_scoop, false)));

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <vector>
 
 namespace feedsim {
 
@@ -19,10 +20,22 @@ bool inBowl(const Eigen::Vector3d& p, double r) {
          p.y() < kRimY + 3.0 * r;
 }
 
+// The box lo..hi (world) overlaps link l's bounding box widened by `margin` (m).
+bool reachesLinkBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const FoodView::Link& l, double margin) {
+  return (hi.array() > l.min.array() - margin).all() && (lo.array() < l.max.array() + margin).all();
+}
+
 bool nearLink(const Eigen::Vector3d& p, const FoodView::Link& l, double margin) {
-  if (!((p.array() > l.min.array() - margin).all() && (p.array() < l.max.array() + margin).all())) return false;
+  if (!reachesLinkBox(p, p, l, margin)) return false;
   for (const auto& [T, half] : l.boxes)
     if (((T.inverse() * p).array().abs() < half.array() + margin).all()) return true;
+  return false;
+}
+
+// Within `margin` (m) of one of `links`' collision boxes.
+bool nearAnyLink(const Eigen::Vector3d& p, const std::vector<const FoodView::Link*>& links, double margin) {
+  for (const FoodView::Link* l : links)
+    if (nearLink(p, *l, margin)) return true;
   return false;
 }
 
@@ -145,23 +158,14 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   auto outsideMovingBox = [&](const Eigen::Vector3d& p) {
     return ((p - moving_hi).array() >= reach).any() || ((moving_lo - p).array() >= reach).any();
   };
-  auto nearArm = [&](const Eigen::Vector3d& p) {
-    for (const auto& link : view.links)
-      if (nearLink(p, link, kLinkMargin)) return true;
-    return false;
-  };
-  // The links whose box (with the margin, as nearLink tests it) reaches the frozen particles' box:
-  // no other link is near a frozen particle. Over the settled heap that is the hand and the
-  // utensils at most, often none.
-  std::vector<const FoodView::Link*> near_frozen;
-  for (const auto& link : view.links)
-    if (((frozen_lo.array() < link.max.array() + kLinkMargin).all() && (frozen_hi.array() > link.min.array() - kLinkMargin).all()))
-      near_frozen.push_back(&link);
-  auto frozenNearArm = [&](const Eigen::Vector3d& p) {
-    for (const FoodView::Link* link : near_frozen)
-      if (nearLink(p, *link, kLinkMargin)) return true;
-    return false;
-  };
+  // Every link, and those whose box (with the margin) reaches the frozen particles' box: no other
+  // link is near a frozen particle. Over the settled heap that is the hand and the utensils at
+  // most, often none.
+  std::vector<const FoodView::Link*> links, near_frozen;
+  for (const auto& link : view.links) {
+    links.push_back(&link);
+    if (reachesLinkBox(frozen_lo, frozen_hi, link, kLinkMargin)) near_frozen.push_back(&link);
+  }
   auto nearMoving = [&](const Eigen::Vector3d& p) {
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
@@ -177,7 +181,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     const int b = bodies_[i];
     if (!world.bodyInWorld(b)) continue;
     if (world.bodyFrozen(b)) {
-      if (frozenNearArm(pos[i]) || (!moving.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i]))) {
+      if (nearAnyLink(pos[i], near_frozen, kLinkMargin) || (!moving.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i]))) {
         world.thawBody(b);
         still_s_[i] = 0.0;
       }
@@ -185,7 +189,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     }
     const bool still = world.bodyVelocity(b).norm() < kStillSpeed && world.bodyAngularVelocity(b).norm() < kStillSpin;
     still_s_[i] = still ? still_s_[i] + dt : 0.0;
-    if (still_s_[i] >= kStillS && fates_[i] != FoodFate::OnSpoon && !nearArm(pos[i])) world.freezeBody(b);
+    if (still_s_[i] >= kStillS && fates_[i] != FoodFate::OnSpoon && !nearAnyLink(pos[i], links, kLinkMargin)) world.freezeBody(b);
   }
   return delivered;
 }
