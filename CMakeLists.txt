@@ -41,6 +41,8 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(assimp REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+# JSON reading (run reports read back by the command line: bench's fidelity figure).
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(bench)  # the benchmark kit `feedsim bench` links; the micro-benchmarks with FEEDSIM_BENCH

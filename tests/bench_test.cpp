@@ -89,8 +89,14 @@ TEST(BenchCommand, QuickWritesEveryFigure) {
   // A shortened meal and a sweep that misses 300..3000 are not the targets' runs: no verdict.
   EXPECT_NE(r.out.find("(partial meal)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(counts miss 300..3000)"), std::string::npos) << r.out;
-  for (const char* k : {"meal_rtf", "overhead_ratio", "scaling_exponent"})
+  for (const char* k : {"meal_rtf", "overhead_ratio", "scaling_exponent", "fidelity"})
     EXPECT_TRUE(std::regex_search(text, std::regex("\"targets\": \\{[^}]*\"" + std::string(k) + "\": \"no verdict\""))) << k;
+  // The fidelity figure: two seeds (one process each) of a bite, each seed's metrics and their
+  // means with intervals.
+  for (const char* k : {"\"seed\": 1", "\"seed\": 2", "\"spilled\": ", "\"left\": ", "\"particles_per_bite\": ", "\"bites_per_min\": ",
+                        "\"safety_stops\": 0", "\"max_plate_force_n\": ", "\"max_mouth_force_n\": ", "\"rtf\": ", "\"lo\": ", "\"hi\": "})
+    EXPECT_NE(text.find(k), std::string::npos) << k;
+  EXPECT_TRUE(std::regex_search(text, std::regex("\"summary\": \\{\\s*\"spilled\": \\{\\s*\"mean\": [0-9]")));
   EXPECT_TRUE(std::regex_search(text, std::regex("\"targets\": \\{[^}]*\"load_ms\": \"(met|short)\"")));
 }
 

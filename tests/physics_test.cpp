@@ -6,6 +6,7 @@
 #include "feedsim/kinematics.hpp"
 #include "feedsim/physics.hpp"
 #include "feedsim/plate.hpp"
+#include "feedsim/safety_monitor.hpp"
 #include "feedsim/urdf.hpp"
 #include "test_util.hpp"
 
@@ -29,6 +30,22 @@ struct SpoonWorld : ::testing::Test {
     auto q = solveIkMultiStart(model, tip, T, q0);
     EXPECT_TRUE(q) << q.error().message;
     return q ? q.value() : q0;
+  }
+  // Drives the tip at v_world (m/s, no turning): joint velocity targets from the Jacobian at the
+  // current configuration.
+  void driveTip(const Eigen::Vector3d& v_world) {
+    KinematicsData kin;
+    forwardKinematics(model, world.jointPositions(robot), kin);
+    Eigen::Matrix<double, 6, 1> x;
+    x << v_world, Eigen::Vector3d::Zero();
+    world.setJointVelocityTargets(robot, jacobian(model, kin, tip).completeOrthogonalDecomposition().solve(x));
+  }
+  // The wrist sensor on the tool's links, in the end effector frame.
+  void addToolSensor() {
+    std::vector<int> tool;
+    for (const char* name : {"j2n6s300_end_effector", "tool_holder", "spoon", "spoon_tip", "pusher", "pusher_tip"})
+      tool.push_back(model.linkIndex(name));
+    world.addWrenchSensor(robot, model.linkIndex("j2n6s300_end_effector"), tool);
   }
   // Steps at 1 kHz with every joint's velocity target at 0.
   static void run(PhysicsWorld& w, double seconds, double dt = 0.001) {
@@ -92,6 +109,52 @@ TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
     EXPECT_LT(p.y(), rim_y + 2 * r) << "sphere " << b;      // not perched on the rim
   }
   EXPECT_LT(world.bodyPose(beside).translation().z(), T_now.translation().z() - 0.05) << "the control sphere fell";
+}
+
+// SphereDef::proxy_links: food touches the spoon only through a rigid body welded to it. The
+// bowl still holds the food while the arm moves, the contacts still name the spoon, the proxy
+// is a body of its own (created before the group's first), and the wrist sensor feels the food.
+TEST_F(SpoonWorld, FoodTouchesTheSpoonThroughItsProxy) {
+  world.trackContacts(true);
+  world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
+  addToolSensor();
+  run(0.1);
+  const Eigen::Isometry3d T_tip = world.linkPose(robot, tip);
+  SphereDef s;
+  s.radius = 0.00275;
+  s.mass = 1e-3;
+  s.contact_group = "food";
+  s.proxy_links = {"spoon", "pusher"};
+  const int bodies = world.bodyCount();
+  std::vector<int> food;
+  const double offsets[][2] = {{0, 0}, {0.006, 0.008}, {-0.006, -0.008}};
+  for (const auto& o : offsets) food.push_back(world.addDynamicSphere("food", s, T_tip * Eigen::Vector3d(o[0], 0.012, -0.01745 + o[1])));
+  EXPECT_EQ(world.bodyCount(), bodies + 2 + 3) << "a proxy for the spoon and one for the pusher, then the food";
+  EXPECT_EQ(food.front(), bodies + 2);
+  EXPECT_EQ(world.bodyName(bodies), "spoon");
+  run(0.5);
+  bool named = false;
+  for (const Contact& c : world.contacts()) named = named || (c.a == "food" && c.b == "spoon");
+  EXPECT_TRUE(named) << "food / spoon";
+  const Eigen::Vector3d up = world.linkPose(robot, model.linkIndex("j2n6s300_end_effector")).linear() * world.sensedWrench(robot).force;
+  EXPECT_NEAR(up.z(), -3 * s.mass * 9.81, 0.3 * 3 * s.mass * 9.81) << "the food's weight presses the tool down";
+  // Carry it: 3 cm/s sideways for half a second.
+  const Eigen::Vector3d proxy0 = world.bodyPosition(bodies), link0 = world.linkPose(robot, spoon).translation();
+  driveTip({0, 0.03, 0});
+  run(0.5);
+  world.setJointVelocityTargets(robot, Eigen::VectorXd::Zero(model.nq));
+  run(0.2);
+  const Eigen::Isometry3d T_now = world.linkPose(robot, tip);
+  EXPECT_GT((T_now.translation() - T_tip.translation()).norm(), 0.01) << "the spoon moved";
+  for (int b : food) {
+    const Eigen::Vector3d p = T_now.inverse() * world.bodyPose(b).translation();
+    EXPECT_LT(std::abs(p.x()), 0.016) << "sphere " << b << " in the bowl";
+    EXPECT_LT(std::abs(p.z() + 0.01745), 0.0235) << "sphere " << b;
+    EXPECT_GT(p.y(), 0.0) << "sphere " << b;
+    EXPECT_LT(p.y(), 0.012 + 2 * s.radius) << "sphere " << b;
+  }
+  EXPECT_LT(((world.bodyPosition(bodies) - proxy0) - (world.linkPose(robot, spoon).translation() - link0)).norm(), 0.0005)
+      << "the proxy moved with its link";
 }
 
 TEST_F(SpoonWorld, FoodSpinsFreelyInTheBowlButNotOnASlab) {
@@ -180,13 +243,7 @@ TEST_F(SpoonWorld, AContactEndsWhenTheArmLeaves) {
   const Eigen::VectorXd down = levelSpoonAt({0.5, 0.0, 0.1});
   world.addStaticBox("slab", {0.3, 0.3, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.0, 0.1 + 0.001 - 0.01)));  // top 1 mm above the bowl's underside
   world.setJointPositions(robot, down);
-  // Drive the tip down into the slab at 2 cm/s (joint velocities from the Jacobian).
-  KinematicsData kin;
-  forwardKinematics(model, down, kin);
-  const Eigen::MatrixXd J = jacobian(model, kin, tip);
-  Eigen::Matrix<double, 6, 1> x;
-  x << 0, 0, -0.02, 0, 0, 0;
-  world.setJointVelocityTargets(robot, J.completeOrthogonalDecomposition().solve(x));
+  driveTip({0, 0, -0.02});  // down into the slab at 2 cm/s
   run(0.05);
   auto now = world.contacts();
   bool spoon_on_slab = false;
@@ -205,6 +262,107 @@ TEST_F(SpoonWorld, AContactEndsWhenTheArmLeaves) {
   bool ended = false;
   for (const ContactEvent& e : world.contactEvents()) ended = ended || (!e.begin && e.contact.b == "spoon");
   EXPECT_TRUE(ended);
+}
+
+// A force sensor's reading: the impulses over its period / the period. A sphere at rest weighs
+// its weight at any step; an impact's peak does not depend on the step (the old per-step force,
+// impulse / dt, doubled when the step halved).
+TEST(Contacts, SensorStyleForcesDoNotDependOnTheStep) {
+  const double r = 0.003, mass = 1000.0 * 4.0 / 3.0 * M_PI * r * r * r;
+  std::vector<double> peak, impulse;
+  for (double dt : {0.002, 0.001, 0.0005}) {
+    PhysicsWorld world;
+    world.trackContacts(true);
+    world.addStaticBox("table", {0.2, 0.2, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.01)));
+    world.addDynamicSphere("ball", r, mass, {0.0, 0.0, 0.05});  // falls 4.7 cm: 0.96 m/s at impact
+    for (int k = 0; k < static_cast<int>(0.5 / dt + 0.5); ++k) world.step(dt);
+    const std::vector<Contact> now = world.contacts();
+    ASSERT_EQ(now.size(), 1u) << dt;
+    EXPECT_NEAR(now[0].force, mass * 9.81, 0.02 * mass * 9.81) << "at rest: its weight, dt " << dt;
+    EXPECT_NEAR(now[0].impulse, mass * 9.81 * dt, 0.02 * mass * 9.81 * dt) << "one step's share of it";
+    const auto summary = world.contactSummaries();
+    ASSERT_EQ(summary.size(), 1u);
+    peak.push_back(summary[0].max_force_n);
+    impulse.push_back(summary[0].max_impulse_ns);
+  }
+  const double v = std::sqrt(2 * 9.81 * 0.047), expected = mass * v / 0.01;  // the impact's momentum over the 10 ms period
+  for (double f : peak) EXPECT_NEAR(f, expected, 0.10 * expected) << "peak sensor-style force";
+  EXPECT_NEAR(peak[0], peak[2], 0.10 * peak[2]) << "2 ms and 0.5 ms steps";
+  for (double j : impulse) EXPECT_LE(j, 1.05 * mass * v) << "no step's impulse exceeds the impact's momentum";
+}
+
+// The safety monitor judges every physics step: a utensil struck against the head in a middle
+// step of a tick and gone again before its end (nothing touches after the tick's last step) is
+// still stopped for, at its sensor-style force.
+TEST(Contacts, ASpikeInAMiddleStepOfATickIsJudged) {
+  PhysicsDef def;
+  def.gravity = Eigen::Vector3d::Zero();
+  PhysicsWorld world(def);
+  world.trackContacts(true);
+  world.addStaticBox("head", {0.1, 0.1, 0.1}, Eigen::Isometry3d(Eigen::Translation3d(0.05, 0, 0)));
+  const double r = 0.01, mass = 0.3, v = 2.0;
+  const int spoon = world.addDynamicSphere("spoon", r, mass, {-r - 0.009, 0, 0});  // 9 mm away at 2 m/s: 2 mm a step
+  world.setBodyVelocity(spoon, {v, 0, 0}, Eigen::Vector3d::Zero());
+  world.takeContactPeaks();
+  int struck = -1;
+  double dv = 0.0;  // the strike's change of velocity (m/s)
+  for (int k = 0; k < 10; ++k) {  // one 10 ms tick of 1 ms steps
+    const double before = world.bodyVelocity(spoon).x();
+    world.step(0.001);
+    if (struck < 0 && world.bodyVelocity(spoon).x() < 0.9 * v) {  // slowed by the head: send it back
+      struck = k;
+      dv = before - world.bodyVelocity(spoon).x();
+      world.setBodyVelocity(spoon, {-v, 0, 0}, Eigen::Vector3d::Zero());
+    }
+  }
+  ASSERT_GE(struck, 1) << "the strike is in a middle step";
+  ASSERT_LE(struck, 8);
+  EXPECT_TRUE(world.contacts().empty()) << "nothing touches after the tick's last step";
+  const std::vector<Contact> peaks = world.takeContactPeaks();
+  ASSERT_EQ(peaks.size(), 1u);
+  EXPECT_EQ(peaks[0].a, "head");
+  EXPECT_EQ(peaks[0].b, "spoon");
+  EXPECT_GT(dv, 0.25 * v);
+  EXPECT_NEAR(peaks[0].force, mass * dv / 0.01, 0.02 * mass * dv / 0.01) << "the strike's momentum over the sensor's 10 ms";
+  EXPECT_GT(peaks[0].force, 10.0) << "over the head's 10 N";
+  EXPECT_TRUE(world.takeContactPeaks().empty()) << "taking the peaks resets them";
+  SafetyMonitor monitor(SafetyDef{}, {});
+  const std::vector<SafetyViolation> stops = monitor.judge(peaks);
+  ASSERT_EQ(stops.size(), 1u);
+  EXPECT_EQ(stops[0].rule, "utensil presses the head");
+  EXPECT_TRUE(monitor.judge(peaks).empty()) << "the same pressing is not judged again the next tick";
+  EXPECT_EQ(monitor.judge({}).size(), 0u);
+  EXPECT_EQ(monitor.judge(peaks).size(), 1u) << "a new pressing after a tick without one is";
+}
+
+// The wrist sensor: the spoon pressed onto a slab reads the slab's push on the tool, in the end
+// effector's frame, and the torque of that push about the frame's origin.
+TEST_F(SpoonWorld, TheWristSensorReadsTheToolsContacts) {
+  world.trackContacts(true);
+  const Eigen::VectorXd down = levelSpoonAt({0.5, 0.0, 0.1});
+  world.addStaticBox("slab", {0.3, 0.3, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.0, 0.1 + 0.001 - 0.01)));
+  world.setJointPositions(robot, down);
+  const int ee = model.linkIndex("j2n6s300_end_effector");
+  addToolSensor();
+  EXPECT_EQ(world.sensedWrench(robot).force.norm(), 0.0);
+  driveTip({0, 0, -0.02});
+  run(0.05);
+  double normal = 0.0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  for (const Contact& c : world.contacts())
+    if (c.a == "slab" && c.b == "spoon") {
+      normal = c.force;
+      point = c.point;
+    }
+  ASSERT_GT(normal, 1.0);
+  const Eigen::Isometry3d T_world_ee = world.linkPose(robot, ee);
+  const Wrench w = world.sensedWrench(robot);
+  const Eigen::Vector3d f_world = T_world_ee.linear() * w.force;
+  EXPECT_GT(f_world.z(), 0.8 * normal) << "the slab pushes the tool up";
+  EXPECT_LT(f_world.z(), 1.2 * normal);
+  const Eigen::Vector3d lever = T_world_ee.linear().transpose() * (point - T_world_ee.translation());
+  const Eigen::Vector3d tau = lever.cross(w.force);
+  EXPECT_NEAR(w.torque.dot(tau.normalized()), tau.norm(), 0.25 * tau.norm()) << "the push's torque about the sensor";
 }
 
 }  // namespace

@@ -140,6 +140,18 @@ TEST_F(BadScene, LimitsAndUserSettingsAreReadAndChecked) {
   expectError("return { user = { regroup_clearance = -0.01 } }", "s.lua: user.regroup_clearance must be >= 0 (m)");
   expectError("return { user = { regroup_sweep_to = 0.06 } }", "s.lua: user.regroup_sweep_to must be <= 0.05 (m; < 0 = no inward push)");
   expectError("return { user = { regroup_height = 0.03 } }", "s.lua: user.regroup_height must be in [-0.005, 0.02] (m)");
+  // The physics step: a whole number of steps per 10 ms control tick.
+  auto step = load("return { physics = { step_s = 0.0025 } }");
+  ASSERT_TRUE(step) << step.error().message;
+  EXPECT_EQ(step->physics.step_s, 0.0025);
+  EXPECT_EQ(controllerDef(step.value()).physics_dt, 0.0025);
+  EXPECT_EQ(controllerDef(step.value()).control_dt, 0.01);
+  expectError("return { physics = { step_s = 0.003 } }",
+              "s.lua: physics.step_s must divide the 0.01 s control tick into whole steps (got 0.003 s: 3.3333333333333335 steps a tick)");
+  expectError("return { physics = { step_s = 0.02 } }", "s.lua: physics.step_s must be in [0.0001, 0.01] (s; got 0.02)");
+  expectError("return { physics = { step_s = 0 } }", "s.lua: physics.step_s must be in [0.0001, 0.01] (s; got 0)");
+  expectError("return { physics = { dt = 0.001 } }", "s.lua: unknown field 'physics.dt'");
+  expectError("return { food = { utensil_proxies = 1 } }", "s.lua: food.utensil_proxies must be true or false (got number)");
   // The default scene says what the defaults are.
   auto d = loadSceneFile(defaultScenePath());
   ASSERT_TRUE(d) << d.error().message;

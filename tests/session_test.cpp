@@ -159,8 +159,8 @@ TEST(Run, SameSeedSameTraceAndReplayOfItsKeyLogToo) {
   // the trace is the motion trace plus the three buttons, which show Eat held
   const std::string csv = test::readFile(dir + "/a.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
-  EXPECT_NE(header.find(",tool,button_eat,button_gather,button_record"), std::string::npos) << header;
-  EXPECT_NE(csv.find(",spoon,1,0,0\n"), std::string::npos);
+  EXPECT_NE(header.find(",tool,fx,fy,fz,tx,ty,tz,button_eat,button_gather,button_record"), std::string::npos) << header;
+  EXPECT_TRUE(std::regex_search(csv, std::regex(",spoon(,-?[0-9][0-9.e+-]*){6},1,0,0\n"))) << "the wrench, then Eat held";
   EXPECT_NE(csv.find(",0,1,0\n"), std::string::npos) << "Gather pressed at the end";
 }
 
@@ -218,6 +218,7 @@ TEST(Golden, ComparesWithinTolerancesAndPrintsADiff) {
   c.count = 2;
   c.duration_s = 2.0;
   c.max_force_n = 70.0;
+  c.max_impulse_ns = 0.07;
   c.max_penetration_m = 1e-4;
   const std::vector<SafetyStop> stops = {SafetyStop{1.0, "head/face", "spoon", 12.0, "utensil presses the head"}};
   auto g = parseGolden(formatGolden({c}, stops, "x.lua"), "x.golden");
@@ -227,6 +228,11 @@ TEST(Golden, ComparesWithinTolerancesAndPrintsADiff) {
   near.max_force_n = 85.0;   // +21 %: within 30 %
   near.duration_s = 2.4;     // +20 %: within 25 %
   EXPECT_TRUE(compareGolden(g.value(), {near}, stops).empty());
+  ContactPairSummary harder = c;
+  harder.max_impulse_ns = 0.2;
+  const auto impulse = compareGolden(g.value(), {harder}, stops);
+  ASSERT_EQ(impulse.size(), 1u);
+  EXPECT_EQ(impulse[0], "~ spoon / table: max_impulse_ns 0.2 (golden 0.07, tolerance max(0.005, 30 %))");
   ContactPairSummary far = c;
   far.max_force_n = 120.0;
   ContactPairSummary extra = c;
@@ -238,10 +244,10 @@ TEST(Golden, ComparesWithinTolerancesAndPrintsADiff) {
   EXPECT_EQ(diff[2], "- safety stop head/face / spoon: utensil presses the head (1 fewer now)");
   auto bad = parseGolden("pair spoon table count x\n", "y.golden");
   ASSERT_FALSE(bad);
-  EXPECT_EQ(bad.error().message, "y.golden:1: expected 'pair A B count N duration_s D max_force_n F max_penetration_m P'");
+  EXPECT_EQ(bad.error().message, "y.golden:1: expected 'pair A B count N duration_s D max_force_n F max_impulse_ns I max_penetration_m P'");
   // through feedsim run: a golden that no longer matches fails the run with the diff
   const std::string dir = test::tempDir();
-  const std::string golden = test::writeFile(dir + "/table.golden", "pair spoon table count 1 duration_s 0.1 max_force_n 5 max_penetration_m 0\n");
+  const std::string golden = test::writeFile(dir + "/table.golden", "pair spoon table count 1 duration_s 0.1 max_force_n 5 max_impulse_ns 0.005 max_penetration_m 0\n");
   auto r = test::run("feedsim", "run tests/collisions/jog_into_table.lua --quiet --golden " + golden + " --report " + dir + "/r.json");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out, "") << "--quiet prints only errors (to stderr), also while the report is written";

@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
-  libassimp-dev liblua5.4-dev
+  libassimp-dev liblua5.4-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 if [[ "${1:-}" != "--no-viewer" ]]; then

@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <fstream>
 #include <thread>
+#include <tuple>
 
 #include "cli/common.hpp"
 #include "cli/json.hpp"
 #include "commands/commands.hpp"
 #include "commands/bench_figures.hpp"
 #include "feedsim/controller.hpp"
+#include "feedsim/scene_model.hpp"
 
 namespace feedsim::cli {
 namespace {
@@ -18,7 +20,7 @@ namespace {
 using bench_figures::Options;
 namespace fig = bench_figures;
 
-const char* const kFigures[] = {"load", "meal", "scaling", "contacts"};
+const char* const kFigures[] = {"load", "meal", "scaling", "contacts", "fidelity", "invariance"};
 
 const CommandSpec kSpec{
     "bench", "[options]",
@@ -27,12 +29,19 @@ const CommandSpec kSpec{
     "world: PhysicsWorld::step only) with our overhead over it; the cost per physics step with\n"
     "0 to 3000 particles, settled and while scooping, and its exponent; the load time of the default\n"
     "scene; the cost of contact reporting idle and during a scoop. Prints a table; --json writes every\n"
-    "figure (docs/performance.md). The full run takes about as long as the meal and its replay.",
+    "figure (docs/performance.md); the fidelity figure runs the default meal at 8 seeds (one process\n"
+    "each) and judges its outcomes as means with 95 % intervals; the invariance figure runs every collision\n"
+    "regression at the physics step and at half of it. The full run takes about an hour.",
     {{"json", "FILE", "write the figures as JSON"},
      {"quick", "", "a short measurement: 3 s of the meal, particle counts 0, 100 and 300 (4 s of a bite each), one repeat (a smoke test)"},
-     {"only", "NAME", "measure only this figure: load, meal, scaling or contacts", true},
+     {"only", "NAME", "measure only this figure: load, meal, scaling, contacts, fidelity or invariance", true},
      {"counts", "N,N,...", "particle counts of the scaling sweep (default 0,100,300,1000,1857,3000)"},
-     {"meal-time", "S", "end the meal after S simulated seconds (default: no limit)"}},
+     {"meal-time", "S", "end the meal after S simulated seconds (default: no limit)"},
+     {"seeds", "N", "fidelity: the default meal at seeds 1..N (default 8)"},
+     {"jobs", "J", "fidelity: runs at once, one process each (default: the cores)"},
+     {"baseline", "FILE.json", "fidelity: an earlier bench JSON; prints and writes the paired differences per seed"},
+     {"set", "FIELD=VALUE", "fidelity, invariance: set a scene field in every run (as feedsim run --set)", true},
+     {"scenarios", "NAME,...", "invariance: only these collision scenarios (tests/collisions/NAME.lua)"}},
     0, 0};
 
 Result<Options> options(const ParsedArgs& args) {
@@ -45,7 +54,7 @@ Result<Options> options(const ParsedArgs& args) {
   for (const std::string& f : args.all("only")) {
     bool known = false;
     for (const char* k : kFigures) known = known || f == k;
-    if (!known) return Error{"--only: unknown figure '" + f + "' (load, meal, scaling, contacts)"};
+    if (!known) return Error{"--only: unknown figure '" + f + "' (load, meal, scaling, contacts, fidelity, invariance)"};
     o.only.insert(f);
   }
   if (args.has("counts")) {
@@ -56,6 +65,29 @@ Result<Options> options(const ParsedArgs& args) {
       if (!(v >= 0 && v <= 100000 && v == std::floor(v))) return Error{"--counts: expected whole numbers 0..100000"};
       o.counts.push_back(static_cast<int>(v));
     }
+  }
+  o.jobs = std::max(1u, std::thread::hardware_concurrency());
+  if (o.quick) o.seeds = 2;
+  for (auto [name, field, hi] : {std::tuple{"seeds", &o.seeds, 1000}, std::tuple{"jobs", &o.jobs, 64}}) {
+    if (!args.has(name)) continue;
+    auto v = parseNumberList(name, args.get(name));
+    if (!v) return v.error();
+    if (v->size() != 1 || !(v->front() >= 1 && v->front() <= hi && v->front() == std::floor(v->front())))
+      return Error{std::string("--") + name + ": expected a whole number 1.." + std::to_string(hi)};
+    *field = static_cast<int>(v->front());
+  }
+  if (args.has("baseline")) o.baseline = args.get("baseline");
+  if (args.has("scenarios"))
+    for (size_t at = 0; at <= args.get("scenarios").size();) {
+      const std::string list = args.get("scenarios");
+      const size_t comma = std::min(list.find(',', at), list.size());
+      if (comma > at) o.scenarios.push_back(list.substr(at, comma - at));
+      at = comma + 1;
+    }
+  for (const std::string& s : args.all("set")) {
+    auto setting = parseSceneSetting(s);  // checked here, applied by each run
+    if (!setting) return Error{"--set " + s + ": " + setting.error().message};
+    o.settings.push_back(s);
   }
   if (args.has("meal-time")) {
     auto t = parseNumberList("meal-time", args.get("meal-time"));
@@ -92,7 +124,11 @@ int cmdBench(int argc, const char* const* argv, int first) {
   const Options& o = opt.value();
   std::string command = "feedsim bench";
   for (int i = first; i < argc; ++i) command += std::string(" ") + argv[i];
-  const ControllerDef control;
+  std::vector<SceneSetting> settings;
+  for (const std::string& s : o.settings) settings.push_back(parseSceneSetting(s).value());
+  auto scene = loadSceneFile(defaultScenePath(), settings);
+  if (!scene) return reportError(scene.error().message);
+  const ControllerDef control = controllerDef(scene.value());
   const unsigned cores = std::thread::hardware_concurrency();
   Json out = Json::object();
   out.set("command", command).set("quick", o.quick);
@@ -116,6 +152,8 @@ int cmdBench(int argc, const char* const* argv, int first) {
   if (o.wants("meal") && (code = section("meal", fig::meal(o, out)))) return code;
   if (o.wants("scaling") && (code = section("scaling", fig::scaling(o, out, contact_run)))) return code;
   if (o.wants("contacts") && (code = section("contacts", fig::contacts(o, out, contact_run)))) return code;
+  if (o.wants("fidelity") && (code = section("fidelity", fig::fidelity(o, out)))) return code;
+  if (o.wants("invariance") && !o.quick && (code = section("invariance", fig::invariance(o, control.physics_dt, out)))) return code;
   out.set("load_average_at_end", loadAverage());
   if (args.has("json")) {
     std::ofstream f(args.get("json"), std::ios::binary | std::ios::trunc);

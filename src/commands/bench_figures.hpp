@@ -22,6 +22,11 @@ struct Options {
   std::set<std::string> only;
   std::vector<int> counts{0, 100, 300, 1000, kMealParticles, 3000};
   double meal_time = 0.0;
+  int seeds = 8;                       // fidelity: the default meal at seeds 1..seeds
+  int jobs = 1;                        // fidelity: runs at once
+  std::string baseline;                // fidelity: a bench JSON to pair the seeds with
+  std::vector<std::string> settings;   // fidelity, invariance: --set FIELD=VALUE for every run
+  std::vector<std::string> scenarios;  // invariance: names in tests/collisions/; empty = all
   bool wants(const std::string& f) const { return only.empty() || only.count(f) > 0; }
 };
 
@@ -38,5 +43,12 @@ Result<Json> scaling(const Options& o, Json& out, std::unique_ptr<bench::TimedRu
 // contacts_idle_us, contacts_scoop_us: `run` (a bite of the default meal's size when empty)
 // replayed with contact reporting on and off.
 Result<Json> contacts(const Options& o, Json& out, std::unique_ptr<bench::TimedRun>& run);
+
+// fidelity: the default meal at o.seeds seeds, one `feedsim run` process each, o.jobs at once;
+// per seed and as means with 95 % intervals (bench_fidelity.cpp); --quick: a 30 mL bite at 2 seeds.
+Result<Json> fidelity(const Options& o, Json& out);
+// invariance: every collision regression at `step` and step / 2 (bench_invariance.cpp): the same
+// safety stops and peak forces of the pairs without food within max(10 %, 0.5 N).
+Result<Json> invariance(const Options& o, double step, Json& out);
 
 }  // namespace feedsim::cli::bench_figures

@@ -80,9 +80,7 @@ int cmdDemo(int argc, const char* const* argv, int first) {
   // Reach: the default scoop (as `feedsim motion --scoop` runs it, checked along its whole path
   // before anything would move) and the mouth (spoon level, coming from the arm's side).
   const Eigen::Isometry3d T_world_root = s.def.arm.mount.transform();
-  ControllerDef control;
-  control.limits = s.def.limits;
-  ArmController arm(world, bodies->robot, m, T_world_root, control);
+  ArmController arm(world, bodies->robot, m, T_world_root, controllerDef(s.def));
   ScoopPlan plan;
   plan.at = plate + Eigen::Vector3d(0, 0, plan.scoop.depth + 0.003);
   plan.heading = defaultScoopHeading(plan.at, T_world_root.translation(), mouth);

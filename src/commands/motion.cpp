@@ -51,9 +51,7 @@ int cmdMotion(int argc, const char* const* argv, int first) {
   LoadedScene& L = *loaded.value();
   const SceneDef& sd = L.scene.def;
   const Eigen::Isometry3d T_world_root = sd.arm.mount.transform();
-  ControllerDef control;
-  control.limits = sd.limits;  // the scene's limits (validated when it was read)
-  ArmController arm(*L.world, L.bodies.robot, L.scene.arm, T_world_root, control);
+  ArmController arm(*L.world, L.bodies.robot, L.scene.arm, T_world_root, controllerDef(sd));  // the scene's limits and step
   const Eigen::Vector3d plate = sd.plate.pose.xyz, mouth = sd.mouthPose().translation();
   auto number = [&args](const char* name, size_t n, std::vector<double>& out) -> Status {
     if (!args.has(name)) return std::nullopt;

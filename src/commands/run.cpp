@@ -78,6 +78,7 @@ Json reportJson(const RunResult& r) {
                       .set("last_t", c.last_t)
                       .set("duration_s", c.duration_s)
                       .set("max_force_n", c.max_force_n)
+                      .set("max_impulse_ns", c.max_impulse_ns)
                       .set("max_penetration_m", c.max_penetration_m));
   Json stops = Json::array();
   for (const SafetyStop& s : r.safety_stops)
@@ -166,10 +167,11 @@ void printSummary(const char* cmd, const RunResult& r) {
   for (const SafetyStop& s : r.safety_stops)
     std::printf("  SAFETY STOP at %.2f s: %s (%s / %s, %.2f N)\n", s.t, s.rule.c_str(), s.a.c_str(), s.b.c_str(), s.force_n);
   if (!r.contacts.empty()) {
-    std::printf("  %-28s %-28s %6s %10s %11s %9s\n", "contact a", "b", "count", "touching", "max force", "max depth");
+    std::printf("  %-28s %-28s %6s %10s %11s %13s %9s\n", "contact a", "b", "count", "touching", "max force", "max impulse",
+                "max depth");
     for (const ContactPairSummary& c : r.contacts)
-      std::printf("  %-28s %-28s %6d %8.2f s %9.2f N %6.2f mm\n", c.a.c_str(), c.b.c_str(), c.count, c.duration_s,
-                  c.max_force_n, c.max_penetration_m * 1000.0);
+      std::printf("  %-28s %-28s %6d %8.2f s %9.2f N %9.2f mNs %6.2f mm\n", c.a.c_str(), c.b.c_str(), c.count, c.duration_s,
+                  c.max_force_n, c.max_impulse_ns * 1000.0, c.max_penetration_m * 1000.0);
   }
   for (const auto& e : r.expectations)
     std::printf("  expect %-44s %s%s%s\n", e.name.c_str(), e.ok ? "ok" : "FAILED", e.detail.empty() ? "" : ": ", e.detail.c_str());
@@ -212,11 +214,11 @@ int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
   if (args.has("report"))
     if (Status s = writeText(args.get("report"), reportJson(r).dump(2) + "\n", "the report")) code = reportError(s->message);
   if (args.has("contacts")) {
-    std::string csv = "t,event,a,b,x,y,z,nx,ny,nz,depth_m,force_n\n";
+    std::string csv = "t,event,a,b,x,y,z,nx,ny,nz,depth_m,force_n,impulse_ns\n";
     for (const ContactEvent& e : r.contact_events) {
       const Contact& c = e.contact;
       csv += shortestNumber(e.t) + (e.begin ? ",begin," : ",end,") + c.a + "," + c.b;
-      for (double v : {c.point.x(), c.point.y(), c.point.z(), c.normal.x(), c.normal.y(), c.normal.z(), c.depth, c.force})
+      for (double v : {c.point.x(), c.point.y(), c.point.z(), c.normal.x(), c.normal.y(), c.normal.z(), c.depth, c.force, c.impulse})
         csv += "," + shortestNumber(v);
       csv += "\n";
     }

@@ -3,6 +3,12 @@
 // "j2n6s300_link_6"), a static or dynamic body's name ("table"), or its contact group ("food", every food particle), and for a body made
 // of regions the region after a slash ("plate/floor", "plate/wall", "plate/rim", "head/face",
 // "head/mouth"). A pair is written with its names in ascending order. World frame, m, N, s.
+//
+// Forces are reported as a force sensor reports them (docs/report.md §Forces): a pair's force is
+// its normal impulse summed over the physics steps of the last sensor period (PhysicsDef::
+// sensor_period_s, the 10 ms control tick), divided by that period; an impact's impulse does not
+// depend on the physics step, so neither does its force. The largest single-step impulse is kept
+// beside it (N s).
 #pragma once
 
 #include <string>
@@ -18,7 +24,8 @@ struct Contact {
   Eigen::Vector3d point;   // contact point on a (world, m)
   Eigen::Vector3d normal;  // unit contact normal, pointing from b towards a (world)
   double depth = 0.0;      // penetration (m): > 0 overlapping, down to -0.1 mm for bodies just touching
-  double force = 0.0;      // normal force over the last step (N): the solver's normal impulses / dt, summed over the pair's points
+  double force = 0.0;      // sensor-style normal force (N): the pair's normal impulses over the last sensor period / the period
+  double impulse = 0.0;    // the pair's normal impulse in this step (N s), summed over its points
 };
 
 // A pair starts (begin) or stops (end) touching, at the end of a physics step.
@@ -35,7 +42,8 @@ struct ContactPairSummary {
   double first_t = 0.0;          // first begin (s)
   double last_t = 0.0;           // last step it touched (s)
   double duration_s = 0.0;       // total time touching (s), counted in physics steps
-  double max_force_n = 0.0;      // largest normal force (N)
+  double max_force_n = 0.0;      // largest sensor-style normal force (N), judged after every physics step
+  double max_impulse_ns = 0.0;   // largest normal impulse in one physics step (N s)
   double max_penetration_m = 0.0;  // largest penetration (m)
 };
 

@@ -48,6 +48,7 @@ struct TraceRow {
   Eigen::VectorXd q;               // joint positions (rad), model q order
   Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();  // active tip pose in the world
   std::string tool;                // "spoon" or "pusher"
+  Wrench wrench;                   // the wrist sensor over the last control tick (PhysicsWorld::sensedWrench): N, N m about its frame's origin, in that frame
 };
 
 class ArmController {

@@ -25,6 +25,10 @@ struct FoodDef {
   double cohesion = 6.0;            // pull between touching particles, and a particle and the spoon, in particle weights (0 = none)
   double spread = 0.85;             // heap radius at the bottom / plate inner radius
   double mouth_reach = 0.07;        // m: food on the spoon this near the mouth is taken (delivered)
+  // The food touches the spoon and the pusher through rigid proxies welded to them
+  // (SphereDef::proxy_links, docs/performance.md §4) instead of directly, as links of the arm's
+  // chain. Faster, but it changes the scoop (measured there): off until the meal is re-tuned.
+  bool utensil_proxies = false;
 };
 
 // Checks every field; the message names it ("food.diameter must be > 0 (got 0)").

@@ -1,11 +1,12 @@
 // Golden contact summaries for regression scenarios: what a run touched (per pair: count, time
-// in contact, largest force and penetration) and its safety stops, kept as a small text file and
-// compared with later runs within tolerances. Text format, one record a line, `#` comments:
-//   pair A B count N duration_s D max_force_n F max_penetration_m P
+// in contact, largest sensor-style force and one-step impulse, penetration) and its safety stops,
+// kept as a small text file and compared with later runs within tolerances. Text format, one
+// record a line, `#` comments:
+//   pair A B count N duration_s D max_force_n F max_impulse_ns I max_penetration_m P
 //   safety_stop A B RULE...
 // (A < B as in contacts.hpp; numbers shortest round-trip.) Tolerances (the same for every file):
 // count within max(1, 25 %), duration within max(0.05 s, 25 %), force within max(2 N, 30 %),
-// penetration within max(0.5 mm, 30 %); every pair and stop of one side must be on the other.
+// impulse within max(0.005 N s, 30 %), penetration within max(0.5 mm, 30 %); every pair and stop of one side must be on the other.
 #pragma once
 
 #include <string>

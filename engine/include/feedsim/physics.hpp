@@ -26,6 +26,13 @@ struct PhysicsDef {
   int max_hull_vertices = 64;                // convex hulls of meshes are simplified to this
   int solver_iterations = 10;                // constraint solver iterations per step
   bool gravity_compensation = true;          // robots' joints get gravity-cancelling torques, as on the real arm
+  double sensor_period_s = 0.01;             // s: contact forces and wrenches are impulses over this period / the period (contacts.hpp); a step longer than it is its own period
+};
+
+// A force and torque (world or a named frame).
+struct Wrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // N m, about the frame's origin
 };
 
 // A dynamic sphere's material and sleeping thresholds (food particles).
@@ -46,6 +53,11 @@ struct SphereDef {
   // normal (sticky food). 0 = none.
   double cohesion_n = 0.0;
   std::vector<std::string> cohesive_links;  // URDF link names ("spoon")
+  // URDF link names ("spoon", "pusher") this group touches only through rigid proxies welded to
+  // them: each contact a row between two rigid bodies, not rows along the arm's chain
+  // (docs/performance.md §4). Built for every robot before the group's first body; contacts still
+  // name the link, and the wrist sensor counts them.
+  std::vector<std::string> proxy_links;
 };
 
 // What was built for one robot, for summaries and tests.
@@ -144,6 +156,8 @@ class PhysicsWorld {
 
   // The pairs touching after the last step (closest points within 0.1 mm, or overlapping), one
   // entry per pair in ascending name order; links of one robot never collide with each other.
+  // With trackContacts, forces are sensor-style (contacts.hpp); without, there is no history and
+  // a force is the last step's impulse / its dt.
   std::vector<Contact> contacts() const;
   // Keeps track of contacts after every step from now on: begin and end events and per-pair
   // summaries (pairs within one contact group, SphereDef, are left out).
@@ -161,6 +175,18 @@ class PhysicsWorld {
   // until setLog(nullptr) or the world's end; nullptr: records nothing (the default). `log` must
   // outlive the recording.
   void setLog(WorldLog* log);
+  // A wrist force-torque sensor on `robot`: the contact impulses (normal and friction) on the
+  // links `links` (URDF link indices), as a wrench about the origin of link `frame`. Replaces the
+  // robot's earlier sensor.
+  void addWrenchSensor(int robot, int frame, const std::vector<int>& links);
+  // The sensor's reading after the last step: the wrench impulse over the last sensor period /
+  // the period, in the frame of its `frame` link (zero without a sensor).
+  Wrench sensedWrench(int robot) const;
+  // Every pair that touched in any step since the last call (with trackContacts), each at the step
+  // of its largest sensor-style force: force = that force (N), impulse = the pair's largest
+  // one-step impulse since the last call (N s). What a monitor judging every step needs.
+  std::vector<Contact> takeContactPeaks();
+
   // Number of robots; robot ids are 0 .. robotCount()-1.
   int robotCount() const;
 

@@ -84,6 +84,14 @@ struct SafetyDef {
   double mouth_force_n = 2.0;   // N: utensil on head/mouth (eating touches the lips)
 };
 
+// The physics simulation of the scene (docs/performance.md §2).
+struct PhysicsSceneDef {
+  // s: one physics step; the 10 ms control tick must be a whole number of steps. Forces are
+  // sensor-style (contacts.hpp), so they do not depend on it.
+  double step_s = 0.001;
+};
+constexpr double kControlTick = 0.01;  // s: the controller's tick (100 Hz, as Kinova's Cartesian velocity interface)
+
 // How the interactive viewer (`feedsim view`, docs/viewer.md) shows the scene and which keys it
 // reads; no effect on a headless run or its trace.
 struct ViewerDef {
@@ -105,6 +113,7 @@ struct SceneDef {
   SafetyDef safety;
   FoodDef food;                          // the meal on the plate (food.hpp)
   ViewerDef viewer;                      // the interactive viewer's keys and camera
+  PhysicsSceneDef physics;               // the physics step
 
   // Resolves a path written in the scene (resolvePath from the scene's folder).
   std::string resolve(const std::string& path) const;

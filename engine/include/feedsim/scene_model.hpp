@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "feedsim/controller.hpp"
 #include "feedsim/error.hpp"
 #include "feedsim/geom.hpp"
 #include "feedsim/model.hpp"
@@ -25,6 +26,11 @@ struct SceneModel {
 // Loads the arm (URDF + meshes), the plate (generated, or its mesh) and the head; checks that
 // arm.home has one value per actuated joint inside the joint limits.
 Result<SceneModel> compileScene(const SceneDef& def);
+
+// The world settings a scene asks for: defaults, with the force sensor's period = the control tick.
+PhysicsDef physicsDef(const SceneDef& def);
+// The controller settings a scene asks for: its limits, its physics step, the 10 ms control tick.
+ControllerDef controllerDef(const SceneDef& def);
 
 // Ids of the bodies populateWorld() created.
 struct SceneBodies {

@@ -1,7 +1,8 @@
 // The trace CSV written by `feedsim motion` (and by every later command that runs the arm): a
 // header row, then one row per control tick:
-//   t,state,q1..qN,tip_x,tip_y,tip_z,tip_qx,tip_qy,tip_qz,tip_qw,tool[,extra columns]
-// tip_* is the active utensil tip pose in the world (m, unit quaternion with w >= 0, world z up).
+//   t,state,q1..qN,tip_x,tip_y,tip_z,tip_qx,tip_qy,tip_qz,tip_qw,tool,fx,fy,fz,tx,ty,tz[,extra columns]
+// tip_* is the active utensil tip pose in the world (m, unit quaternion with w >= 0, world z up);
+// f* and t* the wrist sensor's wrench over the tick (N, N m; TraceRow::wrench).
 // Numbers are written as the shortest text that reads back to the same double, so traces are
 // bit-for-bit reproducible and hashable.
 #pragma once

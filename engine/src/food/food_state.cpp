@@ -88,6 +88,7 @@ FoodState::FoodState(const FoodDef& def, const PlateDef& plate, const Eigen::Iso
   s.contact_group = "food";
   s.cohesion_n = def.cohesion * s.mass * 9.81;
   s.cohesive_links = {"spoon"};  // oatmeal sticks to the spoon; the pusher pushes it
+  if (def.utensil_proxies) s.proxy_links = {"spoon", "pusher"};
   const std::vector<Eigen::Vector3d> at = foodLayout(def, plate, T_world_plate, seed);
   bodies_.reserve(at.size());
   for (size_t i = 0; i < at.size(); ++i) bodies_.push_back(world.addDynamicSphere("food/" + std::to_string(i), s, at[i]));

@@ -17,7 +17,7 @@ struct Tolerance {
   double absolute, relative;
 };
 constexpr Tolerance kCount{"count", 1.0, 0.25}, kDuration{"duration_s", 0.05, 0.25}, kForce{"max_force_n", 2.0, 0.30},
-    kPenetration{"max_penetration_m", 0.0005, 0.30};
+    kImpulse{"max_impulse_ns", 0.005, 0.30}, kPenetration{"max_penetration_m", 0.0005, 0.30};
 
 bool within(double golden, double now, const Tolerance& t) {
   return std::abs(now - golden) <= std::max(t.absolute, t.relative * std::abs(golden));
@@ -33,7 +33,8 @@ std::string formatGolden(const std::vector<ContactPairSummary>& contacts, const 
   out += "# regenerate: make goldens (docs/report.md); tolerances: engine/include/feedsim/golden.hpp\n";
   for (const ContactPairSummary& c : contacts)
     out += "pair " + c.a + " " + c.b + " count " + std::to_string(c.count) + " duration_s " + shortestNumber(c.duration_s) +
-           " max_force_n " + shortestNumber(c.max_force_n) + " max_penetration_m " + shortestNumber(c.max_penetration_m) + "\n";
+           " max_force_n " + shortestNumber(c.max_force_n) + " max_impulse_ns " + shortestNumber(c.max_impulse_ns) +
+           " max_penetration_m " + shortestNumber(c.max_penetration_m) + "\n";
   for (const SafetyStop& s : stops) out += "safety_stop " + s.a + " " + s.b + " " + s.rule + "\n";
   return out;
 }
@@ -49,10 +50,11 @@ Result<Golden> parseGolden(const std::string& text, const std::string& source) {
     if (!(words >> kind)) continue;
     if (kind == "pair") {
       ContactPairSummary c;
-      std::string k1, k2, k3, k4;
-      if (!(words >> c.a >> c.b >> k1 >> c.count >> k2 >> c.duration_s >> k3 >> c.max_force_n >> k4 >> c.max_penetration_m) ||
-          k1 != "count" || k2 != "duration_s" || k3 != "max_force_n" || k4 != "max_penetration_m")
-        return fail(source, line, "expected 'pair A B count N duration_s D max_force_n F max_penetration_m P'");
+      std::string k1, k2, k3, k4, k5;
+      if (!(words >> c.a >> c.b >> k1 >> c.count >> k2 >> c.duration_s >> k3 >> c.max_force_n >> k4 >> c.max_impulse_ns >> k5 >>
+            c.max_penetration_m) ||
+          k1 != "count" || k2 != "duration_s" || k3 != "max_force_n" || k4 != "max_impulse_ns" || k5 != "max_penetration_m")
+        return fail(source, line, "expected 'pair A B count N duration_s D max_force_n F max_impulse_ns I max_penetration_m P'");
       std::string extra;
       if (words >> extra) return fail(source, line, "unexpected '" + extra + "' after the pair");
       g.contacts.push_back(c);
@@ -96,6 +98,7 @@ std::vector<std::string> compareGolden(const Golden& golden, const std::vector<C
         {&kCount, {static_cast<double>(g.count), static_cast<double>(c.count)}},
         {&kDuration, {g.duration_s, c.duration_s}},
         {&kForce, {g.max_force_n, c.max_force_n}},
+        {&kImpulse, {g.max_impulse_ns, c.max_impulse_ns}},
         {&kPenetration, {g.max_penetration_m, c.max_penetration_m}}};
     for (const auto& [tol, v] : values)
       if (!within(v.first, v.second, *tol))

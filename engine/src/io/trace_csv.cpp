@@ -5,7 +5,7 @@ namespace feedsim {
 std::string traceHeader(int nq, const std::vector<std::string>& extra) {
   std::string header = "t,state";
   for (int i = 1; i <= nq; ++i) header += ",q" + std::to_string(i);
-  header += ",tip_x,tip_y,tip_z,tip_qx,tip_qy,tip_qz,tip_qw,tool";
+  header += ",tip_x,tip_y,tip_z,tip_qx,tip_qy,tip_qz,tip_qw,tool,fx,fy,fz,tx,ty,tz";
   for (const auto& e : extra) header += "," + e;
   return header + "\n";
 }
@@ -19,6 +19,8 @@ std::string traceLine(const TraceRow& row, const std::vector<std::string>& extra
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();
   for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) line += "," + shortestNumber(v);
   line += "," + row.tool;
+  for (const Eigen::Vector3d& v : {row.wrench.force, row.wrench.torque})
+    for (int i = 0; i < 3; ++i) line += "," + shortestNumber(v[i]);
   for (const auto& e : extra) line += "," + e;
   return line + "\n";
 }

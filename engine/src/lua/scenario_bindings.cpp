@@ -103,7 +103,8 @@ Result<int> state(lua_State* L) {
 }
 
 // sim_robot() -> { t, q = {...}, spoon = pose, pusher = pose, tool, speed, busy, paused, motion,
-// scale, limit (how much and why the last command was slowed), contacts = { {a, b, point, normal, depth, force}, ... } }
+// scale, limit (how much and why the last command was slowed), contacts = { {a, b, point, normal, depth, force, impulse}, ... },
+// wrench = { force = {fx, fy, fz}, torque = {tx, ty, tz} } (the wrist sensor, TraceRow::wrench) }
 Result<int> robot(lua_State* L) {
   auto s = sessionOf(L, "robot");
   if (!s) return s.error();
@@ -144,10 +145,15 @@ Result<int> robot(lua_State* L) {
     setVec(L, "point", contacts[i].point);
     setNumber(L, "depth", contacts[i].depth);
     setNumber(L, "force", contacts[i].force);
+    setNumber(L, "impulse", contacts[i].impulse);
     setVec(L, "normal", contacts[i].normal);
     lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
   }
   lua_setfield(L, -2, "contacts");
+  lua_createtable(L, 0, 2);
+  setVec(L, "force", row.wrench.force);
+  setVec(L, "torque", row.wrench.torque);
+  lua_setfield(L, -2, "wrench");
   setNumber(L, "scale", arm.lastScale());
   lua_pushstring(L, arm.lastLimit().c_str());
   lua_setfield(L, -2, "limit");

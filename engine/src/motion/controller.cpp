@@ -74,6 +74,23 @@ ArmController::ArmController(PhysicsWorld& world, int robot, const RobotModel& m
   if (def_error_) def_ = ControllerDef{};  // run() refuses; holding still stays safe
   setTool("spoon");
   hold_pose_ = tipPose();
+  if (tip_link_ >= 0) {
+    // The wrist sensor: the links held rigidly below the last moving joint on the way to the
+    // spoon (on the JACO2: the end effector frame, the tool holder, both utensils and their tips),
+    // in the frame of the first of them.
+    int frame = tip_link_;
+    for (int l = tip_link_; l > 0;) {
+      const Joint& j = model_.joints[static_cast<size_t>(model_.links[static_cast<size_t>(l)].parent_joint)];
+      if (j.type != JointType::Fixed) break;
+      frame = l;
+      l = j.parent_link;
+    }
+    std::vector<int> sensed{frame};
+    for (size_t i = 0; i < sensed.size(); ++i)
+      for (int j : model_.links[static_cast<size_t>(sensed[i])].child_joints)
+        sensed.push_back(model_.joints[static_cast<size_t>(j)].child_link);
+    world_.addWrenchSensor(robot_, frame, sensed);
+  }
 }
 
 Status ArmController::setTool(const std::string& tool) {
@@ -98,7 +115,7 @@ Result<Eigen::Isometry3d> ArmController::toolTipPose(const std::string& tool) co
 }
 
 TraceRow ArmController::traceRow() const {
-  return TraceRow{t_, state(), world_.jointPositions(robot_), tipPose(), tool_};
+  return TraceRow{t_, state(), world_.jointPositions(robot_), tipPose(), tool_, world_.sensedWrench(robot_)};
 }
 
 double ArmController::smallestSingularValue() const { return sample().smin; }

@@ -3,11 +3,14 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "physics/link_proxy.hpp"
+
 namespace feedsim::physics {
 
 bool noSpinningAgainstLinks(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
                             const btCollisionObjectWrapper* b, int, int) {
-  if (btMultiBodyLinkCollider::upcast(a->getCollisionObject()) || btMultiBodyLinkCollider::upcast(b->getCollisionObject()))
+  const btCollisionObject *x = a->getCollisionObject(), *y = b->getCollisionObject();
+  if (btMultiBodyLinkCollider::upcast(x) || btMultiBodyLinkCollider::upcast(y) || isProxy(x) || isProxy(y))
     cp.m_combinedSpinningFriction = 0.0;
   return true;
 }

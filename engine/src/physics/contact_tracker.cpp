@@ -36,7 +36,6 @@ bool nameMatches(const std::string& pattern, const std::string& name) {
 namespace physics {
 
 std::vector<Contact> scanContacts(btCollisionDispatcher& d, const ContactNamer& name, double dt) {
-  constexpr double kTouching = 1e-4;  // m: closest points this near count as touching
   // Keyed by the names' addresses (stable for the scan): no string is built per point.
   std::map<std::pair<const std::string*, const std::string*>, Contact> pairs;
   for (int i = 0; i < d.getNumManifolds(); ++i) {
@@ -45,7 +44,8 @@ std::vector<Contact> scanContacts(btCollisionDispatcher& d, const ContactNamer& 
     if (g0 > 0 && g0 == g1) continue;  // within one contact group
     for (int k = 0; k < m->getNumContacts(); ++k) {
       const btManifoldPoint& p = m->getContactPoint(k);
-      if (p.getDistance() >= kTouching) continue;
+      const double impulse = p.getAppliedImpulse();
+      if (p.getDistance() >= kTouching && !(impulse > 0.0)) continue;
       const std::string* a = &name(m->getBody0(), p.m_index0);
       const std::string* b = &name(m->getBody1(), p.m_index1);
       btVector3 on_a = p.getPositionWorldOnA(), n = p.m_normalWorldOnB;  // n points from b to a
@@ -54,7 +54,7 @@ std::vector<Contact> scanContacts(btCollisionDispatcher& d, const ContactNamer& 
         on_a = p.getPositionWorldOnB();
         n = -n;
       }
-      const double depth = -p.getDistance(), force = dt > 0.0 ? p.getAppliedImpulse() / dt : 0.0;
+      const double depth = -p.getDistance();
       auto [it, fresh] = pairs.try_emplace({a, b});
       Contact& c = it->second;
       if (fresh || depth > c.depth) {
@@ -62,7 +62,7 @@ std::vector<Contact> scanContacts(btCollisionDispatcher& d, const ContactNamer& 
         c.normal = Eigen::Vector3d(n.x(), n.y(), n.z());
         c.depth = depth;
       }
-      c.force += force;
+      c.impulse += impulse;
     }
   }
   std::vector<Contact> out;
@@ -84,18 +84,41 @@ std::vector<Contact> scanContacts(btCollisionDispatcher& d, const ContactNamer& 
         m.normal = c.normal;
         m.depth = c.depth;
       }
-      m.force += c.force;
+      m.impulse += c.impulse;
     } else {
       merged.push_back(std::move(c));
     }
   }
+  for (Contact& c : merged) c.force = dt > 0.0 ? c.impulse / dt : 0.0;
   return merged;
 }
 
-void ContactTracker::update(const std::vector<Contact>& now, double t, double dt) {
-  std::map<std::pair<std::string, std::string>, Active> next;
-  for (const Contact& c : now) {
-    const auto key = std::make_pair(c.a, c.b);
+std::vector<Contact> ContactTracker::update(std::vector<Contact> scanned, double t, double dt) {
+  // The sensor's window: the steps ending within the last period (a step longer than the period
+  // is its own window). Half a step of slack absorbs the rounding of the summed step times.
+  const double period = std::max(period_, dt);
+  for (const Contact& c : scanned) {
+    Window& w = windows_[{c.a, c.b}];
+    w.steps.emplace_back(t, c.impulse);
+  }
+  for (auto it = windows_.begin(); it != windows_.end();) {
+    Window& w = it->second;
+    while (!w.steps.empty() && t - w.steps.front().first > period - 0.5 * dt) {
+      w.steps.pop_front();
+    }
+    if (w.steps.empty()) it = windows_.erase(it);
+    else ++it;
+  }
+  std::vector<Contact> now;
+  now.reserve(scanned.size());
+  std::map<Key, Contact> next;
+  for (Contact& c : scanned) {
+    if (!touching(c)) continue;
+    const Key key{c.a, c.b};
+    const Window& w = windows_.at(key);
+    double sum = 0.0;  // summed afresh each step: a running sum would drift by rounding
+    for (const auto& step : w.steps) sum += step.second;
+    c.force = sum / period;
     ContactPairSummary& s = summary_[key];
     if (!active_.count(key)) {
       if (s.count == 0) {
@@ -109,12 +132,29 @@ void ContactTracker::update(const std::vector<Contact>& now, double t, double dt
     s.last_t = t;
     s.duration_s += dt;
     s.max_force_n = std::max(s.max_force_n, c.force);
+    s.max_impulse_ns = std::max(s.max_impulse_ns, c.impulse);
     s.max_penetration_m = std::max(s.max_penetration_m, c.depth);
-    next[key] = Active{c};
+    auto [peak, fresh] = peaks_.try_emplace(key, c);
+    if (!fresh) {
+      const double largest_impulse = std::max(peak->second.impulse, c.impulse);
+      if (c.force > peak->second.force) peak->second = c;
+      peak->second.impulse = largest_impulse;
+    }
+    next.emplace(key, c);
+    now.push_back(std::move(c));
   }
-  for (const auto& [key, a] : active_)
-    if (!next.count(key)) events_.push_back({t, false, a.last});
+  for (const auto& [key, last] : active_)
+    if (!next.count(key)) events_.push_back({t, false, last});
   active_ = std::move(next);
+  return now;
+}
+
+std::vector<Contact> ContactTracker::takePeaks() {
+  std::vector<Contact> out;
+  out.reserve(peaks_.size());
+  for (auto& [key, c] : peaks_) out.push_back(std::move(c));
+  peaks_.clear();
+  return out;
 }
 
 std::vector<ContactPairSummary> ContactTracker::summaries() const {

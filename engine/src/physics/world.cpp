@@ -16,6 +16,7 @@
 
 #include "physics/contact_material.hpp"
 #include "physics/contact_tracker.hpp"
+#include "physics/link_proxy.hpp"
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
@@ -108,7 +109,7 @@ struct PhysicsWorld::Impl {
 
   std::map<int, std::set<std::string>> cohesive_links;  // user index 2 -> link names its bodies stick to
   bool cohesiveLink(int group, const btCollisionObject* o) const {
-    if (!btMultiBodyLinkCollider::upcast(o)) return false;
+    if (!btMultiBodyLinkCollider::upcast(o) && !physics::isProxy(o)) return false;
     const auto it = cohesive_links.find(group);
     return it != cohesive_links.end() && it->second.count(nameOf(o, -1)) > 0;
   }
@@ -145,7 +146,103 @@ struct PhysicsWorld::Impl {
   double time = 0.0;       // sum of the steps' dt (s)
   double last_dt = 0.0;    // the last step's dt (s)
   bool tracking = false;   // contacts tracked after every step
-  physics::ContactTracker tracker;
+  physics::ContactTracker tracker{def.sensor_period_s};
+  // Rigid proxies of links for contact groups (link_proxy.hpp), and the broadphase filter that
+  // routes the groups' contacts to them.
+  struct Proxy {
+    int robot = -1, link = -1;  // the URDF link it stands for
+    int body = -1;              // its body id
+    std::unique_ptr<btMultiBodyFixedConstraint> weld;
+  };
+  std::vector<Proxy> proxies;
+  physics::ProxyFilter proxy_filter;
+  std::vector<int> proxy_link;  // by body id: the URDF link a proxy stands for, -1 for other bodies
+
+  // Proxies of `links` (URDF names) on every robot for contact group `group`, once per group.
+  void addProxies(int group, const std::vector<std::string>& links) {
+    if (proxied_groups.count(group)) return;
+    proxied_groups.insert(group);
+    if (proxies.empty()) world.getPairCache()->setOverlapFilterCallback(&proxy_filter);
+    for (size_t ri = 0; ri < robots.size(); ++ri) {
+      Robot& r = robots[ri];
+      for (const std::string& name : links) {
+        const int l = r.model->linkIndex(name);
+        if (l <= 0 || !r.body->getLink(l - 1).m_collider) continue;
+        physics::LinkProxy lp = physics::makeLinkProxy(*r.body->getLink(l - 1).m_collider, group);
+        const int id = addBody(name, std::move(lp.body), false);
+        proxy_link.resize(bodies.size(), -1);
+        proxy_link[static_cast<size_t>(id)] = l;
+        world.addMultiBodyConstraint(lp.weld.get());
+        proxies.push_back({static_cast<int>(ri), l, id, std::move(lp.weld)});
+      }
+    }
+  }
+  std::set<int> proxied_groups;
+  // After joint positions were set: every proxy of robot `ri` where its link is.
+  void syncProxies(int ri) {
+    for (Proxy& p : proxies) {
+      if (p.robot != ri) continue;
+      physics::syncProxy(*static_cast<btRigidBody*>(bodies[static_cast<size_t>(p.body)].get()),
+                         *robots[static_cast<size_t>(ri)].body->getLink(p.link - 1).m_collider);
+    }
+  }
+  // The URDF link of robot `ri` a collision object stands for (a link collider, or a link's
+  // proxy), or -1.
+  int linkOf(int ri, const btCollisionObject* o) const {
+    if (const auto* c = btMultiBodyLinkCollider::upcast(o))
+      return c->m_multiBody == robots[static_cast<size_t>(ri)].body.get() ? c->m_link + 1 : -1;
+    if (!physics::isProxy(o)) return -1;
+    const int id = o->getUserIndex();
+    for (const Proxy& p : proxies)
+      if (p.body == id && p.robot == ri) return p.link;
+    return -1;
+  }
+
+  // Pose of a URDF link frame in the world, from the multibody's cached link transforms.
+  Eigen::Isometry3d linkPoseOf(int robot, int link) const {
+    const Robot& r = robots[static_cast<size_t>(robot)];
+    const btTransform T_world_com = link == 0 ? r.body->getBaseWorldTransform() : r.body->getLink(link - 1).m_cachedWorldTransform;
+    return fromBt(T_world_com) * r.com[static_cast<size_t>(link)].T_link_com.inverse();
+  }
+
+  // Wrist force-torque sensors, by robot id (addWrenchSensor).
+  struct WrenchSensor {
+    int frame = -1;                 // URDF link whose origin and axes the wrench is given in
+    std::vector<bool> sensed;       // by Bullet link index (URDF index - 1): its contacts count
+    std::deque<std::pair<double, Eigen::Matrix<double, 6, 1>>> steps;  // {step end (s), world impulse wrench (N s, N m s)}
+  };
+  std::map<int, WrenchSensor> sensors;
+
+  // One step's contact impulses on the sensed links as a world-frame wrench impulse about the
+  // sensor frame's origin; the steps of the last sensor period are kept.
+  void senseWrenches(double dt) {
+    for (auto& [ri, w] : sensors) {
+      const btVector3 o = bt(linkPoseOf(ri, w.frame).translation());
+      btVector3 f(0, 0, 0), tau(0, 0, 0);
+      for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+        const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+        const int l0 = linkOf(ri, m->getBody0()), l1 = linkOf(ri, m->getBody1());
+        const bool on0 = l0 > 0 && w.sensed[static_cast<size_t>(l0 - 1)];
+        const bool on1 = l1 > 0 && w.sensed[static_cast<size_t>(l1 - 1)];
+        if (on0 == on1) continue;  // neither, or the robot against itself (never collides)
+        for (int k = 0; k < m->getNumContacts(); ++k) {
+          const btManifoldPoint& p = m->getContactPoint(k);
+          // The impulse on body 0; body 1 gets the opposite.
+          btVector3 j = p.m_normalWorldOnB * p.getAppliedImpulse() + p.m_lateralFrictionDir1 * p.m_appliedImpulseLateral1 +
+                        p.m_lateralFrictionDir2 * p.m_appliedImpulseLateral2;
+          const btVector3 at = on0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
+          if (!on0) j = -j;
+          f += j;
+          tau += (at - o).cross(j);
+        }
+      }
+      Eigen::Matrix<double, 6, 1> v;
+      v << f.x(), f.y(), f.z(), tau.x(), tau.y(), tau.z();
+      w.steps.emplace_back(time, v);
+      const double period = std::max(def.sensor_period_s, dt);
+      while (time - w.steps.front().first > period - 0.5 * dt) w.steps.pop_front();
+    }
+  }
   std::optional<std::vector<Contact>> last_scan;  // the tracked step's contacts (dropped when tracking is switched)
   WorldLog* log = nullptr;  // setLog(): changes and steps are recorded there
 
@@ -213,6 +310,7 @@ struct PhysicsWorld::Impl {
   }
 
   ~Impl() {
+    for (auto& p : proxies) world.removeMultiBodyConstraint(p.weld.get());
     for (auto& r : robots) {
       for (auto& c : r.limits) world.removeMultiBodyConstraint(c.get());
       for (auto& c : r.motors) world.removeMultiBodyConstraint(c.get());
@@ -350,6 +448,7 @@ void PhysicsWorld::setJointPositions(int robot, const Eigen::VectorXd& q) {
     r.body->setJointVel(static_cast<int>(i) - 1, 0.0);
   }
   impl_->updatePoses(r);
+  impl_->syncProxies(robot);
 }
 
 Eigen::VectorXd PhysicsWorld::jointPositions(int robot) const {
@@ -363,12 +462,7 @@ Eigen::VectorXd PhysicsWorld::jointPositions(int robot) const {
   return q;
 }
 
-Eigen::Isometry3d PhysicsWorld::linkPose(int robot, int link) const {
-  const Impl::Robot& r = impl_->robots[static_cast<size_t>(robot)];
-  const btTransform T_world_com = link == 0 ? r.body->getBaseWorldTransform()
-                                            : r.body->getLink(link - 1).m_cachedWorldTransform;
-  return fromBt(T_world_com) * r.com[static_cast<size_t>(link)].T_link_com.inverse();
-}
+Eigen::Isometry3d PhysicsWorld::linkPose(int robot, int link) const { return impl_->linkPoseOf(robot, link); }
 
 void PhysicsWorld::setJointVelocityTargets(int robot, const Eigen::VectorXd& qd) {
   if (impl_->log) impl_->log->velocityTargets(robot, qd);
@@ -443,6 +537,10 @@ int PhysicsWorld::addDynamicSphere(const std::string& name, const SphereDef& d, 
   info.m_linearSleepingThreshold = d.sleep_linear;
   info.m_angularSleepingThreshold = d.sleep_angular;
   auto body = std::make_unique<btRigidBody>(info);
+  if (!d.contact_group.empty() && !d.proxy_links.empty()) {  // before the first of the group: its ids stay contiguous
+    const auto g = impl_->groups.try_emplace(d.contact_group, static_cast<int>(impl_->groups.size()) + 1).first;
+    impl_->addProxies(g->second, d.proxy_links);
+  }
   if (d.spinning_friction > 0.0)  // physics::noSpinningAgainstLinks
     body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
   return impl_->addBody(name, std::move(body), false, d.contact_group, d.cohesion_n, d.cohesive_links);
@@ -600,7 +698,12 @@ int PhysicsWorld::addStaticMesh(const std::string& name, const std::vector<geom:
   return id;
 }
 
-std::vector<Contact> PhysicsWorld::contacts() const { return impl_->last_scan ? *impl_->last_scan : impl_->scan(); }
+std::vector<Contact> PhysicsWorld::contacts() const {
+  if (impl_->last_scan) return *impl_->last_scan;
+  std::vector<Contact> now = impl_->scan();
+  now.erase(std::remove_if(now.begin(), now.end(), [](const Contact& c) { return !physics::touching(c); }), now.end());
+  return now;
+}
 
 void PhysicsWorld::trackContacts(bool on) {
   impl_->tracking = on;
@@ -624,10 +727,30 @@ void PhysicsWorld::step(double dt) {
   impl_->world.stepSimulation(dt, 0, dt);
   impl_->time += dt;
   impl_->last_dt = dt;
-  if (impl_->tracking) {  // one scan serves the tracker and contacts() until the next step
-    impl_->last_scan = impl_->scan();
-    impl_->tracker.update(*impl_->last_scan, impl_->time, dt);
-  }
+  if (impl_->tracking)  // one scan serves the tracker and contacts() until the next step
+    impl_->last_scan = impl_->tracker.update(impl_->scan(), impl_->time, dt);
+  if (!impl_->sensors.empty()) impl_->senseWrenches(dt);
 }
+
+void PhysicsWorld::addWrenchSensor(int robot, int frame, const std::vector<int>& links) {
+  Impl::WrenchSensor w;
+  w.frame = frame;
+  w.sensed.assign(impl_->robots[static_cast<size_t>(robot)].model->links.size(), false);
+  for (int l : links)
+    if (l > 0) w.sensed[static_cast<size_t>(l - 1)] = true;  // Bullet link = URDF link - 1 (the root is the base)
+  impl_->sensors[robot] = std::move(w);
+}
+
+Wrench PhysicsWorld::sensedWrench(int robot) const {
+  const auto it = impl_->sensors.find(robot);
+  if (it == impl_->sensors.end() || it->second.steps.empty()) return {};
+  Eigen::Matrix<double, 6, 1> sum = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const auto& [t, v] : it->second.steps) sum += v;
+  sum /= std::max(impl_->def.sensor_period_s, impl_->last_dt);
+  const Eigen::Matrix3d R = linkPose(robot, it->second.frame).linear();
+  return {R.transpose() * sum.head<3>(), R.transpose() * sum.tail<3>()};
+}
+
+std::vector<Contact> PhysicsWorld::takeContactPeaks() { return impl_->tracker.takePeaks(); }
 
 }  // namespace feedsim

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "feedsim/number_text.hpp"
 #include "feedsim/rpy.hpp"
 #include "feedsim/scene.hpp"
 #include "lua/lua_state.hpp"
@@ -141,13 +142,24 @@ Status readScene(TableReader& t, SceneDef& s) {
                                   std::pair{"spinning_friction", &f.spinning_friction}, std::pair{"spread", &f.spread}, std::pair{"cohesion", &f.cohesion},
                                   std::pair{"mouth_reach", &f.mouth_reach}})
           if (Status e2 = a.number(key, *field)) return e2;
-        return std::nullopt;
+        return a.boolean("utensil_proxies", f.utensil_proxies);
       }))
     return e;
   if (Status e = t.table("head", [&](TableReader& a) -> Status {
         if (Status e2 = a.string("mesh", s.head.mesh)) return e2;
         if (Status e2 = readPose(a, "pose", s.head.pose)) return e2;
         return readPose(a, "mouth", s.head.mouth);
+      }))
+    return e;
+  if (Status e = t.table("physics", [&](TableReader& a) -> Status {
+        double& dt = s.physics.step_s;
+        if (Status e2 = a.number("step_s", dt)) return e2;
+        if (!(dt >= 1e-4 && dt <= kControlTick)) return a.invalid("step_s", "must be in [0.0001, 0.01] (s; got " + shortestNumber(dt) + ")");
+        const double steps = kControlTick / dt;
+        if (std::abs(steps - std::round(steps)) > 1e-9 * steps)
+          return a.invalid("step_s", "must divide the 0.01 s control tick into whole steps (got " + shortestNumber(dt) + " s: " +
+                                         shortestNumber(steps) + " steps a tick)");
+        return std::nullopt;
       }))
     return e;
   if (Status e = t.table("viewer", [&](TableReader& a) -> Status {

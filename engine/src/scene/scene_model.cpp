@@ -41,6 +41,20 @@ Result<SceneModel> compileScene(const SceneDef& def) {
   return s;
 }
 
+PhysicsDef physicsDef(const SceneDef&) {
+  PhysicsDef p;
+  p.sensor_period_s = kControlTick;
+  return p;
+}
+
+ControllerDef controllerDef(const SceneDef& def) {
+  ControllerDef c;
+  c.control_dt = kControlTick;
+  c.physics_dt = def.physics.step_s;
+  c.limits = def.limits;
+  return c;
+}
+
 Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
   SceneBodies b;
   auto robot = world.addRobot(s.arm, s.def.arm.mount.transform());

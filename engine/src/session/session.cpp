@@ -8,6 +8,7 @@
 #include "feedsim/arm_interface.hpp"
 #include "feedsim/number_text.hpp"
 #include "feedsim/profile.hpp"
+#include "feedsim/safety_monitor.hpp"
 #include "feedsim/sha256.hpp"
 #include "feedsim/trace.hpp"
 #include "lua/arm_bindings.hpp"
@@ -67,11 +68,9 @@ struct Session::Impl final : lua::FeedingHost {
   bool trace_failed = false;
   Eigen::Vector3d last_tip = Eigen::Vector3d::Zero();
   double speed = 0.0;
-  std::set<std::string> arm_links;            // the robot's links that are not utensils
+  std::optional<SafetyMonitor> monitor;
   std::set<std::tuple<std::string, std::string, std::string>> contact_states;
-  std::set<std::pair<std::string, std::string>> violating;  // pairs breaking a safety rule last tick
   std::vector<SafetyStop> safety_stops;
-  size_t contact_events_seen = 0;
   std::optional<FoodState> food;
   MealStats meal;
   int spoon_tip = -1;                          // link index of the spoon_tip frame
@@ -114,21 +113,6 @@ struct Session::Impl final : lua::FeedingHost {
     }
   }
 
-  // The safety rule `c` breaks, or "" (SceneDef::safety).
-  std::string brokenRule(const Contact& c) const {
-    const bool a_head = nameMatches("head", c.a), b_head = nameMatches("head", c.b);
-    if (a_head == b_head) return "";
-    const std::string& head = a_head ? c.a : c.b;
-    const std::string& other = a_head ? c.b : c.a;
-    const SafetyDef& f = scene.def.safety;
-    if (arm_links.count(other)) return "arm touches the head";
-    if (other == "spoon" || other == "pusher") {
-      if (head == "head/mouth") return c.force > f.mouth_force_n ? "utensil presses the mouth" : "";
-      return c.force > f.head_force_n ? "utensil presses the head" : "";
-    }
-    return "";
-  }
-
   static bool headIsA(const Contact& c) { return nameMatches("head", c.a); }
 
   // After a safety stop: back off kRetreat along `away` (unit, world) at kRetreatSpeed and hold
@@ -143,23 +127,15 @@ struct Session::Impl final : lua::FeedingHost {
     if (m && !controller->run({m.value()})) emit("retreat", "1 cm away from the user");
   }
 
-  // After a tick: which pairs touched in which state, and the safety monitor.
+  // After a tick: which pairs touched in which state, and the safety monitor's judgement of
+  // every physics step of the tick (each pair at its largest sensor-style force).
   void watchContacts() {
-    std::vector<Contact> seen = world->contacts();
-    const auto& ev = world->contactEvents();
-    for (; contact_events_seen < ev.size(); ++contact_events_seen)  // pairs that touched only inside the tick
-      if (ev[contact_events_seen].begin) seen.push_back(ev[contact_events_seen].contact);
-    std::set<std::pair<std::string, std::string>> now_violating;
-    for (const Contact& c : seen) {
-      contact_states.insert({c.a, c.b, state});
-      if (!scene.def.safety.enabled) continue;
-      const std::string rule = brokenRule(c);
-      if (rule.empty()) continue;
-      const auto key = std::make_pair(c.a, c.b);
-      now_violating.insert(key);
-      if (violating.count(key)) continue;  // already stopped for it
-      safety_stops.push_back({controller->time(), c.a, c.b, c.force, rule});
-      const std::string detail = rule + ": " + c.a + " / " + c.b + " (" + shortestNumber(c.force) + " N)";
+    const std::vector<Contact> peaks = world->takeContactPeaks();
+    for (const Contact& c : peaks) contact_states.insert({c.a, c.b, state});
+    for (const SafetyViolation& v : monitor->judge(peaks)) {
+      const Contact& c = v.contact;
+      safety_stops.push_back({controller->time(), c.a, c.b, c.force, v.rule});
+      const std::string detail = v.rule + ": " + c.a + " / " + c.b + " (" + shortestNumber(c.force) + " N)";
       emit("safety_stop", detail);
       controller->stop("safety stop: " + detail);
       controller->commandTwist({}, TwistFrame::World);
@@ -168,7 +144,6 @@ struct Session::Impl final : lua::FeedingHost {
       callMode("safety_stop", 1, [&](lua_State* L) { lua_pushstring(L, detail.c_str()); }, true);
       retreat(headIsA(c) ? Eigen::Vector3d(-c.normal) : c.normal);
     }
-    violating = std::move(now_violating);
   }
 
   // FeedingHost
@@ -242,17 +217,18 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   Impl& s = *impl;
   s.scene = scene;
   s.options = options;
-  s.world = std::make_unique<PhysicsWorld>();
+  s.world = std::make_unique<PhysicsWorld>(physicsDef(s.scene.def));
   s.world->trackContacts(true);
   auto bodies = populateWorld(s.scene, *s.world);
   if (!bodies) return bodies.error();
   s.bodies = bodies.value();
-  ControllerDef control;
-  control.limits = s.scene.def.limits;
-  s.controller = std::make_unique<ArmController>(*s.world, s.bodies.robot, s.scene.arm, s.scene.def.arm.mount.transform(), control);
+  s.controller = std::make_unique<ArmController>(*s.world, s.bodies.robot, s.scene.arm, s.scene.def.arm.mount.transform(),
+                                                 controllerDef(s.scene.def));
   s.arm = std::make_unique<SimArm>(*s.controller);
+  std::set<std::string> arm_links;  // the robot's links that are not utensils
   for (const Link& l : s.scene.arm.links)
-    if (l.name != "spoon" && l.name != "pusher") s.arm_links.insert(l.name);
+    if (l.name != "spoon" && l.name != "pusher") arm_links.insert(l.name);
+  s.monitor.emplace(s.scene.def.safety, std::move(arm_links));
   s.last_tip = s.controller->tipPose().translation();
   s.spoon_tip = s.scene.arm.linkIndex("spoon_tip");
   if (foodParticleCount(s.scene.def.food) > 0) {

@@ -1,0 +1,48 @@
+// Rigid proxies of robot links (private to engine/src/physics; docs/performance.md §4): a contact
+// group whose SphereDef names `proxy_links` touches those links only through a rigid body welded
+// to each (btMultiBodyFixedConstraint), so that each of its contacts is a row between two rigid
+// bodies instead of rows along the arm's multibody chain (~5 rows a contact point, each a
+// Jacobian over the 12-link chain). The link keeps its contacts with everything else, the weld
+// passes the food's load to the arm, and the arm still yields in a jam. The marks live in a
+// collision object's user index 3 (Bullet's default there is -1: neither):
+//   a proxy of group g: -(2 + g);   a link whose contacts with group g go through a proxy: bit g set.
+#pragma once
+
+#include <memory>
+
+#include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+namespace feedsim::physics {
+
+// The proxy's mass (kg): small beside the arm's, large beside a particle (0.2 g).
+constexpr double kProxyMass = 0.05;
+
+inline bool isProxy(const btCollisionObject* o) { return o->getUserIndex3() <= -2; }
+// The contact group a proxy serves (> 0), or 0 for other objects.
+inline int proxyGroup(const btCollisionObject* o) { return isProxy(o) ? -2 - o->getUserIndex3() : 0; }
+
+// Broadphase filtering for proxies, on top of the groups and masks: a proxy pairs only with
+// bodies of its group, and a proxied link never with them.
+struct ProxyFilter final : btOverlapFilterCallback {
+  bool needBroadphaseCollision(btBroadphaseProxy* a, btBroadphaseProxy* b) const override;
+};
+
+struct LinkProxy {
+  std::unique_ptr<btRigidBody> body;
+  std::unique_ptr<btMultiBodyFixedConstraint> weld;
+};
+
+// A proxy of `link` (its collision shape, friction and pose; no gravity; never sleeps) for
+// contact group `group`, welded to it at its centre of mass; marks the link as proxied for the
+// group. Add the body and the weld to the world yourself.
+LinkProxy makeLinkProxy(btMultiBodyLinkCollider& link, int group);
+
+// Puts the proxy where its link is, at rest (after joint positions were set, which zeroes the
+// joint velocities).
+void syncProxy(btRigidBody& proxy, const btMultiBodyLinkCollider& link);
+
+}  // namespace feedsim::physics
