@@ -78,7 +78,8 @@ Result<Json> invariance(const Options& o, double step, Json& out) {
       Job j;
       j.argv = {selfExecutable(), "run", (root / "tests" / "collisions" / (names[i] + ".lua")).string(), "--report", report(i, k), "--quiet",
                 "--set", "physics.step_s=" + shortestNumber(steps[k])};
-      for (const std::string& s : o.settings) j.argv.insert(j.argv.end(), {"--set", s});
+      for (const std::string& s : o.settings)  // the step is this figure's own (`step` has the setting's)
+        if (s.rfind("physics.step_s", 0) != 0) j.argv.insert(j.argv.end(), {"--set", s});
       j.log = report(i, k) + ".log";
       jobs.push_back(std::move(j));
     }

@@ -145,6 +145,11 @@ class PhysicsWorld {
   // its origin; returns its body id. (A flat floor as a cylinder: one cheap convex contact per
   // particle instead of a triangle-mesh query.)
   int addStaticCylinder(const std::string& name, double radius, double height, const Eigen::Isometry3d& T_world_body);
+  // Contacts with static body `body` become springs with dampers (soft tissue, a mat), each contact
+  // point pushing back stiffness * penetration + damping * approach speed (N/m, N s/m, > 0)
+  // instead of a rigid constraint: the force then follows the bodies' motion, not the solver's
+  // step (docs/report.md § Forces).
+  void setContactCompliance(int body, double stiffness, double damping);
   // Number of static bodies.
   int staticBodyCount() const;
   // Number of bodies (static and dynamic); body ids are 0 .. bodyCount()-1.

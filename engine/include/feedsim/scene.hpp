@@ -32,9 +32,16 @@ struct ArmDef {
   std::vector<double> home;                        // joint positions at start (rad), size nq; empty = zeros
 };
 
+// A static body's contact compliance (PhysicsWorld::setContactCompliance), per contact point.
+struct ComplianceDef {
+  double stiffness = 0.0;  // N/m; 0 = rigid
+  double damping = 0.0;    // N s/m
+};
+
 struct TableDef {
   Eigen::Vector3d size{0.8, 1.2, 0.03};  // full extents (m): depth along x, width along y, thickness
   PoseDef top;                           // pose of the centre of the top surface
+  ComplianceDef contact{5.0e4, 300.0};   // a table mat: ~1 mm under a 70 N push on two points
 };
 
 struct PlateSceneDef {
@@ -47,6 +54,7 @@ struct HeadDef {
   std::string mesh = "assets/head/head.obj";  // regions "head", "face", "mouth"
   PoseDef pose;                               // head frame: head centre, +x where the face looks
   PoseDef mouth{Eigen::Vector3d(0.095, 0.0, -0.045), Eigen::Vector3d::Zero()};  // mouth frame in the head frame (+x out of the mouth); default: assets/head/head.obj's lips
+  ComplianceDef contact{1000.0, 30.0};        // soft tissue of the face and lips (docs/conventions.md §9)
 };
 
 // How the user works the three buttons, and the thresholds of the feeding mode (paper Section IV).

@@ -753,4 +753,10 @@ Wrench PhysicsWorld::sensedWrench(int robot) const {
 
 std::vector<Contact> PhysicsWorld::takeContactPeaks() { return impl_->tracker.takePeaks(); }
 
+void PhysicsWorld::setContactCompliance(int body, double stiffness, double damping) {
+  // Bullet combines the two sides' stiffness in series (the rigid side's is huge) and adds the
+  // dampings; the solver turns them into the contact rows' ERP and CFM.
+  impl_->bodies[static_cast<size_t>(body)]->setContactStiffnessAndDamping(stiffness, damping);
+}
+
 }  // namespace feedsim

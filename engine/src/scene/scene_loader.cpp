@@ -36,6 +36,15 @@ std::string defaultScenePath() { return (fs::path(FEEDSIM_SOURCE_DIR) / "assets/
 
 namespace {
 
+// contact_stiffness (N/m, >= 0; 0 = rigid) and contact_damping (N s/m, >= 0) of a static body.
+Status readCompliance(TableReader& t, ComplianceDef& c) {
+  if (Status s = t.number("contact_stiffness", c.stiffness)) return s;
+  if (!(c.stiffness >= 0.0 && c.stiffness <= 1e7)) return t.invalid("contact_stiffness", "must be in [0, 1e7] (N/m; 0 = rigid)");
+  if (Status s = t.number("contact_damping", c.damping)) return s;
+  if (!(c.damping >= 0.0 && c.damping <= 1e5)) return t.invalid("contact_damping", "must be in [0, 1e5] (N s/m)");
+  return std::nullopt;
+}
+
 Status readPose(TableReader& t, const char* key, PoseDef& pose) {
   return t.table(key, [&](TableReader& p) -> Status {
     if (Status s = p.vec3("xyz", pose.xyz)) return s;
@@ -57,6 +66,7 @@ Status readScene(TableReader& t, SceneDef& s) {
   if (Status e = t.table("table", [&](TableReader& a) -> Status {
         if (Status e2 = a.vec3("size", s.table.size)) return e2;
         if (!(s.table.size.minCoeff() > 0.0)) return a.invalid("size", "must be > 0 in x, y and z");
+        if (Status e2 = readCompliance(a, s.table.contact)) return e2;
         return readPose(a, "top", s.table.top);
       }))
     return e;
@@ -147,6 +157,7 @@ Status readScene(TableReader& t, SceneDef& s) {
     return e;
   if (Status e = t.table("head", [&](TableReader& a) -> Status {
         if (Status e2 = a.string("mesh", s.head.mesh)) return e2;
+        if (Status e2 = readCompliance(a, s.head.contact)) return e2;
         if (Status e2 = readPose(a, "pose", s.head.pose)) return e2;
         return readPose(a, "mouth", s.head.mouth);
       }))

@@ -64,6 +64,7 @@ Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
   Eigen::Isometry3d T_table = s.def.table.top.transform();
   T_table.translate(Eigen::Vector3d(0, 0, -s.def.table.size.z() / 2));  // box centre below the top surface
   b.table = world.addStaticBox("table", s.def.table.size, T_table);
+  if (s.def.table.contact.stiffness > 0) world.setContactCompliance(b.table, s.def.table.contact.stiffness, s.def.table.contact.damping);
   const Eigen::Isometry3d T_plate = s.def.plate.pose.transform();
   if (s.def.plate.mesh.empty()) {  // generated: the flat floor as a cylinder, the wall and rim as a mesh
     std::vector<geom::TriMesh> rest;
@@ -77,6 +78,7 @@ Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
     b.plate = world.addStaticMesh("plate", s.plate_regions, T_plate);
   }
   b.head = world.addStaticMesh("head", s.head_regions, s.def.head.pose.transform());
+  if (s.def.head.contact.stiffness > 0) world.setContactCompliance(b.head, s.def.head.contact.stiffness, s.def.head.contact.damping);
   return b;
 }
 
