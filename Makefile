@@ -3,7 +3,7 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: setup configure build demo test asan clean assets goldens screenshots
+.PHONY: setup configure build demo test asan fuzz fuzz-smoke clean assets goldens screenshots
 
 setup:
 	@tools/setup.sh
@@ -36,6 +36,32 @@ asan: setup
 	@$(MAKE) --no-print-directory build BUILD=build-asan CMAKE_FLAGS="-DFEEDSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
 	@cd build-asan && ctest --output-on-failure -j $(JOBS)
 
+# libFuzzer targets (clang, ASan + UBSan) in build-fuzz/, each run for FUZZ_TIME seconds from its
+# seed corpus (tests/fuzz/corpus/TARGET/ and the project's own URDFs, scenes and scripts; new
+# inputs kept in build-fuzz/corpus/TARGET/); a crash
+# stops it and leaves build-fuzz/crash-TARGET-*: copy it into tests/fuzz/regressions/TARGET/,
+# where fuzz_regressions_test replays it (docs/reliability.md).
+FUZZ_TIME ?= 600
+FUZZ_TARGETS ?= urdf scene keys lua
+fuzz:
+	@command -v clang++ >/dev/null || { echo "make fuzz: needs clang and libclang-rt-14-dev (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
+	@test -f build-fuzz/CMakeCache.txt || cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DFEEDSIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@cmake --build build-fuzz -j $(JOBS)
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p build-fuzz/corpus/$$t; \
+	  case $$t in urdf) seeds=assets/jaco;; scene) seeds=assets/scenes;; lua) seeds="scripts/scenarios scripts/feeding";; *) seeds=;; esac; \
+	  echo "fuzz_$$t: $(FUZZ_TIME) s"; \
+	  build-fuzz/bin/fuzz_$$t -max_total_time=$(FUZZ_TIME) -timeout=10 -max_len=65536 -rss_limit_mb=2048 \
+	    -artifact_prefix=build-fuzz/crash-$$t- build-fuzz/corpus/$$t tests/fuzz/corpus/$$t $$seeds \
+	    2>build-fuzz/fuzz_$$t.log || \
+	    { tail -40 build-fuzz/fuzz_$$t.log; exit 1; }; \
+	  grep -E "^(#[0-9]+|Done)" build-fuzz/fuzz_$$t.log | tail -1; \
+	done
+
+# Each fuzz target for 60 s.
+fuzz-smoke:
+	@$(MAKE) --no-print-directory fuzz FUZZ_TIME=60
+
 # Regenerate the generated assets (URDF, meshes, plates) into assets/.
 assets: build
 	@$(BUILD)/bin/feedsim-assetgen assets
@@ -62,4 +88,4 @@ screenshots: build
 	done
 
 clean:
-	rm -rf $(BUILD) build-asan
+	rm -rf $(BUILD) build-asan build-fuzz

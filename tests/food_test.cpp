@@ -30,6 +30,16 @@ TEST(FoodModel, ThePapersOneAndAHalfCupsAre1857Particles) {
   EXPECT_EQ(foodParticleCount(none), 0);
 }
 
+TEST(FoodModel, TheParticleCountIsLimited) {
+  FoodDef d;
+  d.volume_ml = 5000;
+  d.diameter = 0.002;  // both in range, but 1.1 million particles
+  ASSERT_TRUE(validate(d));
+  EXPECT_EQ(validate(d)->message.rfind("food: ", 0), 0u) << validate(d)->message;
+  EXPECT_NE(validate(d)->message.find("particles (volume_ml 5000, diameter 0.002) are over the limit of 20000"), std::string::npos)
+      << validate(d)->message;
+}
+
 TEST(FoodModel, ValidateNamesTheField) {
   FoodDef d;
   d.diameter = 0;

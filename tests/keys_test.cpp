@@ -207,4 +207,16 @@ TEST(Keys, LoadsFilesAndNamesThePath) {
   EXPECT_EQ(folder.error().message, dir + ": cannot read key log");
 }
 
+TEST(Keys, AHugeKeyNameIsCutWithoutASuggestion) {
+  const std::string name(100'000'000 / 1600, 'x');  // 62,500 bytes: under the line limit
+  EXPECT_EQ(errorOf("0 " + name + " down\n"), "lunch.keys:1: unknown key '" + std::string(32, 'x') + "...' (62500 characters)");
+  EXPECT_EQ(errorOf("0 eatt down\n"), "lunch.keys:1: unknown key 'eatt' (did you mean 'eat'?)");
+}
+
+TEST(Keys, LinesOverTheLimitAreRefused) {
+  const std::string huge(100'000'000, 'k');  // the 100 MB key name of issue 18
+  EXPECT_EQ(errorOf("# feedsim keys\n0 " + huge + " down\n"),
+            "lunch.keys:2: line of 100000007 bytes is over the limit of 65536 bytes");
+}
+
 }  // namespace

@@ -290,5 +290,75 @@ TEST_F(Sandbox, DefaultsSuitScenes) {
   EXPECT_STREQ(lua_tostring(lua.L(), -1), "part");
 }
 
+// Hangs the instruction hook cannot see (issue 18): one C call, finalizers, message handlers.
+TEST_F(Sandbox, PatternsThatCouldBacktrackForHoursAreRefusedBeforeTheyRun) {
+  const std::string subject = "local s = ('a'):rep(20000)\n";
+  expectError(subject + "return s:match('.-.-.-.-.-b')",
+              at("x.lua:2: string.match: the pattern '.-.-.-.-.-b' on a subject of 20000 bytes could take more than 10000000000 steps"));
+  expectError(subject + "return s:find('a*a*a*b')", at("x.lua:2: string.find: the pattern"));
+  expectError(subject + "return s:gsub('a-a-a-b', '')", at("x.lua:2: string.gsub: the pattern"));
+  expectError(subject + "for x in s:gmatch('a-a-a-b') do end return true", at("x.lua:2: string.gmatch: the pattern"));
+  // plain finds, patterns without repetitions and short subjects are untouched
+  expectTrue(subject + "return s:find('.-.-.-b', 1, true) == nil and s:find('aa') == 1 and s:match('^(a)a') == 'a'"
+                       " and ('key = value'):match('^%s*(%w+)%s*=%s*(.-)%s*$') == 'key'"
+                       " and select(2, s:gsub('a', 'b')) == 20000");
+}
+
+TEST_F(Sandbox, StringRepIsBoundedByTheMemoryLimitAndFastWhenEmpty) {
+  expectTrue("return ('').rep('', 1e18) == '' and ('ab'):rep(3, ',') == 'ab,ab,ab'");
+  expectError("return ('x'):rep(2^32)",
+              at("x.lua:1: string.rep: a result of 4294967296 bytes is over the Lua memory limit of 268435456 bytes"));
+}
+
+TEST_F(Sandbox, FinalizersAreRefused) {
+  expectError("\nsetmetatable({}, { __gc = function() while true do end end })",
+              at("x.lua:2: setmetatable: __gc finalizers are not available in the sandbox"));
+  expectTrue("local mt = { __index = function() return 1 end }\nreturn setmetatable({}, mt).x == 1");
+}
+
+TEST_F(Sandbox, ALoopingMessageHandlerEndsWithTheBudget) {
+  SandboxOptions o = options();
+  o.instruction_budget = 100000;
+  expectError("return xpcall(error, function() while true do end end)", "instruction budget of 100000 exceeded", o);
+  expectError("return xpcall(function() while true do end end, function() while true do end end)",
+              "instruction budget of 100000 exceeded", o);
+  // a handler still sees ordinary errors, and xpcall's function may yield
+  expectTrue("local ok, e = xpcall(error, function(m) return 'handled: ' .. m end, 'oops')\n"
+             "local co = coroutine.wrap(function() return xpcall(function() coroutine.yield(1) return 2 end, print) end)\n"
+             "return not ok and e == 'handled: oops' and co() == 1 and select(2, co()) == 2", o);
+}
+
+TEST_F(Sandbox, TheWallClockLimitStopsSlowCalls) {
+  SandboxOptions o = options();
+  o.instruction_budget = 0;
+  o.call_seconds = 0.2;
+  expectError("local s = ('x'):rep(1 << 20)\nwhile true do local t = s:upper() end",
+              at("x.lua:2: wall-clock limit of 0.2 s per call exceeded (a slow script?)"), o);
+}
+
+TEST_F(Sandbox, TheMemoryLimitStopsAScriptWithItsPlace) {
+  SandboxOptions o = options();
+  o.memory_limit = std::size_t{16} << 20;
+  LuaState lua(o);
+  const Status s = run(lua, "local t = {}\nfor i = 1, 1e8 do t[i] = ('x'):rep(64) .. i end");
+  ASSERT_TRUE(s.has_value());
+  EXPECT_NE(s->message.find("Lua memory limit of 16 MB exceeded (not enough memory)"), std::string::npos) << s->message;
+  // a coroutine's error has the traceback that gives the place
+  LuaState lua2(o);
+  const Status c = run(lua2, "local co = coroutine.create(function()\n  local t = {}\n  for i = 1, 1e8 do t[i] = {} end\nend)\n"
+                             "local ok, e = coroutine.resume(co)\nreturn ok or e");
+  ASSERT_FALSE(c.has_value()) << c->message;
+  EXPECT_STREQ(lua_tostring(lua2.L(), -1), "not enough memory");  // what the script sees is Lua's own
+  EXPECT_LT(lua_gc(lua2.L(), LUA_GCCOUNT), 17 * 1024);
+}
+
+TEST_F(Sandbox, ErrorObjectsThatAreNotStringsCarryThePlace) {
+  expectError("local x = 1\nerror({ code = 1 })", at("x.lua:2: (error object is a table value)"));
+  expectError("local x = 1\nerror(setmetatable({}, { __tostring = function() error('broken') end }))",
+              at("x.lua:2: (error object is a table value)"));
+  expectError("error(setmetatable({}, { __tostring = function() return 'my error' end }))", "my error");
+}
+
+
 }  // namespace
 }  // namespace feedsim::lua

@@ -181,5 +181,31 @@ TEST(Assets, GeneratedAssetsAreUpToDate) {
   EXPECT_GE(files, 16);
 }
 
+// A scene whose static bodies cut into the arm in its home pose is refused before a run (it would
+// run with safety stops and huge forces).
+TEST(HomeClearance, StaticBodiesOverlappingTheArmAreRefusedAtLoad) {
+  const SceneDef good = loadSceneFile(defaultScenePath()).value();
+  ASSERT_TRUE(compileScene(good));
+  EXPECT_FALSE(checkHomeClearance(compileScene(good).value()));
+  SceneDef d = good;
+  d.head.pose.xyz = d.arm.mount.xyz + Eigen::Vector3d(0, 0, 0.05);  // the head in the arm's base
+  Status s = checkHomeClearance(compileScene(d).value());
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->message.find("default.lua: head overlaps the arm's link 'j2n6s300_link_"), std::string::npos) << s->message;
+  EXPECT_NE(s->message.find("in the home pose"), std::string::npos);
+  d = good;
+  d.table.top.xyz = d.arm.mount.xyz + Eigen::Vector3d(0, 0, 0.2);  // a thin table top through the arm
+  d.table.size = Eigen::Vector3d(2, 2, 0.03);
+  s = checkHomeClearance(compileScene(d).value());
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->message.find("table overlaps the arm's link"), std::string::npos) << s->message;
+  // a run refuses it before its session starts
+  const std::string dir = test::tempDir();
+  const std::string scene = test::writeFile(dir + "/s.lua", "return { arm = { mount = { xyz = { 0.25, -0.5, 0.72 } } }, head = { pose = { xyz = { 0.25, -0.5, 0.77 } } } }\n");
+  const auto r = test::run("feedsim", "replay " + test::writeFile(dir + "/k.keys", "0 eat down\n") + " --quiet --scene " + scene);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("s.lua: head overlaps the arm's link"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace feedsim

@@ -5,6 +5,7 @@
 // are checked with messages naming the file, line or field.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <regex>
 
 #include "feedsim/golden.hpp"
@@ -39,10 +40,10 @@ std::string profileFile(const std::string& dir) {
   return path;
 }
 
-// A one-bite scenario from a profile; the wait at the mouth is random (seeded).
+// A one-bite scenario from a profile in its folder; the wait at the mouth is random (seeded).
 std::string oneBite(const std::string& dir, const std::string& profile) {
   return test::writeFile(dir + "/bite.lua",
-                         "set_scene('user.profile', '" + profile + "')\n"
+                         "set_scene('user.profile', '" + std::filesystem::path(profile).filename().string() + "')\n"
                          "for _, name in ipairs({'to_plate', 'scoop', 'to_mouth'}) do\n"
                          "  local e = step('eat')\n"
                          "  assert(e.kind == 'end' and e.detail == name, e.kind .. ' ' .. e.detail)\n"
@@ -151,7 +152,7 @@ TEST(Run, SameSeedSameTraceAndReplayOfItsKeyLogToo) {
   EXPECT_EQ(test::readFile(dir + "/c.csv"), test::readFile(dir + "/a.csv"));
   auto big = test::run("feedsim", "run " + script + " --seed 99999999999 --quiet");
   EXPECT_EQ(big.exit_code, 1);
-  EXPECT_NE(big.err.find("seed 99999999999 is too large (at most 2147483647)"), std::string::npos) << big.err;
+  EXPECT_NE(big.err.find("--seed: 99999999999 is too large (at most 2147483647)"), std::string::npos) << big.err;
   // another seed: another random wait, another trace
   auto d = test::run("feedsim", "run " + script + " --seed 8 --quiet --report " + dir + "/d.json");
   ASSERT_EQ(d.exit_code, 0) << d.err;
@@ -253,7 +254,7 @@ TEST(Run, TheProfileKeepsTheMouthForTheNextSession) {
   const std::string dir = test::tempDir();
   const std::string profile = dir + "/new.profile";
   const std::string first = test::writeFile(dir + "/first.lua",
-                                            "set_scene('user.profile', '" + profile + "')\n"
+                                            "set_scene('user.profile', 'new.profile')\n"
                                             "local user = require('session.user')\n"
                                             "user.record_mouth()\n"
                                             "assert(recorded().mouth)\n");
@@ -277,7 +278,7 @@ TEST(Run, TheProfileKeepsTheMouthForTheNextSession) {
   EXPECT_FALSE(saved->plate_centre);
   // next time: the mouth is known from the start; recording the plate is enough to eat
   const std::string second = test::writeFile(dir + "/second.lua",
-                                             "set_scene('user.profile', '" + profile + "')\n"
+                                             "set_scene('user.profile', 'new.profile')\n"
                                              "local user = require('session.user')\n"
                                              "assert(recorded().mouth, 'mouth from the profile')\n"
                                              "assert(events()[1].kind == 'profile', events()[1].kind)\n"

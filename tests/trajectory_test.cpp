@@ -396,7 +396,9 @@ TEST(Validate, ScoopMessagesNameTheField) {
 TEST(Validate, RegroupMessagesNameTheField) {
   RegroupDef d;
   d.radius = 0.0;
-  EXPECT_EQ(message(validate(d)), "regroup.radius must be > 0 (got 0)");
+  EXPECT_EQ(message(validate(d)), "regroup.radius must be in (0, 1] m (got 0)");
+  d.radius = 1e308;  // was a "-nan mm" error from the planner
+  EXPECT_EQ(message(validate(d)), "regroup.radius must be in (0, 1] m (got 1e+308)");
   d = {};
   d.speed = 0.3;
   EXPECT_EQ(message(validate(d)), "regroup.speed must be in (0, 0.20] m/s (got 0.3)");

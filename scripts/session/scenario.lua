@@ -44,10 +44,18 @@ local function tick()
   coroutine.yield()
 end
 
+-- A duration argument of `fn`: a finite number >= 0, else an error at the line that called `fn`.
+local function seconds_arg(fn, v)
+  if type(v) ~= "number" or v ~= v or v < 0 or v == math.huge then
+    error(fn .. ": seconds must be a finite number >= 0 (got " .. tostring(v) .. ")", 3)
+  end
+  return v
+end
+
 -- wait(seconds): lets `seconds` of simulated time pass (rounded up to whole ticks).
 global("wait", function(seconds)
   ensure()
-  local t_end = sim_now() + seconds - 1e-9
+  local t_end = sim_now() + seconds_arg("wait", seconds) - 1e-9
   while sim_now() < t_end do tick() end
 end)
 
@@ -110,6 +118,7 @@ end)
 
 -- press(key, seconds = 0.1): down, `seconds` of holding, up.
 global("press", function(key, seconds)
+  seconds = seconds_arg("press", default(seconds, 0.1))
   ensure()
   if not sim_key(key, true) then error("press: '" .. key .. "' is already down", 2) end
   _G.wait(default(seconds, 0.1))

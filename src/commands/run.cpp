@@ -1,6 +1,12 @@
 // feedsim run SCENARIO.lua / feedsim replay FILE.keys: headless feeding sessions, with a report
 // (JSON), a trace (CSV), a key log (.keys) and a printed summary.
+#include <charconv>
+#include <cmath>
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <limits>
 #include <unistd.h>
 #include <fstream>
 #include <iostream>
@@ -8,8 +14,10 @@
 
 #include "cli/common.hpp"
 #include "cli/json.hpp"
+#include "cli/outputs.hpp"
 #include "commands/commands.hpp"
 #include "commands/run_options.hpp"
+#include "feedsim/atomic_file.hpp"
 #include "feedsim/golden.hpp"
 #include "feedsim/keys.hpp"
 #include "feedsim/number_text.hpp"
@@ -53,7 +61,21 @@ const CommandSpec kReplaySpec{"replay", "FILE.keys [options]",
 
 Json vecJson(const Eigen::Vector3d& v) { return Json::numbers(v.data(), v.data() + 3); }
 
-Json reportJson(const RunResult& r) {
+// The files a run writes (cli/outputs.hpp).
+const std::vector<OutputSpec> kOutputs = {{"report", "the report"},
+                                          {"trace", "the trace"},
+                                          {"keys-out", "the key log"},
+                                          {"contacts", "the contact events"},
+                                          {"write-golden", "the golden file"}};
+
+// The trace is written by the session as it runs: into a hidden file beside the target, renamed
+// over it when the run ends.
+std::string traceTemporary(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + "." + std::to_string(::getpid()) + ".trace.tmp")).string();
+}
+
+Json reportJson(const RunResult& r, bool interrupted) {
   Json events = Json::array();
   for (const SessionEvent& e : r.events)
     events.push(Json::object().set("t", e.t).set("kind", e.kind).set("detail", e.detail));
@@ -108,6 +130,7 @@ Json reportJson(const RunResult& r) {
       .set("seed", static_cast<double>(r.seed))
       .set("settings", settings)
       .set("ok", r.ok())
+      .set("interrupted", interrupted)
       .set("sim_time_s", r.sim_time)
       .set("wall_time_s", r.wall_time)
       .set("steps", r.steps)
@@ -177,11 +200,7 @@ void printSummary(const char* cmd, const RunResult& r) {
 }
 
 Status writeText(const std::string& path, const std::string& text, const char* what) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) return fail(path, std::string("cannot write ") + what);
-  return std::nullopt;
+  return writeFileAtomically(path, text, what);
 }
 
 // Whether runOptions() turned the progress line on (it ends without a newline on a terminal).
@@ -192,6 +211,16 @@ bool progressShown(const ParsedArgs& args) {
 // Writes the outputs, prints the summary and the errors; the exit code. A golden mismatch is an
 // error of the run (it lands in the report).
 int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
+  const int sig = interruptSignal();
+  if (sig)
+    r.errors.push_back(std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + " after " +
+                       shortestNumber(std::round(r.sim_time * 100) / 100) + " s of simulated time (the outputs hold the run so far)");
+  if (args.has("trace")) {  // none when the run failed before its first tick
+    std::error_code ec;
+    const std::string tmp = traceTemporary(args.get("trace"));
+    if (std::filesystem::exists(tmp, ec) && std::rename(tmp.c_str(), args.get("trace").c_str()) != 0)
+      r.errors.push_back(args.get("trace") + ": cannot write the trace");
+  }
   if (args.has("golden")) {
     auto golden = loadGoldenFile(args.get("golden"));
     if (!golden) {
@@ -205,12 +234,12 @@ int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
       }
     }
   }
-  int code = r.ok() ? kExitOk : kExitFailure;
+  int code = sig ? 128 + sig : r.ok() ? kExitOk : kExitFailure;
   if (args.has("write-golden"))
     if (Status s = writeText(args.get("write-golden"), formatGolden(r.contacts, r.safety_stops, r.source), "the golden file"))
-      code = reportError(s->message);
+      code = std::max(code, reportError(s->message));
   if (args.has("report"))
-    if (Status s = writeText(args.get("report"), reportJson(r).dump(2) + "\n", "the report")) code = reportError(s->message);
+    if (Status s = writeText(args.get("report"), reportJson(r, sig != 0).dump(2) + "\n", "the report")) code = std::max(code, reportError(s->message));
   if (args.has("contacts")) {
     std::string csv = "t,event,a,b,x,y,z,nx,ny,nz,depth_m,force_n\n";
     for (const ContactEvent& e : r.contact_events) {
@@ -220,14 +249,26 @@ int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
         csv += "," + shortestNumber(v);
       csv += "\n";
     }
-    if (Status s = writeText(args.get("contacts"), csv, "the contact events")) code = reportError(s->message);
+    if (Status s = writeText(args.get("contacts"), csv, "the contact events")) code = std::max(code, reportError(s->message));
   }
   if (args.has("keys-out"))
-    if (Status s = writeText(args.get("keys-out"), formatKeys(r.keys), "the key log")) code = reportError(s->message);
+    if (Status s = writeText(args.get("keys-out"), formatKeys(r.keys), "the key log")) code = std::max(code, reportError(s->message));
   if (progressShown(args)) std::printf("\n");
   if (!args.has("quiet")) printSummary(cmd, r);
   for (const auto& e : r.errors) reportError(e);
   return code;
+}
+
+// Before the simulation: the outputs checked and cleared, the trace sent to its temporary, and
+// SIGINT/SIGTERM ending the run at the next tick.
+Status startRun(const ParsedArgs& args, const char* input, RunOptions& options) {
+  if (Status s = prepareOutputs(args, kOutputs, {{args.positional[0], input}, {args.get("golden"), "--golden"},
+                                                 {args.get("scene"), "--scene"}}))
+    return s;
+  if (args.has("trace")) options.trace_path = traceTemporary(args.get("trace"));
+  noteInterrupts();
+  options.after_tick = [](const Session&) { return interruptSignal() == 0; };
+  return std::nullopt;
 }
 
 }  // namespace
@@ -239,9 +280,13 @@ Result<RunOptions> runOptions(const ParsedArgs& args) {
   o.allow_io = args.has("allow-io");
   if (args.has("seed")) {
     const std::string text = args.get("seed");
-    char* end = nullptr;
-    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || text[0] == '-') return Error{"--seed: expected a non-negative integer (got '" + text + "')"};
+    std::uint64_t v = 0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (text.empty() || r.ptr != text.data() + text.size() || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range))
+      return Error{"--seed: expected a non-negative integer (got '" + text + "')"};
+    constexpr std::uint64_t kMaxSeed = std::numeric_limits<int>::max();
+    if (r.ec == std::errc::result_out_of_range || v > kMaxSeed)
+      return Error{"--seed: " + text + " is too large (at most " + std::to_string(kMaxSeed) + ")"};
     o.seed = v;
   }
   const bool tty = isatty(fileno(stdout)) != 0;
@@ -273,6 +318,7 @@ int cmdRun(int argc, const char* const* argv, int first) {
   if (!parseOrExit(kRunSpec, argc, argv, first, args, code)) return code;
   auto options = runOptions(args);
   if (!options) return reportError(options.error().message);
+  if (Status s = startRun(args, "the scenario", options.value())) return reportError(s->message);
   return finish("run", runScenario(args.positional[0], options.value()), args);
 }
 
@@ -284,6 +330,7 @@ int cmdReplay(int argc, const char* const* argv, int first) {
   if (!options) return reportError(options.error().message);
   auto log = loadKeysFile(args.positional[0]);
   if (!log) return reportError(log.error().message);
+  if (Status s = startRun(args, "the key log", options.value())) return reportError(s->message);
   return finish("replay", replayKeys(log.value(), args.positional[0], options.value()), args);
 }
 

@@ -27,7 +27,10 @@ struct FoodDef {
   double mouth_reach = 0.07;        // m: food on the spoon this near the mouth is taken (delivered)
 };
 
-// Checks every field; the message names it ("food.diameter must be > 0 (got 0)").
+// Most particles a scene's food may have (the default meal has 1,857).
+inline constexpr int kMaxFoodParticles = 20000;
+// Checks every field and at most kMaxFoodParticles particles; the message names the field
+// ("food.diameter must be > 0 (got 0)").
 Status validate(const FoodDef& def, const std::string& prefix = "food");
 // Volume of food one particle stands for (m^3).
 double foodParticleVolume(const FoodDef& def);

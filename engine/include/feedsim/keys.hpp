@@ -83,6 +83,9 @@ struct KeyLog {
   }
 };
 
+// Longest line a key log may have (bytes, the newline not counted): longer lines are errors.
+inline constexpr std::size_t kMaxKeyLineBytes = 64 * 1024;
+
 // Parses .keys text; `source` names it in errors ("source:LINE: message").
 Result<KeyLog> parseKeys(const std::string& text, const std::string& source);
 // Reads and parses a .keys file; a missing/unreadable file is "PATH: cannot read key log".

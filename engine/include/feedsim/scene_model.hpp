@@ -26,6 +26,12 @@ struct SceneModel {
 // arm.home has one value per actuated joint inside the joint limits.
 Result<SceneModel> compileScene(const SceneDef& def);
 
+// The head, the plate and the table do not overlap the arm's collision shapes' boxes (shrunk by
+// 2 mm) in the home pose. Error: "scene.lua: head overlaps the arm's link 'L' in the home pose
+// (at x, y, z m); move the head or the arm's mount". Runs (feedsim run, replay) check it before
+// their session starts.
+Status checkHomeClearance(const SceneModel& scene);
+
 // Ids of the bodies populateWorld() created.
 struct SceneBodies {
   int robot = -1;                 // PhysicsWorld robot id

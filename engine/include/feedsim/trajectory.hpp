@@ -94,7 +94,7 @@ ToolCurve scoopCurve(const ScoopDef& d = {});
 
 // Eqs. (10)-(11): regrouping along the inner edge of half a plate.
 struct RegroupDef {
-  double radius = 0.105;   // plate inner radius R (m), > 0
+  double radius = 0.105;   // plate inner radius R (m), in (0, 1]
   double speed = 0.05;     // tip speed v along the edge (m/s), in (0, 0.20]
   int direction = +1;      // +1: counter-clockwise seen from above, -1: clockwise (regroupDirection() maps the user's left/right)
 };

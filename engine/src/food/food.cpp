@@ -36,6 +36,9 @@ Status validate(const FoodDef& d, const std::string& p) {
   if (!(d.cohesion >= 0.0 && d.cohesion <= 20.0)) return bad("cohesion", "in [0, 20] particle weights", d.cohesion);
   if (!(d.spread > 0.0 && d.spread <= 1.0)) return bad("spread", "in (0, 1]", d.spread);
   if (!(d.mouth_reach > 0.0)) return bad("mouth_reach", "> 0 (m)", d.mouth_reach);
+  if (foodParticleCount(d) > kMaxFoodParticles)
+    return Error{p + ": " + std::to_string(foodParticleCount(d)) + " particles (volume_ml " + shortestNumber(d.volume_ml) +
+                 ", diameter " + shortestNumber(d.diameter) + ") are over the limit of " + std::to_string(kMaxFoodParticles)};
   return std::nullopt;
 }
 

@@ -58,8 +58,13 @@ int editDistance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
-// "unknown key 'eta'" plus " (did you mean 'eat'?)" when a key is within edit distance 2.
+// "unknown key 'eta'" plus " (did you mean 'eat'?)" when a key is within edit distance 2 (names
+// of up to kMaxSuggestedName characters; a longer one is shown cut, without a suggestion).
 std::string unknownKey(std::string_view name) {
+  constexpr std::size_t kMaxSuggestedName = 32;
+  if (name.size() > kMaxSuggestedName)
+    return "unknown key '" + std::string(name.substr(0, kMaxSuggestedName)) + "...' (" + std::to_string(name.size()) +
+           " characters)";
   std::string msg = "unknown key '" + std::string(name) + "'";
   int best = 3;
   const char* suggestion = nullptr;
@@ -161,6 +166,9 @@ Result<KeyLog> parseKeys(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::string raw;
   for (int line = 1; std::getline(in, raw); ++line) {
+    if (raw.size() > kMaxKeyLineBytes)
+      return fail(source, line, "line of " + std::to_string(raw.size()) + " bytes is over the limit of " +
+                                    std::to_string(kMaxKeyLineBytes) + " bytes");
     std::string_view s(raw);
     const std::size_t hash = s.find('#');
     if (log.events.empty() && hash != std::string_view::npos && trim(s.substr(0, hash)).empty()) {

@@ -2,6 +2,7 @@
 #include "feedsim/mesh_io.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -75,6 +76,22 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], T, separate, out);
 }
 
+// What assimp's post-processing takes for granted: faces index existing vertices, which are finite.
+Status checkRaw(const aiScene& scene, const std::string& path) {
+  for (unsigned k = 0; k < scene.mNumMeshes; ++k) {
+    const aiMesh& m = *scene.mMeshes[k];
+    for (unsigned v = 0; v < m.mNumVertices; ++v)
+      if (!std::isfinite(m.mVertices[v].x) || !std::isfinite(m.mVertices[v].y) || !std::isfinite(m.mVertices[v].z))
+        return fail(path, "vertex " + std::to_string(v) + " is not finite");
+    for (unsigned f = 0; f < m.mNumFaces; ++f)
+      for (unsigned i = 0; i < m.mFaces[f].mNumIndices; ++i)
+        if (m.mFaces[f].mIndices[i] >= m.mNumVertices)
+          return fail(path, "face " + std::to_string(f) + " uses vertex " + std::to_string(m.mFaces[f].mIndices[i]) +
+                                " of " + std::to_string(m.mNumVertices));
+  }
+  return std::nullopt;
+}
+
 // assimp's OBJ reader allocates and zeroes a 16 MB read buffer for every file, whatever its size
 // (IOStreamBuffer). From glibc's default mmap threshold up, each one is fresh pages from the
 // kernel, ~100 ms of page faults on this machine (docs/performance.md §5). Served from the heap
@@ -96,7 +113,12 @@ Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) 
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_SortByPType | aiProcess_FindDegenerates;
-  const aiScene* scene = importer.ReadFile(path, flags);
+  // Read bare, checked, then post-processed: assimp's steps trust the indices they are given.
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (!scene || !scene->mRootNode)
+    return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
+  if (Status s = checkRaw(*scene, path)) return *s;
+  scene = importer.ApplyPostProcessing(flags);
   if (!scene || !scene->mRootNode)
     return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
   std::vector<geom::TriMesh> out;

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "feedsim/profile.hpp"
+
+#include "feedsim/atomic_file.hpp"
 #include "feedsim/rpy.hpp"
 #include "core/text.hpp"
 #include "feedsim/number_text.hpp"
@@ -166,25 +168,7 @@ Result<std::string> formatProfile(const UserProfile& profile, const std::string&
 Status saveProfile(const std::string& path, const UserProfile& profile) {
   auto formatted = formatProfile(profile, path);
   if (!formatted) return formatted.error();
-  const std::string& text = formatted.value();
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return fail(path, "cannot write profile");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      return fail(path, "cannot write profile");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return fail(path, "cannot write profile");
-  }
+  if (Status s = writeFileAtomically(path, formatted.value(), "profile")) return fail(path, "cannot write profile");
   return std::nullopt;
 }
 

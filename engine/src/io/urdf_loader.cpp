@@ -9,6 +9,9 @@
 #include <map>
 #include <sstream>
 
+#include "feedsim/number_text.hpp"
+#include "io/xml_scan.hpp"
+
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
@@ -45,7 +48,33 @@ class CaptureLog : public console_bridge::OutputHandler {
 struct XmlIndex {
   std::map<std::string, int> link_line, joint_line;
   std::vector<std::string> joint_order;
+  std::map<std::string, std::string> parent_joint;  // child link -> the joint whose child it is
 };
+
+// The numeric attributes of URDF elements: each space-separated value must be a finite number.
+struct NumericAttrs {
+  const char* element;
+  std::vector<const char*> attrs;
+};
+const std::vector<NumericAttrs>& numericAttrs() {
+  static const std::vector<NumericAttrs> table = {
+      {"origin", {"xyz", "rpy"}},  {"mass", {"value"}},    {"inertia", {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}},
+      {"box", {"size"}},           {"sphere", {"radius"}}, {"cylinder", {"radius", "length"}},
+      {"mesh", {"scale"}},         {"axis", {"xyz"}},      {"limit", {"lower", "upper", "effort", "velocity"}},
+      {"color", {"rgba"}},         {"dynamics", {"damping", "friction"}}};
+  return table;
+}
+
+// The first value of `text` that is not a finite number, or nullopt.
+std::optional<std::string> badNumber(const std::string& text) {
+  std::istringstream in(text);
+  for (std::string token; in >> token;) {
+    char* end = nullptr;
+    const double v = std::strtod(token.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(v)) return token;
+  }
+  return std::nullopt;
+}
 
 std::string attr(const TiXmlElement* e, const char* name) {
   const char* v = e->Attribute(name);
@@ -68,8 +97,16 @@ class Loader {
     return line > 0 ? fail(source_, line, what) : fail(source_, what);
   }
   Status indexXml(const std::string& xml);
+  Status checkNumbers(const TiXmlElement* owner, const std::string& owner_name) const;
+  Status checkTree(const TiXmlElement* joint, const std::string& name, const std::string& parent,
+                   const std::string& child);
   Error urdfdomError(const std::vector<std::string>& messages) const;
   Status checkInertial(const Link& link) const;
+  Status checkSize(double size, const Link& link, const std::string& what) const {
+    if (size <= kMaxShapeSize) return std::nullopt;
+    return at(link.line, elem("link", link.name) + ": " + what + " of " + shortestNumber(size) + " m is over " +
+                             shortestNumber(kMaxShapeSize) + " m");
+  }
   Status convertGeometry(const urdf::Geometry& g, const urdf::Pose& origin, const Link& link,
                          Geometry& out);
 
@@ -88,7 +125,39 @@ Eigen::Isometry3d toIso(const urdf::Pose& p) {
   return T;
 }
 
+// Every numeric attribute below `owner` (a <link> or <joint>, named `owner_name`) is finite.
+Status Loader::checkNumbers(const TiXmlElement* owner, const std::string& owner_name) const {
+  std::vector<const TiXmlElement*> todo{owner};  // depth is bounded by scanXml
+  while (!todo.empty()) {
+    const TiXmlElement* e = todo.back();
+    todo.pop_back();
+    for (const NumericAttrs& n : numericAttrs()) {
+      if (std::string(e->Value()) != n.element) continue;
+      for (const char* a : n.attrs)
+        if (const char* v = e->Attribute(a))
+          if (auto bad = badNumber(v))
+            return at(e->Row(), owner_name + ": <" + n.element + "> " + a + ": '" + *bad + "' is not a finite number");
+    }
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
+  }
+  return std::nullopt;
+}
+
+// A joint keeps the links a tree: not its own parent, and each link the child of one joint.
+Status Loader::checkTree(const TiXmlElement* joint, const std::string& name, const std::string& parent,
+                         const std::string& child) {
+  if (parent == child)
+    return at(joint->Row(), elem("joint", name) + ": parent and child are the same link '" + child + "'");
+  if (auto it = index_.parent_joint.find(child); it != index_.parent_joint.end())
+    return at(joint->Row(), elem("joint", name) + ": link '" + child + "' is already the child of joint '" +
+                                it->second + "' (line " + std::to_string(index_.joint_line[it->second]) +
+                                "); a link has one parent");
+  index_.parent_joint[child] = name;
+  return std::nullopt;
+}
+
 Status Loader::indexXml(const std::string& xml) {
+  if (Status s = io::scanXml(xml, source_, opt_.max_file_bytes, opt_.max_xml_depth)) return s;
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
@@ -103,6 +172,9 @@ Status Loader::indexXml(const std::string& xml) {
       return at(e->Row(), elem("link", name) + ": duplicate link name (first defined at line " +
                               std::to_string(index_.link_line[name]) + ")");
     index_.link_line[name] = e->Row();
+    if (static_cast<int>(index_.link_line.size()) > opt_.max_links)
+      return at(e->Row(), "more than " + std::to_string(opt_.max_links) + " links (the limit of a URDF)");
+    if (Status s = checkNumbers(e, elem("link", name))) return s;
   }
   for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     const std::string name = attr(e, "name");
@@ -127,6 +199,10 @@ Status Loader::indexXml(const std::string& xml) {
         return at(r->Row(), elem("joint", name) + ": " + role + " link '" + link +
                                 "' is not defined (no <link name=\"" + link + "\">)");
     }
+    if (Status s = checkTree(e, name, attr(e->FirstChildElement("parent"), "link"),
+                             attr(e->FirstChildElement("child"), "link")))
+      return s;
+    if (Status s = checkNumbers(e, elem("joint", name))) return s;
   }
   if (index_.link_line.empty()) return at(robot->Row(), "<robot> has no <link>");
   return std::nullopt;
@@ -152,6 +228,9 @@ Status Loader::checkInertial(const Link& link) const {
   const std::string where = elem("link", link.name) + ": bad inertia: ";
   if (!std::isfinite(in.mass) || in.mass < 0.0)
     return at(link.line, where + "mass must be finite and >= 0 (got " + std::to_string(in.mass) + ")");
+  if (in.mass > kMaxLinkMass)
+    return at(link.line, where + "mass " + shortestNumber(in.mass) + " kg is over " + shortestNumber(kMaxLinkMass) +
+                             " kg (not a link of an arm)");
   if (!in.inertia.allFinite()) return at(link.line, where + "inertia has a non-finite entry");
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(in.inertia);
   const Eigen::Vector3d d = es.eigenvalues();
@@ -178,13 +257,13 @@ Status Loader::convertGeometry(const urdf::Geometry& g, const urdf::Pose& origin
       out.type = ShapeType::Sphere;
       out.radius = static_cast<const urdf::Sphere&>(g).radius;
       if (!(out.radius > 0.0)) return at(link.line, where + "sphere radius must be > 0");
-      return std::nullopt;
+      return checkSize(out.radius, link, "sphere radius");
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(g);
       out.type = ShapeType::Box;
       out.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
       if (!(out.size.minCoeff() > 0.0)) return at(link.line, where + "box size must be > 0");
-      return std::nullopt;
+      return checkSize(out.size.maxCoeff(), link, "box size");
     }
     case urdf::Geometry::CYLINDER: {
       const auto& c = static_cast<const urdf::Cylinder&>(g);
@@ -193,12 +272,14 @@ Status Loader::convertGeometry(const urdf::Geometry& g, const urdf::Pose& origin
       out.length = c.length;
       if (!(c.radius > 0.0 && c.length > 0.0))
         return at(link.line, where + "cylinder radius and length must be > 0");
-      return std::nullopt;
+      return checkSize(std::max(c.radius, c.length), link, "cylinder radius and length");
     }
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(g);
       out.type = ShapeType::Mesh;
       out.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
+      if (!(out.scale.minCoeff() > 0.0 && out.scale.maxCoeff() <= kMaxMeshScale))
+        return at(link.line, where + "mesh '" + m.filename + "': scale must be in (0, " + shortestNumber(kMaxMeshScale) + "]");
       if (!opt_.load_meshes) return std::nullopt;
       auto resolved = resolveMeshUri(m.filename, base_dir_, opt_.packages);
       if (!resolved) return at(link.line, where + resolved.error().message);
@@ -210,14 +291,16 @@ Status Loader::convertGeometry(const urdf::Geometry& g, const urdf::Pose& origin
       const std::string path = resolved->path;
       if (auto it = mesh_by_path_.find(path); it != mesh_by_path_.end()) {
         out.mesh = it->second;
-        return std::nullopt;
+      } else {
+        auto mesh = loadMeshFile(path);
+        if (!mesh) return at(link.line, where + "mesh '" + m.filename + "': " + mesh.error().message);
+        out.mesh = static_cast<int>(model_.meshes.size());
+        mesh_by_path_[path] = out.mesh;
+        model_.meshes.push_back(MeshAsset{m.filename, path, std::move(mesh.value())});
       }
-      auto mesh = loadMeshFile(path);
-      if (!mesh) return at(link.line, where + "mesh '" + m.filename + "': " + mesh.error().message);
-      out.mesh = static_cast<int>(model_.meshes.size());
-      mesh_by_path_[path] = out.mesh;
-      model_.meshes.push_back(MeshAsset{m.filename, path, std::move(mesh.value())});
-      return std::nullopt;
+      const geom::TriMesh& mesh = model_.meshes[static_cast<size_t>(out.mesh)].mesh;
+      const auto box = geom::bounds(mesh);
+      return checkSize((box[1] - box[0]).cwiseProduct(out.scale).maxCoeff(), link, "mesh '" + m.filename + "' (scaled)");
     }
   }
   return at(link.line, where + "unknown geometry type");
@@ -238,8 +321,13 @@ Result<RobotModel> Loader::run(const std::string& xml) {
   for (size_t i = 0; i < index_.joint_order.size(); ++i) order[index_.joint_order[i]] = static_cast<int>(i);
 
   // Depth-first from the root, children in document order: parents always precede children.
-  std::function<Status(const urdf::LinkConstSharedPtr&, int)> visit =
-      [&](const urdf::LinkConstSharedPtr& ul, int parent_joint) -> Status {
+  // Iterative (a chain may be max_links long): `todo` holds the joints still to take, the next on top.
+  struct Pending {
+    urdf::JointSharedPtr joint;
+    int parent_link;
+  };
+  std::vector<Pending> todo;
+  auto addLink = [&](const urdf::LinkConstSharedPtr& ul, int parent_joint) -> Status {
     Link link;
     link.name = ul->name;
     link.parent_joint = parent_joint;
@@ -269,51 +357,61 @@ Result<RobotModel> Loader::run(const std::string& xml) {
     const int self = static_cast<int>(model_.links.size());
     model_.links.push_back(link);
     if (parent_joint >= 0) model_.joints[static_cast<size_t>(parent_joint)].child_link = self;
-
     std::vector<urdf::JointSharedPtr> children = ul->child_joints;
     std::sort(children.begin(), children.end(),
-              [&](const auto& a, const auto& b) { return order[a->name] < order[b->name]; });
-    for (const auto& uj : children) {
-      Joint j;
-      j.name = uj->name;
-      j.parent_link = self;
-      j.line = index_.joint_line[uj->name];
-      j.T_parent_joint = toIso(uj->parent_to_joint_origin_transform);
-      switch (uj->type) {
-        case urdf::Joint::FIXED: j.type = JointType::Fixed; break;
-        case urdf::Joint::REVOLUTE: j.type = JointType::Revolute; break;
-        case urdf::Joint::CONTINUOUS: j.type = JointType::Continuous; break;
-        case urdf::Joint::PRISMATIC: j.type = JointType::Prismatic; break;
-        default: return at(j.line, elem("joint", j.name) + ": joint type is not supported");
-      }
-      const std::string where = elem("joint", j.name) + ": ";
-      if (j.type != JointType::Fixed) {
-        const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
-        if (!(axis.norm() > 1e-9)) return at(j.line, where + "axis must be a non-zero vector");
-        j.axis = axis.normalized();
-      }
-      if (uj->limits) {
-        j.lower = uj->limits->lower;
-        j.upper = uj->limits->upper;
-        j.velocity = uj->limits->velocity;
-        j.effort = uj->limits->effort;
-        if (j.velocity < 0.0 || j.effort < 0.0)
-          return at(j.line, where + "limit velocity and effort must be >= 0");
-      }
-      j.limited = j.type == JointType::Revolute || j.type == JointType::Prismatic;
-      if (j.limited && !(j.lower <= j.upper))
-        return at(j.line, where + "limit lower (" + std::to_string(j.lower) + ") > upper (" +
-                              std::to_string(j.upper) + ")");
-      const int ji = static_cast<int>(model_.joints.size());
-      model_.joints.push_back(j);
-      if (Status s = visit(uj->child_link_name.empty() ? nullptr : urdf->getLink(uj->child_link_name), ji))
-        return s;
-      model_.links[static_cast<size_t>(self)].child_joints.push_back(ji);
-    }
+              [&](const auto& a, const auto& b) { return order[a->name] > order[b->name]; });  // the first on top
+    for (const auto& uj : children) todo.push_back({uj, self});
     return std::nullopt;
   };
   if (!urdf->getRoot()) return at(0, "URDF has no root link");
-  if (Status s = visit(urdf->getRoot(), -1)) return *s;
+  if (Status s = addLink(urdf->getRoot(), -1)) return *s;
+  while (!todo.empty()) {
+    const Pending p = todo.back();
+    todo.pop_back();
+    const urdf::JointSharedPtr& uj = p.joint;
+    Joint j;
+    j.name = uj->name;
+    j.parent_link = p.parent_link;
+    j.line = index_.joint_line[uj->name];
+    j.T_parent_joint = toIso(uj->parent_to_joint_origin_transform);
+    switch (uj->type) {
+      case urdf::Joint::FIXED: j.type = JointType::Fixed; break;
+      case urdf::Joint::REVOLUTE: j.type = JointType::Revolute; break;
+      case urdf::Joint::CONTINUOUS: j.type = JointType::Continuous; break;
+      case urdf::Joint::PRISMATIC: j.type = JointType::Prismatic; break;
+      default: return at(j.line, elem("joint", j.name) + ": joint type is not supported");
+    }
+    const std::string where = elem("joint", j.name) + ": ";
+    if (j.type != JointType::Fixed) {
+      const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
+      if (!(axis.norm() > 1e-9)) return at(j.line, where + "axis must be a non-zero vector");
+      j.axis = axis.normalized();
+    }
+    if (uj->limits) {
+      j.lower = uj->limits->lower;
+      j.upper = uj->limits->upper;
+      j.velocity = uj->limits->velocity;
+      j.effort = uj->limits->effort;
+      if (j.velocity < 0.0 || j.effort < 0.0)
+        return at(j.line, where + "limit velocity and effort must be >= 0");
+    }
+    j.limited = j.type == JointType::Revolute || j.type == JointType::Prismatic;
+    if (j.limited && !(j.lower <= j.upper))
+      return at(j.line, where + "limit lower (" + std::to_string(j.lower) + ") > upper (" +
+                            std::to_string(j.upper) + ")");
+    const int ji = static_cast<int>(model_.joints.size());
+    model_.joints.push_back(j);
+    model_.links[static_cast<size_t>(p.parent_link)].child_joints.push_back(ji);
+    const urdf::LinkConstSharedPtr child = urdf->getLink(uj->child_link_name);
+    if (!child) return at(j.line, where + "child link '" + uj->child_link_name + "' is not defined");
+    if (Status s = addLink(child, ji)) return *s;
+  }
+  // Links the walk did not reach hang on a cycle of joints (each has a parent, none is the root).
+  if (model_.links.size() != index_.link_line.size())
+    for (const auto& [name, line] : index_.link_line)
+      if (model_.linkIndex(name) < 0)
+        return at(line, elem("link", name) + ": not connected to the root link '" + model_.links[0].name +
+                            "' (its joints form a cycle)");
 
   // Actuated joints take their q index in document order.
   std::vector<int> actuated;

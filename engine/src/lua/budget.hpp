@@ -9,7 +9,8 @@ namespace feedsim::lua {
 
 // Installs the hook on L (new coroutines inherit it); no budget is running yet.
 void installBudgetHook(lua_State* L);
-// Starts counting `limit` instructions (0 = unlimited) for one outermost protected call.
+// Starts counting `limit` instructions (0 = unlimited) and options.call_seconds of wall clock for
+// one outermost protected call.
 void startBudget(lua_State* L, long long limit);
 // Stops counting after that call.
 void stopBudget(lua_State* L);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "lua/budget.hpp"
+#include "lua/memory.hpp"
 #include "lua/message_handler.hpp"
 #include "lua/sandbox.hpp"
 
@@ -32,8 +33,9 @@ int setGlobalFunction(lua_State* L) {
 
 }  // namespace
 
-LuaState::LuaState(const SandboxOptions& options) : L_(luaL_newstate()) {
+LuaState::LuaState(const SandboxOptions& options) : L_(nullptr) {
   rt_.options = options;
+  L_ = newCappedState(&rt_);
   if (!L_) {
     init_ = Error{"cannot create a Lua state (out of memory)"};
     return;
@@ -64,9 +66,11 @@ Status LuaState::call(int nargs, int nresults, long long budget) {
   ++rt_.depth;
   const int status = lua_pcall(L_, nargs, nresults, base);
   --rt_.depth;
+  // A script's own pcall may have caught the budget's error: the call fails all the same.
+  const std::string stopped = outermost && (rt_.exceeded || rt_.late) ? rt_.stop_message : "";
   if (outermost) stopBudget(L_);
-  if (status != LUA_OK) {
-    Error e{topMessage(L_)};
+  if (status != LUA_OK || !stopped.empty()) {
+    Error e{status != LUA_OK ? explainMemoryError(rt_, topMessage(L_)) : stopped};
     lua_settop(L_, base - 1);
     return e;
   }
@@ -93,6 +97,8 @@ Status LuaState::run(const char* text, size_t size, const std::string& chunkname
 
 Status LuaState::loadFile(const std::string& path) {
   if (init_) return init_;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return fail(path, "cannot open file: is a folder");
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail(path, "cannot open file");
   std::stringstream ss;

@@ -43,6 +43,9 @@ class LuaState {
   // Sets global `name` to `f` (raw, so it is a known global); `context` is its upvalue 1 as a
   // light userdata (lua_touserdata(L, lua_upvalueindex(1))).
   Status setFunction(const char* name, lua_CFunction f, void* context = nullptr);
+  // Marks the file `path` (run with runFile) as an API prelude: errors raised by bindings it
+  // calls are placed at the first caller outside it (the user's line).
+  void addApiChunk(const std::string& path) { rt_.api_chunks.push_back("@" + path); }
 
  private:
   // Loads a text chunk (the function is left on the stack); `chunkname` is without the '@'.

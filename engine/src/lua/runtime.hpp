@@ -13,11 +13,17 @@ namespace feedsim::lua {
 
 struct Runtime {
   SandboxOptions options;
+  std::vector<std::string> api_chunks;   // chunk names ("@path") of API preludes: errors of bindings blame their caller
   std::vector<std::string> script_dirs;  // folders of the files run by runFile (require searches the newest first)
   long long limit = 0;                   // instruction budget of the running outermost call; 0 = none
   long long used = 0;                    // instructions counted so far in that call
   bool exceeded = false;                 // the budget ran out: every further instruction raises
   int depth = 0;                         // nesting of LuaState::call (a binding may call back)
+  double deadline = 0.0;                 // steady-clock seconds the running outermost call must end by; 0 = none
+  bool late = false;                     // that deadline passed: every further instruction raises
+  std::string stop_message;              // the budget's or the deadline's first error ("file:line: ...")
+  std::size_t memory_used = 0;           // bytes the state holds (lua/memory.cpp)
+  bool memory_refused = false;           // an allocation was refused at options.memory_limit
 };
 
 // Registry keys of the sandbox's own tables.

@@ -5,6 +5,7 @@
 #include "lua/require.hpp"
 #include "lua/runtime.hpp"
 #include "lua/strict_globals.hpp"
+#include "lua/string_guard.hpp"
 
 // Every function here is a plain C function: no C++ object lives in a frame a Lua error unwinds.
 namespace feedsim::lua {
@@ -74,6 +75,51 @@ int seededRandomseed(lua_State* L) {
   lua_pushvalue(L, lua_upvalueindex(1));
   lua_insert(L, 1);
   lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+// setmetatable(t, mt) refusing a metatable with __gc: finalizers run with hooks off (at a
+// collection or at close), where neither the budget nor the wall-clock limit can stop them.
+// Upvalue: the original.
+int noFinalizerSetmetatable(lua_State* L) {
+  if (lua_type(L, 2) == LUA_TTABLE) {
+    lua_pushliteral(L, "__gc");
+    const bool gc = lua_rawget(L, 2) != LUA_TNIL;
+    lua_pop(L, 1);
+    if (gc)
+      return luaL_error(L, "setmetatable: __gc finalizers are not available in the sandbox (they run outside the "
+                           "instruction budget)");
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+// xpcall's message handler around the script's (upvalue 1). An error raised by the budget's
+// hook reaches the handler with Lua's hooks still off (the hook did not return), where a looping
+// handler could never be stopped: after the budget or the wall clock ran out, the message goes
+// on as it is.
+int budgetAwareHandler(lua_State* L) {
+  const Runtime& rt = runtimeOf(L);
+  if (rt.exceeded || rt.late) return 1;
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
+}
+
+int returnAll(lua_State* L, int, lua_KContext) { return lua_gettop(L); }
+
+// xpcall(f, msgh, ...) with msgh behind budgetAwareHandler; f may yield. Upvalue: the original.
+int guardedXpcall(lua_State* L) {
+  luaL_checkany(L, 2);
+  lua_pushvalue(L, 2);
+  lua_pushcclosure(L, budgetAwareHandler, 1);
+  lua_replace(L, 2);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_callk(L, lua_gettop(L) - 1, LUA_MULTRET, 0, returnAll);
   return lua_gettop(L);
 }
 
@@ -148,7 +194,10 @@ int openSandbox(lua_State* L) {
     openOsSubset(L);
   }
   withholdStringDump(L);
+  guardStringLibrary(L);
   wrap(L, nullptr, "load", textLoad);
+  wrap(L, nullptr, "setmetatable", noFinalizerSetmetatable);
+  wrap(L, nullptr, "xpcall", guardedXpcall);
   lua_pushcfunction(L, harmlessGc);
   lua_setglobal(L, "collectgarbage");
   lua_newtable(L);

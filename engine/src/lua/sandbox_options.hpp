@@ -1,6 +1,7 @@
 // What a Lua state lets its scripts do (private to the engine): the sandbox's knobs.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,6 +13,11 @@ struct SandboxOptions {
   std::uint64_t seed = 0;
   // Lua VM instructions allowed per protected call (runFile, runString, call); 0 = unlimited.
   long long instruction_budget = 50'000'000;
+  // Wall-clock seconds allowed per outermost protected call, checked with the instruction count
+  // (slow C calls between instructions); 0 = unlimited.
+  double call_seconds = 10.0;
+  // Bytes the whole state may allocate (Lua's heap); 0 = unlimited.
+  std::size_t memory_limit = std::size_t{256} << 20;
   // Trusted scripts (--allow-io): io, the full os, dofile/loadfile, and require from anywhere.
   bool allow_io = false;
   // Folders `require` may load modules from, besides the folder of every file run by runFile.

@@ -226,7 +226,7 @@ ToolCurve scoopCurve(const ScoopDef& d) {
 // --- Eqs. (10)-(11): regrouping -------------------------------------------------------------
 
 Status validate(const RegroupDef& d, const std::string& prefix) {
-  if (auto e = checkReal(prefix, "radius", d.radius, d.radius > 0.0, "must be > 0")) return e;
+  if (auto e = checkReal(prefix, "radius", d.radius, d.radius > 0.0 && d.radius <= 1.0, "must be in (0, 1] m")) return e;
   if (auto e = checkSpeed(prefix, d.speed)) return e;
   if (d.direction != 1 && d.direction != -1)
     return fieldError(prefix, "direction", "must be +1 or -1", std::to_string(d.direction));

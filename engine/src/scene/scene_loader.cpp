@@ -31,6 +31,14 @@ std::string resolvePath(const std::string& dir, const std::string& path) {
   return (fs::path(FEEDSIM_SOURCE_DIR) / path).lexically_normal().string();
 }
 
+Status checkConfinedPath(const std::string& path, const std::string& what) {
+  const fs::path p(path);
+  bool up = false;
+  for (const auto& part : p) up = up || part == "..";
+  if (!p.is_absolute() && !up && !path.empty()) return std::nullopt;
+  return Error{what + " '" + path + "': must be a relative path without '..' (absolute paths and '..' need --allow-io)"};
+}
+
 std::string defaultScenePath() { return (fs::path(FEEDSIM_SOURCE_DIR) / "assets/scenes/default.lua").string(); }
 
 namespace {
@@ -161,6 +169,23 @@ Status readScene(TableReader& t, SceneDef& s) {
   return t.finish();
 }
 
+// The scene's own user.profile (before any setting) stays below the scene's folder (raw reads:
+// no metamethod runs outside a protected call).
+Status checkOwnProfile(lua_State* L, const std::string& path) {
+  if (lua_type(L, -1) != LUA_TTABLE) return std::nullopt;
+  std::string profile;
+  lua_pushliteral(L, "user");
+  if (lua_rawget(L, -2) == LUA_TTABLE) {
+    lua_pushliteral(L, "profile");
+    if (lua_rawget(L, -2) == LUA_TSTRING) profile = lua_tostring(L, -1);
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  if (profile.empty()) return std::nullopt;
+  if (Status s = checkConfinedPath(profile, "user.profile")) return fail(path, s->message);
+  return std::nullopt;
+}
+
 }  // namespace
 
 Result<SceneDef> loadSceneFile(const std::string& path) { return loadSceneFile(path, {}); }
@@ -170,6 +195,7 @@ Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneS
   if (!fs::is_regular_file(path, ec)) return fail(path, "cannot open scene: file not found");
   lua::LuaState lua;
   if (Status s = lua.runFile(path, 1)) return *s;
+  if (Status s = checkOwnProfile(lua.L(), path)) return *s;
   for (const SceneSetting& setting : settings)
     if (Status s = lua::applySceneSetting(lua.L(), -1, setting)) return fail(path, s->message);
   SceneDef def;

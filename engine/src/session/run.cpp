@@ -43,18 +43,37 @@ struct Runner final : lua::ScenarioHost {
   Status useScene(const std::string& path) override {
     if (started) return Error{"use_scene: the simulation has started: choose the scene before the first key or wait"};
     if (path.empty()) return Error{"use_scene: expected the scene file's path (got an empty string)"};
+    if (!options.allow_io)
+      if (Status s = checkConfinedPath(path, "use_scene")) return s;
     scene_path = resolvePath(base_dir, path);
     return std::nullopt;
   }
   Status setScene(const SceneSetting& setting) override {
     if (started) return Error{"set_scene: the simulation has started: set scene fields before the first key or wait"};
     SceneSetting s = setting;
+    if (Status e = confinedProfile(s, "set_scene")) return e;
     // a profile named by a scenario is relative to the scenario's folder (a scene's, to the scene's)
     if (const auto* path = std::get_if<std::string>(&s.value); s.field == "user.profile" && path && !path->empty() &&
                                                                   !fs::path(*path).is_absolute())
       s.value = fs::absolute(fs::path(base_dir) / *path).lexically_normal().string();
     settings.push_back(s);
     return std::nullopt;
+  }
+  // A user.profile setting from a file we did not write: confined unless --allow-io.
+  Status confinedProfile(const SceneSetting& s, const std::string& what) const {
+    const auto* path = std::get_if<std::string>(&s.value);
+    if (options.allow_io || s.field != "user.profile" || !path || path->empty()) return std::nullopt;
+    return checkConfinedPath(*path, what + " user.profile");
+  }
+  // A scene that fails only with the command line's settings (the last ones applied): the error
+  // names those --set options.
+  Error blameOptions(const Error& e) const {
+    if (options.settings.empty()) return e;
+    const std::vector<SceneSetting> own(settings.begin(), settings.end() - static_cast<std::ptrdiff_t>(options.settings.size()));
+    if (!loadSceneFile(scene_path, own)) return e;
+    std::string named;
+    for (const SceneSetting& s : options.settings) named += (named.empty() ? "--set " : ", --set ") + formatSceneSetting(s);
+    return Error{named + ": " + e.message};
   }
   Result<std::uint64_t> start() override {
     if (started) {
@@ -68,7 +87,7 @@ struct Runner final : lua::ScenarioHost {
     result.scene = displayPath(scene_path);
     result.settings = settings;
     auto def = loadSceneFile(scene_path, settings);
-    if (!def) return def.error();
+    if (!def) return blameOptions(def.error());
     if (options.seed) {
       if (*options.seed > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
         return Error{"seed " + std::to_string(*options.seed) + " is too large (at most " +
@@ -78,6 +97,7 @@ struct Runner final : lua::ScenarioHost {
     result.seed = static_cast<std::uint64_t>(def->seed);
     auto scene = compileScene(def.value());
     if (!scene) return scene.error();
+    if (Status e = checkHomeClearance(scene.value())) return *e;
     SessionOptions so;
     so.seed = result.seed;
     so.trace_path = options.trace_path;
@@ -277,6 +297,7 @@ RunResult runScenario(const std::string& path, const RunOptions& options) {
   int api = LUA_NOREF;
   auto setup = [&]() -> Status {
     if (Status s = lua::bindScenario(lua, r)) return s;
+    lua.addApiChunk(kPrelude);
     if (Status s = lua.runFile(kPrelude, 1)) return s;
     if (lua_type(L, -1) != LUA_TTABLE) return Error{std::string(kPrelude) + ": must return a table"};
     api = luaL_ref(L, LUA_REGISTRYINDEX);
@@ -332,10 +353,12 @@ RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOpti
   if (log.scene) r.scene_path = resolvePath(r.base_dir, *log.scene);
   for (std::size_t i = 0; i < log.settings.size(); ++i) {
     auto s = parseSceneSetting(log.settings[i]);
-    if (!s) {
+    // without a "# profile:" header the replay reads the profile file: it must stay confined
+    Status bad = !s ? Status(s.error()) : log.profile ? std::nullopt : r.confinedProfile(s.value(), "# set:");
+    if (bad) {
       const int line = i < log.setting_lines.size() ? log.setting_lines[i] : 0;
-      r.result.errors.push_back(line > 0 ? source + ":" + std::to_string(line) + ": " + s.error().message
-                                         : source + ": " + s.error().message);
+      r.result.errors.push_back(line > 0 ? source + ":" + std::to_string(line) + ": " + bad->message
+                                         : source + ": " + bad->message);
       return r.finish();
     }
     r.settings.push_back(s.value());

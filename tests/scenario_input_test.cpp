@@ -1,0 +1,99 @@
+// What a scenario, a scene or a key log may not do, and the messages a user sees (issue 18):
+// no file outside its folders without --allow-io (profiles, use_scene), errors of the scenario
+// API placed at the scenario's own line, durations that are not numbers, hangs and memory
+// refused, options out of range.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "test_util.hpp"
+
+namespace feedsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ScenarioInput : ::testing::Test {
+  std::string dir = test::tempDir();
+  // Runs `text` as dir/x.lua with `options`.
+  test::CommandResult run(const std::string& text, const std::string& options = "") {
+    return test::run("feedsim", "run " + test::writeFile(dir + "/x.lua", text) + " --quiet " + options);
+  }
+  // Expects the run to fail (exit 1) with `message` among its errors.
+  void expectError(const std::string& text, const std::string& message, const std::string& options = "") {
+    const auto r = run(text, options);
+    EXPECT_EQ(r.exit_code, 1) << text;
+    EXPECT_NE(r.err.find(message), std::string::npos) << text << "\n" << r.err;
+  }
+};
+
+TEST_F(ScenarioInput, ProfilesStayBelowTheScenariosFolder) {
+  expectError("set_scene('user.profile', '" + dir + "/evil.profile')\nwait(0.1)\n",
+              dir + "/x.lua:1: set_scene user.profile '" + dir + "/evil.profile': must be a relative path without '..'");
+  expectError("set_scene('user.profile', '../evil.profile')\n", "x.lua:1: set_scene user.profile '../evil.profile'");
+  EXPECT_FALSE(fs::exists(dir + "/evil.profile"));
+  EXPECT_FALSE(fs::exists(fs::path(dir).parent_path() / "evil.profile"));
+  // a scene's own profile likewise
+  const std::string scene = test::writeFile(dir + "/s.lua", "return { user = { profile = '/tmp/p.profile' } }\n");
+  expectError("wait(0.1)\n", scene + ": user.profile '/tmp/p.profile': must be a relative path", "--scene " + scene);
+  // a key log's "# set:" without a "# profile:" header would read the file
+  const std::string keys = test::writeFile(dir + "/k.keys", "# set: user.profile = \"/etc/passwd\"\n0 eat down\n");
+  const auto k = test::run("feedsim", "replay " + keys + " --quiet");
+  EXPECT_EQ(k.exit_code, 1);
+  EXPECT_NE(k.err.find(keys + ":1: # set: user.profile '/etc/passwd': must be a relative path"), std::string::npos) << k.err;
+}
+
+TEST_F(ScenarioInput, UseSceneStaysInsideTheAllowedFoldersWithoutAllowIo) {
+  expectError("use_scene('/etc/passwd')\nwait(0.1)\n",
+              dir + "/x.lua:1: use_scene '/etc/passwd': must be a relative path without '..' (absolute paths and '..' need --allow-io)");
+  expectError("\nuse_scene('../../etc/passwd')\n", "x.lua:2: use_scene '../../etc/passwd'");
+  const auto ok = run("use_scene('" + std::string(FEEDSIM_SOURCE_DIR) + "/assets/scenes/default.lua')\nwait(0.1)\n", "--allow-io");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+TEST_F(ScenarioInput, ScenarioApiErrorsArePlacedAtTheScenariosLine) {
+  expectError("wait(0.1)\npress('bogus')\n", dir + "/x.lua:2: key: unknown key 'bogus'");
+  expectError("\nset_scene(5)\n", dir + "/x.lua:2: set_scene: expected a field name");
+  expectError("wait(0.1)\nuse_scene('a.lua')\n", dir + "/x.lua:2: use_scene: the simulation has started");
+  // Lua's own placeless messages get the scenario's line
+  expectError("\ntable.sort({3, 2, 1}, function(a, b) wait(0.01) return a < b end)\n",
+              dir + "/x.lua:2: attempt to yield across a C-call boundary");
+}
+
+TEST_F(ScenarioInput, ABadSetOptionIsNamed) {
+  expectError("wait(0.1)\n", "--set user.mode = \"press\": ", "--set user.mode='\"press\"'");
+  expectError("wait(0.1)\n", "user.mode must be \"hold\" or \"toggle\" (got \"press\")", "--set user.mode='\"press\"'");
+}
+
+TEST_F(ScenarioInput, DurationsMustBeFiniteNumbers) {
+  expectError("wait(0/0)\n", dir + "/x.lua:1: wait: seconds must be a finite number >= 0 (got ");
+  expectError("wait(0.1)\npress('eat', 0/0)\n", dir + "/x.lua:2: press: seconds must be a finite number >= 0");
+  expectError("wait(math.huge)\n", "wait: seconds must be a finite number >= 0 (got inf)");
+  expectError("wait('1')\n", "wait: seconds must be a finite number >= 0 (got 1)");
+}
+
+TEST_F(ScenarioInput, AFolderIsNoScenario) {
+  const auto r = test::run("feedsim", "run " + dir + " --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(dir + ": cannot open file: is a folder"), std::string::npos) << r.err;
+}
+
+TEST_F(ScenarioInput, HangsAndHugeAllocationsInSettingsAndScenesAreRefused) {
+  // a --set value is Lua text: the backtracking pattern is refused before it runs (not hours later)
+  expectError("wait(0.1)\n", "--set user.mode=('a'):rep(20000):match('.-.-.-.-.-b'): bad value for 'user.mode'",
+              "--set \"user.mode=('a'):rep(20000):match('.-.-.-.-.-b')\"");
+  const std::string scene = test::writeFile(dir + "/big.lua", "local s = ('x'):rep(2^32)\nreturn {}\n");
+  expectError("wait(0.1)\n", scene + ":1: string.rep: a result of 4294967296 bytes is over the Lua memory limit", "--scene " + scene);
+  expectError("setmetatable({}, { __gc = function() while true do end end })\n", "x.lua:1: setmetatable: __gc finalizers are not available");
+}
+
+TEST_F(ScenarioInput, ASeedOutOfRangeIsAnOptionError) {
+  const auto r = run("wait(0.1)\n", "--seed 99999999999999999999");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "feedsim: error: --seed: 99999999999999999999 is too large (at most 2147483647)\n");
+  const auto big = run("wait(0.1)\n", "--seed 2147483648");
+  EXPECT_NE(big.err.find("--seed: 2147483648 is too large"), std::string::npos) << big.err;
+}
+
+}  // namespace
+}  // namespace feedsim
