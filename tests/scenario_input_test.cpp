@@ -60,6 +60,12 @@ TEST_F(ScenarioInput, ScenarioApiErrorsArePlacedAtTheScenariosLine) {
               dir + "/x.lua:2: attempt to yield across a C-call boundary");
 }
 
+TEST_F(ScenarioInput, AMissingSceneOptionIsNamedBeforeTheRun) {
+  const auto r = run("wait(0.1)\n", "--scene " + dir + "/nothere.lua");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "feedsim: error: --scene " + dir + "/nothere.lua: no such scene file\n");
+}
+
 TEST_F(ScenarioInput, ABadSetOptionIsNamed) {
   expectError("wait(0.1)\n", "--set user.mode = \"press\": ", "--set user.mode='\"press\"'");
   expectError("wait(0.1)\n", "user.mode must be \"hold\" or \"toggle\" (got \"press\")", "--set user.mode='\"press\"'");

@@ -262,6 +262,9 @@ int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
 // Before the simulation: the outputs checked and cleared, the trace sent to its temporary, and
 // SIGINT/SIGTERM ending the run at the next tick.
 Status startRun(const ParsedArgs& args, const char* input, RunOptions& options) {
+  std::error_code ec;
+  if (args.has("scene") && !std::filesystem::is_regular_file(args.get("scene"), ec))
+    return Error{"--scene " + args.get("scene") + ": no such scene file"};
   if (Status s = prepareOutputs(args, kOutputs, {{args.positional[0], input}, {args.get("golden"), "--golden"},
                                                  {args.get("scene"), "--scene"}}))
     return s;
