@@ -144,6 +144,14 @@ TEST(UrdfLimits, AMeshFaceOnAMissingVertexIsRefusedBeforeAssimpPostProcessing) {
             "r.urdf:2: <link name=\"a\">: mesh 'bad.ply': " + dir + "/bad.ply: face 0 uses vertex 7 of 3");
 }
 
+TEST(UrdfLimits, AnOffFaceOnAMissingVertexIsRefusedNotClamped) {
+  const std::string dir = test::tempDir();
+  test::writeFile(dir + "/bad.off", "OFF\n# a comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n");
+  EXPECT_EQ(errorOf(meshLink("bad.off"), dir), "r.urdf:2: <link name=\"a\">: mesh 'bad.off': " + dir + "/bad.off: face 0 uses vertex 9 of 3");
+  test::writeFile(dir + "/good.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(errorOf(meshLink("good.off"), dir), "");
+}
+
 TEST(UrdfLimits, NonFiniteMeshVerticesAndHugeScaledMeshesAreRefused) {
   const std::string dir = test::tempDir();
   test::writeFile(dir + "/nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");

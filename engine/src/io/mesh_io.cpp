@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdlib>
+#include <fstream>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
@@ -92,6 +94,32 @@ Status checkRaw(const aiScene& scene, const std::string& path) {
   return std::nullopt;
 }
 
+// assimp's OFF reader clamps a face index past the last vertex to the last vertex: an OFF file's
+// faces are checked in its text first (header "OFF", counts, vertex lines, then "K i1 .. iK").
+Status checkOffIndices(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    line = line.substr(0, line.find('#'));
+    if (line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
+  }
+  if (lines.empty() || lines[0].find("OFF") == std::string::npos) return std::nullopt;  // assimp says what is wrong
+  std::istringstream counts(lines[0].substr(lines[0].find("OFF") + 3) + " " + (lines.size() > 1 ? lines[1] : ""));
+  long nv = -1, nf = -1;
+  counts >> nv >> nf;
+  const std::size_t first_face = lines[0].find_first_of("0123456789") != std::string::npos ? 1 : 2;
+  if (nv < 0 || nf < 0) return std::nullopt;
+  for (long f = 0; f < nf && first_face + static_cast<std::size_t>(nv + f) < lines.size(); ++f) {
+    std::istringstream face(lines[first_face + static_cast<std::size_t>(nv + f)]);
+    long k = 0, index = 0;
+    face >> k;
+    for (long i = 0; i < k && face >> index; ++i)
+      if (index < 0 || index >= nv)
+        return fail(path, "face " + std::to_string(f) + " uses vertex " + std::to_string(index) + " of " + std::to_string(nv));
+  }
+  return std::nullopt;
+}
+
 // assimp's OBJ reader allocates and zeroes a 16 MB read buffer for every file, whatever its size
 // (IOStreamBuffer). From glibc's default mmap threshold up, each one is fresh pages from the
 // kernel, ~100 ms of page faults on this machine (docs/performance.md §5). Served from the heap
@@ -107,6 +135,10 @@ void keepReadBuffersInTheHeap() {
 
 Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) {
   if (!isFile(path)) return fail(path, "mesh file not found");
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".off")
+    if (Status s = checkOffIndices(path)) return *s;
   keepReadBuffersInTheHeap();
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
