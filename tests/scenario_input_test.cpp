@@ -51,6 +51,18 @@ TEST_F(ScenarioInput, UseSceneStaysInsideTheAllowedFoldersWithoutAllowIo) {
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
+TEST_F(ScenarioInput, SymbolicLinksLeadingOutAreRefused) {
+  const std::string elsewhere = test::tempDir();
+  test::writeFile(elsewhere + "/s.lua", "return {}\n");
+  fs::create_directory_symlink(elsewhere, dir + "/out");
+  expectError("use_scene('out/s.lua')\nwait(0.1)\n", dir + "/x.lua:1: use_scene 'out/s.lua': leads outside its folder (through a symbolic link)");
+  expectError("set_scene('user.profile', 'out/p.profile')\n", "x.lua:1: set_scene user.profile 'out/p.profile': leads outside its folder");
+  EXPECT_FALSE(fs::exists(elsewhere + "/p.profile"));
+  // a profile that does not exist yet, below the folder, is fine
+  const auto ok = run("set_scene('user.profile', 'mine/new.profile')\nwait(0.1)\n");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
 TEST_F(ScenarioInput, ScenarioApiErrorsArePlacedAtTheScenariosLine) {
   expectError("wait(0.1)\npress('bogus')\n", dir + "/x.lua:2: key: unknown key 'bogus'");
   expectError("\nset_scene(5)\n", dir + "/x.lua:2: set_scene: expected a field name");

@@ -116,9 +116,11 @@ struct SceneDef {
 // that file exists, else relative to the project root (FEEDSIM_SOURCE_DIR).
 std::string resolvePath(const std::string& dir, const std::string& path);
 // A path named by a file we did not write (a scene, a scenario, a key log), usable without
-// --allow-io: relative and without "..", so it stays below the folders it is resolved against.
+// --allow-io: relative, without "..", and `resolved` (the file it names), its symbolic links
+// followed, below one of `folders` (none given: not checked).
 // Error: "WHAT 'PATH': must be a relative path without '..' (absolute paths and '..' need --allow-io)".
-Status checkConfinedPath(const std::string& path, const std::string& what);
+Status checkConfinedPath(const std::string& path, const std::string& what, const std::string& resolved = "",
+                         const std::vector<std::string>& folders = {});
 
 // One scene field set from outside the scene file: a scenario's set_scene(), a key log's
 // "# set:" header. `field` is the dotted path of the scene table ("user.mode", "plate.pose.xyz").

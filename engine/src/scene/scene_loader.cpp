@@ -31,12 +31,23 @@ std::string resolvePath(const std::string& dir, const std::string& path) {
   return (fs::path(FEEDSIM_SOURCE_DIR) / path).lexically_normal().string();
 }
 
-Status checkConfinedPath(const std::string& path, const std::string& what) {
+Status checkConfinedPath(const std::string& path, const std::string& what, const std::string& resolved,
+                         const std::vector<std::string>& folders) {
   const fs::path p(path);
   bool up = false;
   for (const auto& part : p) up = up || part == "..";
-  if (!p.is_absolute() && !up && !path.empty()) return std::nullopt;
-  return Error{what + " '" + path + "': must be a relative path without '..' (absolute paths and '..' need --allow-io)"};
+  if (p.is_absolute() || up || path.empty())
+    return Error{what + " '" + path + "': must be a relative path without '..' (absolute paths and '..' need --allow-io)"};
+  // symbolic links on the way may still lead out: the resolved file must be below one of the folders
+  std::error_code ec;
+  const fs::path real = fs::weakly_canonical(fs::absolute(resolved, ec), ec);
+  for (const std::string& dir : folders) {
+    const fs::path rel = real.lexically_relative(fs::weakly_canonical(fs::absolute(dir, ec), ec));
+    if (!rel.empty() && *rel.begin() != "..") return std::nullopt;
+  }
+  if (folders.empty()) return std::nullopt;
+  return Error{what + " '" + path + "': leads outside its folder (through a symbolic link) to " + real.string() +
+               " (needs --allow-io)"};
 }
 
 std::string defaultScenePath() { return (fs::path(FEEDSIM_SOURCE_DIR) / "assets/scenes/default.lua").string(); }
@@ -182,7 +193,9 @@ Status checkOwnProfile(lua_State* L, const std::string& path) {
   }
   lua_pop(L, 1);
   if (profile.empty()) return std::nullopt;
-  if (Status s = checkConfinedPath(profile, "user.profile")) return fail(path, s->message);
+  const std::string dir = fs::path(path).parent_path().string();
+  if (Status s = checkConfinedPath(profile, "user.profile", (fs::path(dir) / profile).string(), {dir.empty() ? "." : dir}))
+    return fail(path, s->message);
   return std::nullopt;
 }
 

@@ -44,7 +44,8 @@ struct Runner final : lua::ScenarioHost {
     if (started) return Error{"use_scene: the simulation has started: choose the scene before the first key or wait"};
     if (path.empty()) return Error{"use_scene: expected the scene file's path (got an empty string)"};
     if (!options.allow_io)
-      if (Status s = checkConfinedPath(path, "use_scene")) return s;
+      if (Status s = checkConfinedPath(path, "use_scene", resolvePath(base_dir, path), {folder(), FEEDSIM_SOURCE_DIR}))
+        return s;
     scene_path = resolvePath(base_dir, path);
     return std::nullopt;
   }
@@ -59,11 +60,12 @@ struct Runner final : lua::ScenarioHost {
     settings.push_back(s);
     return std::nullopt;
   }
+  std::string folder() const { return base_dir.empty() ? "." : base_dir; }
   // A user.profile setting from a file we did not write: confined unless --allow-io.
   Status confinedProfile(const SceneSetting& s, const std::string& what) const {
     const auto* path = std::get_if<std::string>(&s.value);
     if (options.allow_io || s.field != "user.profile" || !path || path->empty()) return std::nullopt;
-    return checkConfinedPath(*path, what + " user.profile");
+    return checkConfinedPath(*path, what + " user.profile", (fs::path(folder()) / *path).string(), {folder()});
   }
   // A scene that fails only with the command line's settings (the last ones applied): the error
   // names those --set options.
