@@ -298,6 +298,8 @@ TEST_F(Sandbox, PatternsThatCouldBacktrackForHoursAreRefusedBeforeTheyRun) {
   expectError(subject + "return s:find('a*a*a*b')", at("x.lua:2: string.find: the pattern"));
   expectError(subject + "return s:gsub('a-a-a-b', '')", at("x.lua:2: string.gsub: the pattern"));
   expectError(subject + "for x in s:gmatch('a-a-a-b') do end return true", at("x.lua:2: string.gmatch: the pattern"));
+  // a pattern ending in '%' is Lua's error, not a hang of the check (found by fuzz_lua)
+  expectError("return ('ab'):gmatch('(b)%')()", at("x.lua:1: malformed pattern (ends with '%')"));
   // plain finds, patterns without repetitions and short subjects are untouched
   expectTrue(subject + "return s:find('.-.-.-b', 1, true) == nil and s:find('aa') == 1 and s:match('^(a)a') == 'a'"
                        " and ('key = value'):match('^%s*(%w+)%s*=%s*(.-)%s*$') == 'key'"

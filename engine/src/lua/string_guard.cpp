@@ -23,7 +23,11 @@ double logWork(const char* p, size_t len, size_t n) {
       ++i;
       continue;
     }
-    if (c == '%' && i + 1 < len) {
+    if (c == '%' && i + 1 >= len) {  // a trailing '%': Lua refuses the pattern
+      ++i;
+      continue;
+    }
+    if (c == '%') {
       const char k = p[i + 1];
       if (k == 'b') {  // %bxy: balanced, linear
         i += 4;
