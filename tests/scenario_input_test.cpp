@@ -68,6 +68,8 @@ TEST_F(ScenarioInput, ScenarioApiErrorsArePlacedAtTheScenariosLine) {
   expectError("\nset_scene(5)\n", dir + "/x.lua:2: set_scene: expected a field name");
   expectError("wait(0.1)\nuse_scene('a.lua')\n", dir + "/x.lua:2: use_scene: the simulation has started");
   // Lua's own placeless messages get the scenario's line
+  expectError("local function f() local ok, e = pcall(f) if not ok then error(e, 0) end end\nf()\n",
+              dir + "/x.lua:1: C stack overflow");
   expectError("\ntable.sort({3, 2, 1}, function(a, b) wait(0.01) return a < b end)\n",
               dir + "/x.lua:2: attempt to yield across a C-call boundary");
 }
