@@ -152,6 +152,16 @@ TEST(UrdfLimits, AnOffFaceOnAMissingVertexIsRefusedNotClamped) {
   EXPECT_EQ(errorOf(meshLink("good.off"), dir), "");
 }
 
+TEST(UrdfLimits, APlyHeaderWithoutItsEndIsRefusedBeforeAssimp) {
+  const std::string dir = test::tempDir();
+  // assimp's reader never returned from this one (found by fuzz_urdf)
+  test::writeFile(dir + "/cut.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_e\n0 0 0\n");
+  EXPECT_EQ(errorOf(meshLink("cut.ply"), dir),
+            "r.urdf:2: <link name=\"a\">: mesh 'cut.ply': " + dir + "/cut.ply: PLY header without 'end_header' (in its first 64 KiB)");
+  test::writeFile(dir + "/no.ply", "solid x\n");
+  EXPECT_NE(errorOf(meshLink("no.ply"), dir).find("no.ply: not a PLY file"), std::string::npos);
+}
+
 TEST(UrdfLimits, NonFiniteMeshVerticesAndHugeScaledMeshesAreRefused) {
   const std::string dir = test::tempDir();
   test::writeFile(dir + "/nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");

@@ -120,6 +120,19 @@ Status checkOffIndices(const std::string& path) {
   return std::nullopt;
 }
 
+// assimp's PLY reader never returns from a header without its end_header line: the header is
+// checked first (the magic "ply", then "end_header" within the first 64 KiB).
+Status checkPlyHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.rfind("ply", 0) != 0) return fail(path, "not a PLY file (no 'ply' on its first line)");
+  if (head.find("\nend_header") == std::string::npos)
+    return fail(path, "PLY header without 'end_header' (in its first 64 KiB)");
+  return std::nullopt;
+}
+
 // assimp's OBJ reader allocates and zeroes a 16 MB read buffer for every file, whatever its size
 // (IOStreamBuffer). From glibc's default mmap threshold up, each one is fresh pages from the
 // kernel, ~100 ms of page faults on this machine (docs/performance.md §5). Served from the heap
@@ -139,6 +152,8 @@ Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) 
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".off")
     if (Status s = checkOffIndices(path)) return *s;
+  if (ext == ".ply")
+    if (Status s = checkPlyHeader(path)) return *s;
   keepReadBuffersInTheHeap();
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
