@@ -31,7 +31,10 @@ struct FoodDef {
   bool utensil_proxies = false;
 };
 
-// Checks every field; the message names it ("food.diameter must be > 0 (got 0)").
+// Most particles a scene's food may have (the default meal has 1,857).
+inline constexpr int kMaxFoodParticles = 20000;
+// Checks every field and at most kMaxFoodParticles particles; the message names the field
+// ("food.diameter must be > 0 (got 0)").
 Status validate(const FoodDef& def, const std::string& prefix = "food");
 // Volume of food one particle stands for (m^3).
 double foodParticleVolume(const FoodDef& def);

@@ -32,6 +32,12 @@ PhysicsDef physicsDef(const SceneDef& def);
 // The controller settings a scene asks for: its limits, its physics step, the 10 ms control tick.
 ControllerDef controllerDef(const SceneDef& def);
 
+// The head, the plate and the table do not overlap the arm's collision shapes' boxes (shrunk by
+// 2 mm) in the home pose. Error: "scene.lua: head overlaps the arm's link 'L' in the home pose
+// (at x, y, z m); move the head or the arm's mount". Runs (feedsim run, replay) check it before
+// their session starts.
+Status checkHomeClearance(const SceneModel& scene);
+
 // Ids of the bodies populateWorld() created.
 struct SceneBodies {
   int robot = -1;                 // PhysicsWorld robot id

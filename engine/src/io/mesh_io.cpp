@@ -2,7 +2,10 @@
 #include "feedsim/mesh_io.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cctype>
 #include <cstdlib>
+#include <fstream>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
@@ -75,6 +78,61 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], T, separate, out);
 }
 
+// What assimp's post-processing takes for granted: faces index existing vertices, which are finite.
+Status checkRaw(const aiScene& scene, const std::string& path) {
+  for (unsigned k = 0; k < scene.mNumMeshes; ++k) {
+    const aiMesh& m = *scene.mMeshes[k];
+    for (unsigned v = 0; v < m.mNumVertices; ++v)
+      if (!std::isfinite(m.mVertices[v].x) || !std::isfinite(m.mVertices[v].y) || !std::isfinite(m.mVertices[v].z))
+        return fail(path, "vertex " + std::to_string(v) + " is not finite");
+    for (unsigned f = 0; f < m.mNumFaces; ++f)
+      for (unsigned i = 0; i < m.mFaces[f].mNumIndices; ++i)
+        if (m.mFaces[f].mIndices[i] >= m.mNumVertices)
+          return fail(path, "face " + std::to_string(f) + " uses vertex " + std::to_string(m.mFaces[f].mIndices[i]) +
+                                " of " + std::to_string(m.mNumVertices));
+  }
+  return std::nullopt;
+}
+
+// assimp's OFF reader clamps a face index past the last vertex to the last vertex: an OFF file's
+// faces are checked in its text first (header "OFF", counts, vertex lines, then "K i1 .. iK").
+Status checkOffIndices(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    line = line.substr(0, line.find('#'));
+    if (line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
+  }
+  if (lines.empty() || lines[0].find("OFF") == std::string::npos) return std::nullopt;  // assimp says what is wrong
+  std::istringstream counts(lines[0].substr(lines[0].find("OFF") + 3) + " " + (lines.size() > 1 ? lines[1] : ""));
+  long nv = -1, nf = -1;
+  counts >> nv >> nf;
+  const std::size_t first_face = lines[0].find_first_of("0123456789") != std::string::npos ? 1 : 2;
+  if (nv < 0 || nf < 0) return std::nullopt;
+  for (long f = 0; f < nf && first_face + static_cast<std::size_t>(nv + f) < lines.size(); ++f) {
+    std::istringstream face(lines[first_face + static_cast<std::size_t>(nv + f)]);
+    long k = 0, index = 0;
+    face >> k;
+    for (long i = 0; i < k && face >> index; ++i)
+      if (index < 0 || index >= nv)
+        return fail(path, "face " + std::to_string(f) + " uses vertex " + std::to_string(index) + " of " + std::to_string(nv));
+  }
+  return std::nullopt;
+}
+
+// assimp's PLY reader never returns from a header without its end_header line: the header is
+// checked first (the magic "ply", then "end_header" within the first 64 KiB).
+Status checkPlyHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.rfind("ply", 0) != 0) return fail(path, "not a PLY file (no 'ply' on its first line)");
+  if (head.find("\nend_header") == std::string::npos)
+    return fail(path, "PLY header without 'end_header' (in its first 64 KiB)");
+  return std::nullopt;
+}
+
 // assimp's OBJ reader allocates and zeroes a 16 MB read buffer for every file, whatever its size
 // (IOStreamBuffer). From glibc's default mmap threshold up, each one is fresh pages from the
 // kernel, ~100 ms of page faults on this machine (docs/performance.md §5). Served from the heap
@@ -90,13 +148,24 @@ void keepReadBuffersInTheHeap() {
 
 Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) {
   if (!isFile(path)) return fail(path, "mesh file not found");
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".off")
+    if (Status s = checkOffIndices(path)) return *s;
+  if (ext == ".ply")
+    if (Status s = checkPlyHeader(path)) return *s;
   keepReadBuffersInTheHeap();
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_SortByPType | aiProcess_FindDegenerates;
-  const aiScene* scene = importer.ReadFile(path, flags);
+  // Read bare, checked, then post-processed: assimp's steps trust the indices they are given.
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (!scene || !scene->mRootNode)
+    return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
+  if (Status s = checkRaw(*scene, path)) return *s;
+  scene = importer.ApplyPostProcessing(flags);
   if (!scene || !scene->mRootNode)
     return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
   std::vector<geom::TriMesh> out;
