@@ -9,6 +9,8 @@
 #pragma once
 
 #include <memory>
+#include <set>
+#include <vector>
 
 #include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
@@ -44,5 +46,33 @@ LinkProxy makeLinkProxy(btMultiBodyLinkCollider& link, int group);
 // Puts the proxy where its link is, at rest (after joint positions were set, which zeroes the
 // joint velocities).
 void syncProxy(btRigidBody& proxy, const btMultiBodyLinkCollider& link);
+
+// The proxies of a world: which link of which robot each stands for, by body id.
+class LinkProxies {
+ public:
+  struct Proxy {
+    int robot = -1, link = -1;  // the URDF link it stands for
+    int body = -1;              // its body id
+    btRigidBody* rigid = nullptr;
+    std::unique_ptr<btMultiBodyFixedConstraint> weld;
+  };
+  // True the first time for a group: its proxies are to be made.
+  bool claim(int group) { return groups_.insert(group).second; }
+  void add(Proxy p) { list_.push_back(std::move(p)); }
+  const std::vector<Proxy>& list() const { return list_; }
+  bool empty() const { return list_.empty(); }
+  ProxyFilter& filter() { return filter_; }
+  // The URDF link of robot `robot` that body `body` is a proxy of, or -1.
+  int linkOf(int robot, int body) const {
+    for (const Proxy& p : list_)
+      if (p.body == body && p.robot == robot) return p.link;
+    return -1;
+  }
+
+ private:
+  std::vector<Proxy> list_;
+  std::set<int> groups_;
+  ProxyFilter filter_;
+};
 
 }  // namespace feedsim::physics

@@ -17,6 +17,7 @@
 #include "physics/contact_material.hpp"
 #include "physics/contact_tracker.hpp"
 #include "physics/link_proxy.hpp"
+#include "physics/wrench_sensor.hpp"
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
@@ -147,55 +148,29 @@ struct PhysicsWorld::Impl {
   double last_dt = 0.0;    // the last step's dt (s)
   bool tracking = false;   // contacts tracked after every step
   physics::ContactTracker tracker{def.sensor_period_s};
-  // Rigid proxies of links for contact groups (link_proxy.hpp), and the broadphase filter that
-  // routes the groups' contacts to them.
-  struct Proxy {
-    int robot = -1, link = -1;  // the URDF link it stands for
-    int body = -1;              // its body id
-    std::unique_ptr<btMultiBodyFixedConstraint> weld;
-  };
-  std::vector<Proxy> proxies;
-  physics::ProxyFilter proxy_filter;
-  std::vector<int> proxy_link;  // by body id: the URDF link a proxy stands for, -1 for other bodies
+  physics::LinkProxies proxies;  // of links, for contact groups (link_proxy.hpp)
 
   // Proxies of `links` (URDF names) on every robot for contact group `group`, once per group.
   void addProxies(int group, const std::vector<std::string>& links) {
-    if (proxied_groups.count(group)) return;
-    proxied_groups.insert(group);
-    if (proxies.empty()) world.getPairCache()->setOverlapFilterCallback(&proxy_filter);
-    for (size_t ri = 0; ri < robots.size(); ++ri) {
-      Robot& r = robots[ri];
+    if (!proxies.claim(group)) return;
+    if (proxies.empty()) world.getPairCache()->setOverlapFilterCallback(&proxies.filter());
+    for (size_t ri = 0; ri < robots.size(); ++ri)
       for (const std::string& name : links) {
-        const int l = r.model->linkIndex(name);
-        if (l <= 0 || !r.body->getLink(l - 1).m_collider) continue;
-        physics::LinkProxy lp = physics::makeLinkProxy(*r.body->getLink(l - 1).m_collider, group);
+        const int l = robots[ri].model->linkIndex(name);
+        if (l <= 0 || !robots[ri].body->getLink(l - 1).m_collider) continue;
+        physics::LinkProxy lp = physics::makeLinkProxy(*robots[ri].body->getLink(l - 1).m_collider, group);
+        btRigidBody* rigid = lp.body.get();
         const int id = addBody(name, std::move(lp.body), false);
-        proxy_link.resize(bodies.size(), -1);
-        proxy_link[static_cast<size_t>(id)] = l;
         world.addMultiBodyConstraint(lp.weld.get());
-        proxies.push_back({static_cast<int>(ri), l, id, std::move(lp.weld)});
+        proxies.add({static_cast<int>(ri), l, id, rigid, std::move(lp.weld)});
       }
-    }
-  }
-  std::set<int> proxied_groups;
-  // After joint positions were set: every proxy of robot `ri` where its link is.
-  void syncProxies(int ri) {
-    for (Proxy& p : proxies) {
-      if (p.robot != ri) continue;
-      physics::syncProxy(*static_cast<btRigidBody*>(bodies[static_cast<size_t>(p.body)].get()),
-                         *robots[static_cast<size_t>(ri)].body->getLink(p.link - 1).m_collider);
-    }
   }
   // The URDF link of robot `ri` a collision object stands for (a link collider, or a link's
   // proxy), or -1.
   int linkOf(int ri, const btCollisionObject* o) const {
     if (const auto* c = btMultiBodyLinkCollider::upcast(o))
       return c->m_multiBody == robots[static_cast<size_t>(ri)].body.get() ? c->m_link + 1 : -1;
-    if (!physics::isProxy(o)) return -1;
-    const int id = o->getUserIndex();
-    for (const Proxy& p : proxies)
-      if (p.body == id && p.robot == ri) return p.link;
-    return -1;
+    return physics::isProxy(o) ? proxies.linkOf(ri, o->getUserIndex()) : -1;
   }
 
   // Pose of a URDF link frame in the world, from the multibody's cached link transforms.
@@ -205,43 +180,12 @@ struct PhysicsWorld::Impl {
     return fromBt(T_world_com) * r.com[static_cast<size_t>(link)].T_link_com.inverse();
   }
 
-  // Wrist force-torque sensors, by robot id (addWrenchSensor).
-  struct WrenchSensor {
-    int frame = -1;                 // URDF link whose origin and axes the wrench is given in
-    std::vector<bool> sensed;       // by Bullet link index (URDF index - 1): its contacts count
-    std::deque<std::pair<double, Eigen::Matrix<double, 6, 1>>> steps;  // {step end (s), world impulse wrench (N s, N m s)}
-  };
-  std::map<int, WrenchSensor> sensors;
+  std::map<int, physics::WrenchSensor> sensors;  // by robot id (addWrenchSensor)
 
-  // One step's contact impulses on the sensed links as a world-frame wrench impulse about the
-  // sensor frame's origin; the steps of the last sensor period are kept.
   void senseWrenches(double dt) {
-    for (auto& [ri, w] : sensors) {
-      const btVector3 o = bt(linkPoseOf(ri, w.frame).translation());
-      btVector3 f(0, 0, 0), tau(0, 0, 0);
-      for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
-        const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
-        const int l0 = linkOf(ri, m->getBody0()), l1 = linkOf(ri, m->getBody1());
-        const bool on0 = l0 > 0 && w.sensed[static_cast<size_t>(l0 - 1)];
-        const bool on1 = l1 > 0 && w.sensed[static_cast<size_t>(l1 - 1)];
-        if (on0 == on1) continue;  // neither, or the robot against itself (never collides)
-        for (int k = 0; k < m->getNumContacts(); ++k) {
-          const btManifoldPoint& p = m->getContactPoint(k);
-          // The impulse on body 0; body 1 gets the opposite.
-          btVector3 j = p.m_normalWorldOnB * p.getAppliedImpulse() + p.m_lateralFrictionDir1 * p.m_appliedImpulseLateral1 +
-                        p.m_lateralFrictionDir2 * p.m_appliedImpulseLateral2;
-          const btVector3 at = on0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
-          if (!on0) j = -j;
-          f += j;
-          tau += (at - o).cross(j);
-        }
-      }
-      Eigen::Matrix<double, 6, 1> v;
-      v << f.x(), f.y(), f.z(), tau.x(), tau.y(), tau.z();
-      w.steps.emplace_back(time, v);
-      const double period = std::max(def.sensor_period_s, dt);
-      while (time - w.steps.front().first > period - 0.5 * dt) w.steps.pop_front();
-    }
+    for (auto& [ri, w] : sensors)
+      w.sense(dispatcher, [this, ri = ri](const btCollisionObject* o) { return linkOf(ri, o); }, linkPoseOf(ri, w.frame()).translation(),
+              time, dt, def.sensor_period_s);
   }
   std::optional<std::vector<Contact>> last_scan;  // the tracked step's contacts (dropped when tracking is switched)
   WorldLog* log = nullptr;  // setLog(): changes and steps are recorded there
@@ -310,7 +254,7 @@ struct PhysicsWorld::Impl {
   }
 
   ~Impl() {
-    for (auto& p : proxies) world.removeMultiBodyConstraint(p.weld.get());
+    for (const auto& p : proxies.list()) world.removeMultiBodyConstraint(p.weld.get());
     for (auto& r : robots) {
       for (auto& c : r.limits) world.removeMultiBodyConstraint(c.get());
       for (auto& c : r.motors) world.removeMultiBodyConstraint(c.get());
@@ -448,7 +392,8 @@ void PhysicsWorld::setJointPositions(int robot, const Eigen::VectorXd& q) {
     r.body->setJointVel(static_cast<int>(i) - 1, 0.0);
   }
   impl_->updatePoses(r);
-  impl_->syncProxies(robot);
+  for (const auto& p : impl_->proxies.list())  // the proxies where their links now are
+    if (p.robot == robot) physics::syncProxy(*p.rigid, *r.body->getLink(p.link - 1).m_collider);
 }
 
 Eigen::VectorXd PhysicsWorld::jointPositions(int robot) const {
@@ -733,22 +678,18 @@ void PhysicsWorld::step(double dt) {
 }
 
 void PhysicsWorld::addWrenchSensor(int robot, int frame, const std::vector<int>& links) {
-  Impl::WrenchSensor w;
-  w.frame = frame;
-  w.sensed.assign(impl_->robots[static_cast<size_t>(robot)].model->links.size(), false);
+  std::vector<bool> sensed(impl_->robots[static_cast<size_t>(robot)].model->links.size(), false);
   for (int l : links)
-    if (l > 0) w.sensed[static_cast<size_t>(l - 1)] = true;  // Bullet link = URDF link - 1 (the root is the base)
-  impl_->sensors[robot] = std::move(w);
+    if (l > 0 && static_cast<size_t>(l) < sensed.size()) sensed[static_cast<size_t>(l)] = true;  // the root is fixed: never sensed
+  impl_->sensors.insert_or_assign(robot, physics::WrenchSensor(frame, std::move(sensed)));
 }
 
 Wrench PhysicsWorld::sensedWrench(int robot) const {
   const auto it = impl_->sensors.find(robot);
-  if (it == impl_->sensors.end() || it->second.steps.empty()) return {};
-  Eigen::Matrix<double, 6, 1> sum = Eigen::Matrix<double, 6, 1>::Zero();
-  for (const auto& [t, v] : it->second.steps) sum += v;
-  sum /= std::max(impl_->def.sensor_period_s, impl_->last_dt);
-  const Eigen::Matrix3d R = linkPose(robot, it->second.frame).linear();
-  return {R.transpose() * sum.head<3>(), R.transpose() * sum.tail<3>()};
+  if (it == impl_->sensors.end()) return {};
+  const auto [f, tau] = it->second.reading(std::max(impl_->def.sensor_period_s, impl_->last_dt));
+  const Eigen::Matrix3d R = linkPose(robot, it->second.frame()).linear();
+  return {R.transpose() * f, R.transpose() * tau};
 }
 
 std::vector<Contact> PhysicsWorld::takeContactPeaks() { return impl_->tracker.takePeaks(); }
