@@ -54,7 +54,7 @@ struct HeadDef {
   std::string mesh = "assets/head/head.obj";  // regions "head", "face", "mouth"
   PoseDef pose;                               // head frame: head centre, +x where the face looks
   PoseDef mouth{Eigen::Vector3d(0.095, 0.0, -0.045), Eigen::Vector3d::Zero()};  // mouth frame in the head frame (+x out of the mouth); default: assets/head/head.obj's lips
-  ComplianceDef contact{1000.0, 30.0};        // soft tissue of the face and lips (docs/conventions.md §9)
+  ComplianceDef contact;                      // rigid by default; soft tissue would be ~1000 N/m, 30 N s/m (docs/report.md § Invariance)
 };
 
 // How the user works the three buttons, and the thresholds of the feeding mode (paper Section IV).
