@@ -51,7 +51,7 @@ fuzz:
 	  mkdir -p build-fuzz/corpus/$$t; \
 	  case $$t in urdf) seeds=assets/jaco;; scene) seeds=assets/scenes;; lua) seeds="scripts/scenarios scripts/feeding";; *) seeds=;; esac; \
 	  echo "fuzz_$$t: $(FUZZ_TIME) s"; \
-	  build-fuzz/bin/fuzz_$$t -max_total_time=$(FUZZ_TIME) -timeout=10 -max_len=65536 -rss_limit_mb=2048 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan.supp build-fuzz/bin/fuzz_$$t -max_total_time=$(FUZZ_TIME) -timeout=10 -max_len=65536 -rss_limit_mb=2048 \
 	    -artifact_prefix=build-fuzz/crash-$$t- build-fuzz/corpus/$$t tests/fuzz/corpus/$$t $$seeds \
 	    2>build-fuzz/fuzz_$$t.log || \
 	    { tail -40 build-fuzz/fuzz_$$t.log; exit 1; }; \

@@ -14,18 +14,20 @@ namespace fs = std::filesystem;
 namespace feedsim::fuzz {
 namespace {
 
-// One scratch folder per process, removed at exit.
+// One scratch folder per process, removed at exit (held by a pointer that is never freed, so
+// that it outlives the exit handler that removes the folder).
 const std::string& scratch() {
-  static const std::string dir = [] {
+  static const std::string* dir = [] {
     std::string pattern = (fs::temp_directory_path() / "feedsim-fuzz-XXXXXX").string();
     if (!mkdtemp(pattern.data())) std::abort();
+    auto* d = new std::string(pattern);
     std::atexit([] {
       std::error_code ec;
       fs::remove_all(scratch(), ec);
     });
-    return pattern;
+    return d;
   }();
-  return dir;
+  return *dir;
 }
 
 std::string put(const std::string& name, const std::string& bytes) {
