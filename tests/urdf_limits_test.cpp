@@ -91,6 +91,12 @@ TEST(UrdfLimits, ADoctypeIsRefusedByName) {
             "r.urdf:2: <!DOCTYPE> is not supported in a URDF (no DTDs or entities)");
 }
 
+TEST(UrdfLimits, BrokenUtf8IsRefusedBeforeTinyXmlReadsPastTheText) {
+  // TinyXML stepped 3 bytes over the last \xe1, past the end (found by fuzz_urdf under ASan)
+  EXPECT_EQ(errorOf("<robot name=\"r\">\n<link name=\"a\"/>\n<origin rpy=\"3\xe1\xe1"), "r.urdf:3: not UTF-8 text (a broken byte sequence)");
+  EXPECT_EQ(errorOf("<robot name=\"r\xc3\xa9\">\n<link name=\"\xe2\x82\xac\"/>\n</robot>\n"), "");  // whole sequences are fine
+}
+
 TEST(UrdfLimits, AFileOverTheSizeLimitIsRefused) {
   UrdfOptions opt;
   opt.max_file_bytes = 100;

@@ -25,7 +25,7 @@ inline constexpr double kMaxLinkMass = 1e4;     // kg per link
 inline constexpr double kMaxShapeSize = 100.0;  // m: box sizes, radii, lengths, scaled mesh extents
 inline constexpr double kMaxMeshScale = 1e3;    // per-axis mesh scale, in (0, kMaxMeshScale]
 
-// Loads and checks a URDF file: size, XML depth, no DOCTYPE, every number finite, structure (one
+// Loads and checks a URDF file: size, UTF-8, XML depth, no DOCTYPE, every number finite, structure (one
 // root, known parents/children, a tree: no joint from a link to itself, one parent per link, at
 // most max_links links), joint types
 // (fixed/revolute/continuous/prismatic), limits, inertias (mass >= 0, inertia positive

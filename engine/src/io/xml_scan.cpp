@@ -8,6 +8,17 @@ Status scanXml(std::string_view text, const std::string& source, std::size_t max
   if (text.size() > max_bytes)
     return fail(source, "file of " + std::to_string(text.size()) + " bytes is over the limit of " +
                             std::to_string(max_bytes) + " bytes");
+  // TinyXML steps over a UTF-8 sequence by its lead byte, also past the end of the text: every
+  // sequence must be whole.
+  for (std::size_t k = 0, l = 1; k < text.size(); ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (c == '\n') ++l;
+    const int more = c < 0x80 ? 0 : (c & 0xE0) == 0xC0 ? 1 : (c & 0xF0) == 0xE0 ? 2 : (c & 0xF8) == 0xF0 ? 3 : -1;
+    bool whole = more >= 0 && k + static_cast<std::size_t>(more) < text.size();
+    for (int m = 1; whole && m <= more; ++m) whole = (static_cast<unsigned char>(text[k + static_cast<std::size_t>(m)]) & 0xC0) == 0x80;
+    if (!whole) return fail(source, static_cast<int>(l), "not UTF-8 text (a broken byte sequence)");
+    k += static_cast<std::size_t>(more);
+  }
   int line = 1, depth = 0;
   std::size_t i = 0;
   // Moves i past the first `end` at or after `from`, counting lines; false at the end of text.

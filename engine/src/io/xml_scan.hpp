@@ -10,8 +10,8 @@
 
 namespace feedsim::io {
 
-// Refuses text longer than `max_bytes`, elements nested deeper than `max_depth`, and any
-// <!DOCTYPE> (no DTDs, no entities). Errors read "source:line: ..."; other malformations are
+// Refuses text longer than `max_bytes`, text that is not UTF-8, elements nested deeper than
+// `max_depth`, and any <!DOCTYPE> (no DTDs, no entities). Errors read "source:line: ..."; other malformations are
 // left to the parser.
 Status scanXml(std::string_view text, const std::string& source, std::size_t max_bytes, int max_depth);
 
