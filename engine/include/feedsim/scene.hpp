@@ -41,7 +41,7 @@ struct ComplianceDef {
 struct TableDef {
   Eigen::Vector3d size{0.8, 1.2, 0.03};  // full extents (m): depth along x, width along y, thickness
   PoseDef top;                           // pose of the centre of the top surface
-  ComplianceDef contact{5.0e4, 300.0};   // a table mat: ~1 mm under a 70 N push on two points
+  ComplianceDef contact;                 // rigid by default; a table mat would be ~5e4 N/m, 300 N s/m (docs/report.md § Invariance)
 };
 
 struct PlateSceneDef {
