@@ -211,11 +211,16 @@ struct PhysicsWorld::Impl {
                                  last_dt);
   }
 
+  // The contact group named `group`: its entry (name -> user index 2: 1, 2, ...), made on first use.
+  std::map<std::string, int>::iterator group(const std::string& name) {
+    return groups.try_emplace(name, static_cast<int>(groups.size()) + 1).first;
+  }
+
   int addBody(const std::string& name, std::unique_ptr<btCollisionObject> obj, bool is_static,
               const std::string& group = "", double cohesion_n = 0.0, const std::vector<std::string>& links = {}) {
     const std::string* contact_name = nullptr;  // set below for a body outside any group
     if (!group.empty()) {
-      const auto g = groups.try_emplace(group, static_cast<int>(groups.size()) + 1).first;
+      const auto g = this->group(group);
       obj->setUserIndex2(g->second);
       contact_name = &g->first;
       if (cohesion_n > 0.0) cohesion[g->second] = cohesion_n;
@@ -483,8 +488,7 @@ int PhysicsWorld::addDynamicSphere(const std::string& name, const SphereDef& d, 
   info.m_angularSleepingThreshold = d.sleep_angular;
   auto body = std::make_unique<btRigidBody>(info);
   if (!d.contact_group.empty() && !d.proxy_links.empty()) {  // before the first of the group: its ids stay contiguous
-    const auto g = impl_->groups.try_emplace(d.contact_group, static_cast<int>(impl_->groups.size()) + 1).first;
-    impl_->addProxies(g->second, d.proxy_links);
+    impl_->addProxies(impl_->group(d.contact_group)->second, d.proxy_links);
   }
   if (d.spinning_friction > 0.0)  // physics::noSpinningAgainstLinks
     body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
