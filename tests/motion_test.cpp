@@ -331,6 +331,48 @@ TEST(Motion, PauseStopsWithinTheAccelerationLimitAndResumeFinishesTheSamePath) {
   expectWithinLimits(paused.b.trace, paused.b.arm.def().limits, "paused move");
 }
 
+// The safety monitor's reaction within a tick (ArmController::setStepWatch): a watch that fires
+// in the third physics step of a tick brakes the arm there - the motion cleared, no
+// acceleration-limited ramp - where a stop() at the tick's end decelerates at 0.64 m/s^2 for
+// ~0.15 s more.
+TEST(Motion, AStepWatchBrakesTheArmInTheStepItFires) {
+  auto moving = [](Bench& b) {
+    Eigen::Isometry3d goal = b.arm.tipPose();
+    goal.translation() += Eigen::Vector3d(0.0, 0.12, 0.0);
+    ASSERT_FALSE(b.arm.run({b.arm.planMove("approach", goal, 0.10).value()}));
+    while (b.arm.time() < 0.8) b.arm.tick();  // at its 0.1 m/s cruise
+  };
+  Bench braked, stopped;
+  moving(braked);
+  moving(stopped);
+  const Eigen::Vector3d p0 = braked.arm.tipPose().translation();
+  ASSERT_LT((p0 - stopped.arm.tipPose().translation()).norm(), 1e-12) << "the same run";
+  int calls = 0;
+  braked.arm.setStepWatch([&] { return ++calls == 3; });
+  braked.arm.tick();
+  EXPECT_EQ(calls, 3) << "called after each physics step until it fires";
+  EXPECT_FALSE(braked.arm.busy()) << "the motion is cleared";
+  ASSERT_TRUE(braked.arm.stopReason().has_value());
+  EXPECT_EQ(*braked.arm.stopReason(), "protective stop");
+  const Eigen::Vector3d p1 = braked.arm.tipPose().translation();
+  stopped.arm.tick();
+  stopped.arm.stop("at the tick's end");
+  const Eigen::Vector3d q1 = stopped.arm.tipPose().translation();
+  EXPECT_LT((p1 - p0).norm(), 0.8 * (q1 - p0).norm()) << "braked from the third step on: less travel in the tick";
+  braked.arm.setStepWatch({});
+  double after_brake = 0.0, after_stop = 0.0;  // the farthest each tip gets in the next 0.3 s (m)
+  for (int k = 0; k < 30; ++k) {
+    braked.arm.tick();
+    stopped.arm.tick();
+    after_brake = std::max(after_brake, (braked.arm.tipPose().translation() - p1).norm());
+    after_stop = std::max(after_stop, (stopped.arm.tipPose().translation() - q1).norm());
+  }
+  const double v0 = (q1 - p0).norm() / stopped.arm.def().control_dt;
+  EXPECT_GT(v0, 0.05) << "moving (m/s)";
+  EXPECT_GT(after_stop, 0.5 * v0 * v0 / (2 * stopped.arm.def().limits.linear_accel)) << "the ramped stop travels on: ~v^2 / 2a";
+  EXPECT_LT(after_brake, 0.2 * after_stop) << "braked: at rest at once (m travelled in the next 0.3 s)";
+}
+
 TEST(Motion, JoggingIntoAJointLimitSlowsAndStopsThere) {
   // Joint 3 0.15 rad from its lower limit; jog the tip with the twist that turns joint 3 alone
   // towards that limit (J e3, in the world frame).

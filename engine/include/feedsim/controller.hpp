@@ -6,6 +6,7 @@
 // joint limits. Frames: world (z up) unless named; m, rad, s.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -90,6 +91,13 @@ class ArmController {
   const std::vector<motion::Motion>& queued() const { return queue_; }
   // Clears every queued motion and decelerates to rest.
   void stop(const std::string& reason);
+  // A protective stop: clears every queued motion and jog and brakes at once (joint velocity
+  // targets zero, within the motors' force limits), without the acceleration-limited ramp.
+  void brake(const std::string& reason);
+  // Called after every physics step of a tick; when it returns true the controller brakes
+  // there, for the rest of the tick (the safety monitor's reaction within the step, not at the
+  // tick's end). Empty: none (the default).
+  void setStepWatch(std::function<bool()> watch) { step_watch_ = std::move(watch); }
 
   // One control tick: feedback, limits, DLS, motor targets, then control_dt / physics_dt physics steps.
   void tick();
@@ -132,6 +140,7 @@ class ArmController {
   std::string tool_ = "spoon";
   int tip_link_ = -1;
   std::vector<motion::Motion> queue_;
+  std::function<bool()> step_watch_;
   double motion_time_ = 0.0;   // time inside the running motion (s), advanced by sigma * dt
   double sigma_ = 1.0;         // time scaling: 1 running, 0 paused
   double last_scale_ = 1.0;

@@ -28,6 +28,9 @@ class SafetyMonitor {
 
   // The rule `c` breaks, or "" (also when the monitor is disabled).
   std::string brokenRule(const Contact& c) const;
+  // True when `c` breaks a rule and its pair did not in the last judged tick: what brakes the
+  // arm within the physics step it happens in (ArmController::setStepWatch), before judge().
+  bool breaksAnew(const Contact& c) const;
   // After a control tick, with its peaks (PhysicsWorld::takeContactPeaks: every pair that touched
   // in any of the tick's physics steps, at its largest force): the pairs that break a rule now and
   // did not in the tick before (one stop per pressing, not one per tick), in pair order.

@@ -232,6 +232,14 @@ void ArmController::stop(const std::string& reason) {
   hold_pose_ = tipPose();
 }
 
+void ArmController::brake(const std::string& reason) {
+  stop(reason);
+  jog_ = Twist{};
+  jog_ff_ = Twist{};
+  last_cmd_ = Twist{};
+  world_.setJointVelocityTargets(robot_, Eigen::VectorXd::Zero(model_.nq));
+}
+
 ArmController::Sample ArmController::sample() const {
   Sample s;
   s.q = world_.jointPositions(robot_);
@@ -375,7 +383,14 @@ void ArmController::tick() {
 
   world_.setJointVelocityTargets(robot_, qd);
   const int steps = static_cast<int>(std::lround(dt / def_.physics_dt));
-  for (int k = 0; k < steps; ++k) world_.step(def_.physics_dt);
+  bool braked = false;
+  for (int k = 0; k < steps; ++k) {
+    world_.step(def_.physics_dt);
+    if (!braked && step_watch_ && step_watch_()) {
+      brake("protective stop");
+      braked = true;
+    }
+  }
   t_ += dt;
 
   if (!queue_.empty() && motion_time_ >= queue_.front().duration()) {

@@ -19,6 +19,10 @@ std::string SafetyMonitor::brokenRule(const Contact& c) const {
   return "";
 }
 
+bool SafetyMonitor::breaksAnew(const Contact& c) const {
+  return !brokenRule(c).empty() && !violating_.count({c.a, c.b});
+}
+
 std::vector<SafetyViolation> SafetyMonitor::judge(const std::vector<Contact>& peaks) {
   std::vector<SafetyViolation> fresh;
   std::set<std::pair<std::string, std::string>> now;

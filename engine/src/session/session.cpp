@@ -128,7 +128,8 @@ struct Session::Impl final : lua::FeedingHost {
   }
 
   // After a tick: which pairs touched in which state, and the safety monitor's judgement of
-  // every physics step of the tick (each pair at its largest sensor-style force).
+  // every physics step of the tick (each pair at its largest sensor-style force). The arm
+  // already braked in the step of the violation (the controller's step watch).
   void watchContacts() {
     const std::vector<Contact> peaks = world->takeContactPeaks();
     for (const Contact& c : peaks) contact_states.insert({c.a, c.b, state});
@@ -229,6 +230,11 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   for (const Link& l : s.scene.arm.links)
     if (l.name != "spoon" && l.name != "pusher") arm_links.insert(l.name);
   s.monitor.emplace(s.scene.def.safety, std::move(arm_links));
+  s.controller->setStepWatch([&s] {  // brake in the step a rule is broken; watchContacts() reports it
+    for (const Contact& c : s.world->contacts())
+      if (s.monitor->breaksAnew(c)) return true;
+    return false;
+  });
   s.last_tip = s.controller->tipPose().translation();
   s.spoon_tip = s.scene.arm.linkIndex("spoon_tip");
   if (foodParticleCount(s.scene.def.food) > 0) {
