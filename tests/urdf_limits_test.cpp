@@ -164,6 +164,15 @@ TEST(UrdfLimits, APlyHeaderWithoutItsEndIsRefusedBeforeAssimp) {
   test::writeFile(dir + "/cut.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_e\n0 0 0\n");
   EXPECT_EQ(errorOf(meshLink("cut.ply"), dir),
             "r.urdf:2: <link name=\"a\">: mesh 'cut.ply': " + dir + "/cut.ply: PLY header without 'end_header' (in its first 64 KiB)");
+  // nor from a property line of stray bytes (found by fuzz_urdf; tests/fuzz/regressions/urdf/)
+  test::writeFile(dir + "/stray.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty \xb7\xb7" "ex_indices\n"
+                                      "end_header\n0 0 0\n1 0 0\n0 1 0\n");
+  EXPECT_EQ(errorOf(meshLink("stray.ply"), dir), "r.urdf:2: <link name=\"a\">: mesh 'stray.ply': " + dir +
+                                                     "/stray.ply:5: PLY header line not understood: a byte that is not printable ASCII");
+  test::writeFile(dir + "/kw.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                                  "element face 1\nproperty list uchar int vertex_indices\nvertices 3\nend_header\n");
+  EXPECT_NE(errorOf(meshLink("kw.ply"), dir).find("kw.ply:9: PLY header line not understood: 'vertices' is not a PLY header keyword"),
+            std::string::npos);
   test::writeFile(dir + "/no.ply", "solid x\n");
   EXPECT_NE(errorOf(meshLink("no.ply"), dir).find("no.ply: not a PLY file"), std::string::npos);
 }

@@ -120,16 +120,58 @@ Status checkOffIndices(const std::string& path) {
   return std::nullopt;
 }
 
-// assimp's PLY reader never returns from a header without its end_header line: the header is
-// checked first (the magic "ply", then "end_header" within the first 64 KiB).
+bool isPlyType(const std::string& t) {
+  static const char* const kTypes[] = {"char",  "uchar", "short",  "ushort", "int",    "uint",   "float",   "double",
+                                       "int8",  "uint8", "int16",  "uint16", "int32",  "uint32", "float32", "float64"};
+  return std::find_if(std::begin(kTypes), std::end(kTypes), [&](const char* k) { return t == k; }) != std::end(kTypes);
+}
+
+// Why one PLY header line (after the first) is not PLY, or "" when it is: format, comment,
+// obj_info, element NAME COUNT, property TYPE NAME, property list COUNT_TYPE ITEM_TYPE NAME.
+std::string plyHeaderLineError(const std::string& line) {
+  for (unsigned char c : line)
+    if (c < 0x20 || c > 0x7e) return "a byte that is not printable ASCII";
+  std::istringstream in(line);
+  std::vector<std::string> w;
+  for (std::string word; in >> word;) w.push_back(word);
+  if (w.empty()) return "an empty line";
+  if (w[0] == "comment" || w[0] == "obj_info") return "";
+  if (w[0] == "format") {
+    const bool known = w.size() == 3 && (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian");
+    return known ? "" : "not 'format ascii|binary_little_endian|binary_big_endian VERSION'";
+  }
+  if (w[0] == "element") {
+    const bool counted = w.size() == 3 && !w[2].empty() && w[2].size() <= 10 &&
+                         std::all_of(w[2].begin(), w[2].end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+    return counted ? "" : "not 'element NAME COUNT'";
+  }
+  if (w[0] == "property") {
+    if (w.size() == 3 && isPlyType(w[1])) return "";
+    if (w.size() == 5 && w[1] == "list" && isPlyType(w[2]) && isPlyType(w[3])) return "";
+    return "not 'property TYPE NAME' or 'property list COUNT_TYPE ITEM_TYPE NAME' with a PLY type";
+  }
+  return "'" + w[0] + "' is not a PLY header keyword";
+}
+
+// assimp's PLY reader does not return from some malformed headers (no end_header line; a
+// property line of stray bytes): the header is checked first, line by line, within its first
+// 64 KiB — the magic "ply", the keywords of the format, then "end_header".
 Status checkPlyHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string head(64 * 1024, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
   if (head.rfind("ply", 0) != 0) return fail(path, "not a PLY file (no 'ply' on its first line)");
-  if (head.find("\nend_header") == std::string::npos)
-    return fail(path, "PLY header without 'end_header' (in its first 64 KiB)");
+  const std::size_t end = head.find("\nend_header");
+  if (end == std::string::npos) return fail(path, "PLY header without 'end_header' (in its first 64 KiB)");
+  std::istringstream lines(head.substr(0, end));
+  std::string line;
+  std::getline(lines, line);  // "ply"
+  for (int n = 2; std::getline(lines, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string why = plyHeaderLineError(line);
+    if (!why.empty()) return fail(path + ":" + std::to_string(n), "PLY header line not understood: " + why);
+  }
   return std::nullopt;
 }
 
