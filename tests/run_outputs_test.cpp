@@ -25,6 +25,27 @@ TEST(RunOutputs, AnUnwritableOutputIsRefusedBeforeTheSimulation) {
   EXPECT_NE(f.err.find("--trace " + dir + ": cannot write the trace: is a folder"), std::string::npos) << f.err;
 }
 
+// The other commands' outputs: found unwritable before the work, and written through a
+// temporary and a rename (an earlier file is replaced whole or not at all).
+TEST(RunOutputs, BenchPlotAndViewOutputsAreCheckedFirstAndWrittenAtomically) {
+  const std::string dir = test::tempDir();
+  const auto b = test::run("feedsim", "bench --quick --only load --json " + dir + "/none/b.json");
+  EXPECT_EQ(b.exit_code, 1);
+  EXPECT_NE(b.err.find(dir + "/none/b.json: cannot write the figures: the folder '" + dir + "/none' does not exist"), std::string::npos)
+      << b.err;
+  EXPECT_EQ(b.out.find("load_ms"), std::string::npos) << "refused before any figure";
+  const auto v = test::run("feedsim", "view --frames 1 --record " + dir + " --quiet");
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_NE(v.err.find(dir + ": cannot write the key log: is a folder"), std::string::npos) << v.err;
+  const std::string svg = test::writeFile(dir + "/f.svg", "old");
+  const auto p = test::run("feedsim", "plot scoop --svg " + svg);
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_NE(test::readFile(svg).find("</svg>"), std::string::npos) << "replaced whole";
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"f.svg"}) << "no temporary left beside it";
+}
+
 TEST(RunOutputs, OneFileForTwoOutputsOrForAnInputIsRefused) {
   const std::string dir = test::tempDir();
   const auto r = test::run("feedsim", std::string("run ") + kShort + " --quiet --trace " + dir + "/x --report " + dir + "/./x");

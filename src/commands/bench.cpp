@@ -11,6 +11,7 @@
 #include "cli/json.hpp"
 #include "commands/commands.hpp"
 #include "commands/bench_figures.hpp"
+#include "feedsim/atomic_file.hpp"
 #include "feedsim/controller.hpp"
 #include "feedsim/scene_model.hpp"
 
@@ -129,6 +130,8 @@ int cmdBench(int argc, const char* const* argv, int first) {
   auto scene = loadSceneFile(defaultScenePath(), settings);
   if (!scene) return reportError(scene.error().message);
   const ControllerDef control = controllerDef(scene.value());
+  if (args.has("json"))  // found unwritable now, not after the figures
+    if (Status s = checkWritable(args.get("json"), "the figures")) return reportError(s->message);
   const unsigned cores = std::thread::hardware_concurrency();
   Json out = Json::object();
   out.set("command", command).set("quick", o.quick);
@@ -156,10 +159,7 @@ int cmdBench(int argc, const char* const* argv, int first) {
   if (o.wants("invariance") && !o.quick && (code = section("invariance", fig::invariance(o, control.physics_dt, out)))) return code;
   out.set("load_average_at_end", loadAverage());
   if (args.has("json")) {
-    std::ofstream f(args.get("json"), std::ios::binary | std::ios::trunc);
-    f << out.dump(2) << "\n";
-    f.close();
-    if (!f) return reportError(fail(args.get("json"), "cannot write the figures").message);
+    if (Status s = writeFileAtomically(args.get("json"), out.dump(2) + "\n", "the figures")) return reportError(s->message);
   }
   return kExitOk;
 }

@@ -21,6 +21,7 @@
 #include "cli/common.hpp"
 #include "cli/svg.hpp"
 #include "commands/commands.hpp"
+#include "feedsim/atomic_file.hpp"
 #include "feedsim/trajectory.hpp"
 
 namespace feedsim::cli {
@@ -333,11 +334,7 @@ int cmdPlot(int argc, const char* const* argv, int first) {
   }
 
   const std::string out = args.get("svg");
-  {
-    std::ofstream f(out, std::ios::binary);
-    f << plotSvg(curve, trace);
-    if (!f.good()) return reportError(out + ": cannot write the SVG file");
-  }
+  if (Status s = writeFileAtomically(out, plotSvg(curve, trace), "the SVG file")) return reportError(s->message);
   std::printf("wrote %s\n", out.c_str());
   if (args.has("trace")) {
     std::printf("trace: %zu scoop rows%s, max deviation from y(z) %.3f mm\n", rows,

@@ -1,11 +1,11 @@
 // feedsim view [SCENE_OR_SCENARIO.lua | FILE.keys]: the interactive viewer (docs/viewer.md).
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 
 #include "cli/common.hpp"
 #include "commands/commands.hpp"
 #include "commands/run_options.hpp"
+#include "feedsim/atomic_file.hpp"
 #include "viewer/app.hpp"
 #include "viewer/core/viewer_core.hpp"
 
@@ -134,6 +134,11 @@ int cmdView(int argc, const char* const* argv, int first) {
     app.height = h;
   }
   app.hud = !args.has("no-hud");
+  // outputs found unwritable now, not after the session
+  if (args.has("record"))
+    if (Status s = checkWritable(args.get("record"), "the key log")) return reportError(s->message);
+  if (!app.screenshot.empty())
+    if (Status s = checkWritable(app.screenshot, "the picture")) return reportError(s->message);
 
   auto live_options = liveOptions(args, run.value());
   if (!live_options) return reportError(live_options.error().message);
@@ -147,10 +152,8 @@ int cmdView(int argc, const char* const* argv, int first) {
   Session& session = core.session();
   if (Status s = session.finish()) code = reportError(s->message);
   if (args.has("record")) {
-    std::ofstream out(args.get("record"), std::ios::binary | std::ios::trunc);
-    out << formatKeys(core.live().recording());
-    out.close();
-    if (!out) code = reportError(args.get("record") + ": cannot write the key log");
+    if (Status s = writeFileAtomically(args.get("record"), formatKeys(core.live().recording()), "the key log"))
+      code = reportError(s->message);
   }
   if (shown) return reportError(shown->message);
   if (!args.has("quiet")) {
