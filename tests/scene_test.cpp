@@ -133,6 +133,9 @@ TEST_F(BadScene, LimitsAndUserSettingsAreReadAndChecked) {
   expectError("return { limits = { top_speed = 1 } }", "s.lua: unknown field 'limits.top_speed'");
   expectError("return { user = { mode = 'press' } }", "s.lua: user.mode must be \"hold\" or \"toggle\" (got \"press\")");
   expectError("return { user = { vertical_tolerance_deg = 95 } }", "s.lua: user.vertical_tolerance_deg must be in (0, 90)");
+  expectError("return { user = { edge_height = -0.01 } }", "s.lua: user.edge_height must be in [0, 0.1]");
+  expectError("return { user = { fit_max_rms = 0 } }", "s.lua: user.fit_max_rms must be in (0, 0.02]");
+  expectError("return { user = { clear_hold_s = 11 } }", "s.lua: user.clear_hold_s must be in (0, 10]");
   expectError("return { user = { mouth_height = -1 } }", "s.lua: user.mouth_height must be > 0");
   expectError("return { user = { jog_frame = 'base' } }", "s.lua: user.jog_frame must be \"tool\" or \"world\" (got \"base\")");
   expectError("return { user = { regroup_passes = 0 } }", "s.lua: user.regroup_passes must be in 1..5");

@@ -12,8 +12,9 @@
 -- Hold mode: a step runs while its button is held; releasing pauses it, pressing again resumes.
 -- Toggle mode: a press starts a step, any button press while it runs pauses it, the step's own
 -- button resumes it. Gather on an Eat step interrupts it and goes back to the plate (hold mode:
--- running or paused; toggle mode: paused). Record works only while the arm is still. Jog keys move the arm while
--- held, only between steps.
+-- running or paused; toggle mode: paused). Record works only while the arm is still; an edge
+-- point that spoils the plate fit is refused, and Record held user.clear_hold_s at the edge
+-- clears the edge points. Jog keys move the arm while held, only between steps.
 local arm = require("feeding.arm")
 local host = require("feeding.host")
 local record = require("feeding.record")
@@ -47,7 +48,10 @@ function Sequencer.new(config)
   self.jog = {}            -- jog keys held: name -> true
   self.plate = nil         -- { centre, floor_z, radius? }
   self.mouth = nil         -- { xyz, rpy }
-  self.edges = {}          -- inner-edge points recorded
+  self.home = arm.tip("spoon")  -- the spoon where the session starts (the arm's home): a via pose for to_plate
+  self.edges = {}          -- inner-edge points recorded (the ones the fit accepted)
+  self.centre_press = nil  -- { centre, floor_z } of the last centre press (or the profile's centre)
+  self.edge_press_t = nil  -- when the Record press now held registered an edge point (s)
   local p = config.profile
   if p.mouth then
     self.mouth = { xyz = p.mouth, rpy = p.mouth_rpy }
@@ -55,6 +59,7 @@ function Sequencer.new(config)
   end
   if p.plate_centre then
     self.plate = { centre = p.plate_centre, floor_z = p.plate_centre[3], radius = p.plate_radius }
+    self.centre_press = { centre = vec.copy(p.plate_centre), floor_z = p.plate_centre[3] }
     host.emit("profile", "plate centre " .. vec.text(p.plate_centre) .. " from " .. p.file)
   end
   self:report()
@@ -150,6 +155,56 @@ function Sequencer:go_back_now()
   self:start("go_back", true)
 end
 
+-- An edge point joins the plate fit only when the fit with it stays within user.fit_max_rms (a
+-- stray press cannot move the plate); without a centre press the floor is the edge points' mean
+-- height minus user.edge_height, the height the user records them at.
+function Sequencer:record_edge(point)
+  local edges = {}
+  for i, e in ipairs(self.edges) do edges[i] = e end
+  edges[#edges + 1] = vec.copy(point)
+  local n = #edges
+  if n < 3 then
+    self.edges = edges
+    host.emit("recorded", string.format("edge point %d %s", n, vec.text(point)))
+    return host.emit("refused", string.format("plate fit: %d edge point%s, 3 needed", n, n == 1 and "" or "s"))
+  end
+  local cfg = self.config
+  local fit, why = host.fit_circle(edges)
+  if fit and fit.rms > cfg.fit_max_rms then
+    fit, why = nil, string.format("the fit with it has an rms residual of %.1f mm > %.1f mm (user.fit_max_rms)",
+                                  fit.rms * 1000, cfg.fit_max_rms * 1000)
+  end
+  if not fit then
+    return host.emit("refused", string.format(
+      "plate fit: edge point %d %s refused: %s; the plate stays as it was (Record held %g s at the edge clears the edge points)",
+      n, vec.text(point), why, cfg.clear_hold_s))
+  end
+  self.edges = edges
+  host.emit("recorded", string.format("edge point %d %s", n, vec.text(point)))
+  local floor_z = self.centre_press and self.centre_press.floor_z
+  if not floor_z then
+    floor_z = -cfg.edge_height
+    for _, e in ipairs(edges) do floor_z = floor_z + e[3] / n end
+  end
+  self.plate = { centre = { fit.centre[1], fit.centre[2], floor_z }, floor_z = floor_z, radius = fit.radius, fitted = true }
+  host.emit("fitted", string.format("plate centre %s radius %.4f m (rms %.2f mm, %d points)",
+                                    vec.text(self.plate.centre), fit.radius, fit.rms * 1000, n))
+end
+
+-- A long Record press at the edge: the edge points go, and with them the radius and centre
+-- their fit gave (a centre press's centre and floor stay; a plate from the profile stays).
+function Sequencer:clear_edges()
+  local n = #self.edges
+  self.edges = {}
+  if self.plate and self.plate.fitted then
+    local c = self.centre_press
+    self.plate = c and { centre = vec.copy(c.centre), floor_z = c.floor_z } or nil
+  end
+  host.emit("cleared", string.format("%d edge point%s (Record held %g s)%s", n, n == 1 and "" or "s",
+                                     self.config.clear_hold_s, self.plate and "" or "; record the plate again"))
+  self:report()
+end
+
 function Sequencer:record()
   local floor_z = self.plate and self.plate.floor_z or self.config.table_z
   local kind, point = record.classify(arm.tip("spoon"), arm.tip("pusher"), self.config, floor_z)
@@ -159,28 +214,12 @@ function Sequencer:record()
     host.emit("recorded", "mouth " .. vec.text(point))
   elseif kind == "plate" then
     local radius = self.plate and self.plate.radius
-    self.plate = { centre = vec.copy(point), floor_z = point[3], radius = radius }
+    self.centre_press = { centre = vec.copy(point), floor_z = point[3] }
+    self.plate = { centre = vec.copy(point), floor_z = point[3], radius = radius, fitted = self.plate and self.plate.fitted }
     host.emit("recorded", "plate centre " .. vec.text(point))
   else
-    self.edges[#self.edges + 1] = vec.copy(point)
-    host.emit("recorded", string.format("edge point %d %s", #self.edges, vec.text(point)))
-    if #self.edges < 3 then
-      host.emit("refused", string.format("plate fit: %d edge point%s, 3 needed", #self.edges, #self.edges == 1 and "" or "s"))
-    else
-      local fit, why = host.fit_circle(self.edges)
-      if not fit then
-        host.emit("refused", "plate fit: " .. why)
-      else
-        local floor_z = self.plate and self.plate.floor_z
-        if not floor_z then  -- edge points are recorded with the spoon tip on the floor at the wall
-          floor_z = 0
-          for _, e in ipairs(self.edges) do floor_z = floor_z + e[3] / #self.edges end
-        end
-        self.plate = { centre = { fit.centre[1], fit.centre[2], floor_z }, floor_z = floor_z, radius = fit.radius }
-        host.emit("fitted", string.format("plate centre %s radius %.4f m (rms %.2f mm, %d points)",
-                                          vec.text(self.plate.centre), fit.radius, fit.rms * 1000, #self.edges))
-      end
-    end
+    self.edge_press_t = host.now()  -- held long enough, its release clears the edge points
+    self:record_edge(point)
   end
   self:report()
 end
@@ -212,6 +251,12 @@ function Sequencer:press(button)
 end
 
 function Sequencer:release(button)
+  if button == "record" then
+    local t = self.edge_press_t
+    self.edge_press_t = nil
+    if t and host.now() - t >= self.config.clear_hold_s - 1e-9 then self:clear_edges() end
+    return
+  end
   if self.config.mode == "hold" and self.step and not self.paused and button == self.step.button then
     self:pause()
   end

@@ -30,24 +30,73 @@ local function scoop_frame(seq)
   return c, seq.plate.floor_z + seq.config.scoop_start_height, heading
 end
 
--- Step 1 of the eating cycle (and Gather's "go back"): the spoon to the next target of the
--- sideways pattern, ready to scoop. Targets out of reach are skipped (event "skipped").
-function steps.to_plate(seq)
+-- Tool tips lower than this above the plate floor, over the plate (out to 3 cm past its inner
+-- edge), make the hand rise first: the straight move to the scoop turns the wrist, and from low
+-- over the plate it swept the other tool through the wall (the pusher at the bottom, then Eat:
+-- ~218 N on the wall, ~134 N on the rim). The regroup's own lift leaves the pusher this high.
+local CLEAR_OF_PLATE, OVER_PLATE = 0.05, 0.03  -- m
+
+-- Up first when a tool tip is low over the plate: the hand translated straight up (a via pose)
+-- until both tips are CLEAR_OF_PLATE above the floor; nothing otherwise.
+local function lift_clear(seq)
+  local c = seq.plate.centre
+  local r = (seq.plate.radius or seq.config.scoop_margin + 2 * seq.config.scoop_spacing) + OVER_PLATE
+  local rise = 0
+  for _, tool in ipairs({ "spoon", "pusher" }) do
+    local p = arm.tip(tool).xyz
+    if math.sqrt((p[1] - c[1]) ^ 2 + (p[2] - c[2]) ^ 2) < r then
+      rise = math.max(rise, seq.plate.floor_z + CLEAR_OF_PLATE - p[3])
+    end
+  end
+  if rise <= 0.002 then return true end
+  local spoon = arm.tip("spoon").xyz
+  host.emit("via", string.format("%.1f cm straight up, clear of the plate", rise * 100))
+  return follow(seq, arm.move_to{ tool = "spoon", xyz = { spoon[1], spoon[2], spoon[3] + rise }, speed = seq.config.move_speed })
+end
+
+-- The next target of the pattern whose approach the arm can follow from where it is, queued;
+-- every target out of reach is skipped (event "skipped"). Returns true, or false and the first
+-- target's reason.
+local function approach_next_target(seq)
   local centre, z, heading = scoop_frame(seq)
   local targets = pattern.offsets(seq.plate.radius or seq.config.scoop_margin + 2 * seq.config.scoop_spacing,
                                   seq.config.scoop_spacing, seq.config.scoop_margin)
+  local first
   for _ = 1, #targets do
     seq.cycle_target = seq.cycle_target % #targets + 1
     local at = pattern.point(centre, z, heading, targets[seq.cycle_target])
-    local ok, why = arm.scoop{ at = at, heading_deg = heading, approach_only = true,
-                               approach_speed = seq.config.move_speed }
-    if ok then
+    local planned, why = arm.scoop{ at = at, heading_deg = heading, approach_only = true,
+                                    approach_speed = seq.config.move_speed }
+    if planned then
       seq.target = { at = at, heading_deg = heading }
-      return follow(seq, true)
+      return true
     end
+    first = first or why
     host.emit("skipped", string.format("scoop target %d %s: %s", seq.cycle_target, vec.text(at), why))
   end
-  return false, "no scoop target within reach"
+  return false, string.format("all %d targets of the pattern refused (the first: %s)", #targets, first)
+end
+
+-- Step 1 of the eating cycle (and Gather's "go back"): the spoon to the next target of the
+-- sideways pattern that it can reach, ready to scoop. First, a tool tip low over the plate
+-- lifts clear of it; when no target can be reached from where the arm is (the straight move
+-- would flip its configuration or leave its reach), it goes through its home pose (a via pose,
+-- event "via") and tries again from there.
+function steps.to_plate(seq)
+  local ok, why = lift_clear(seq)
+  if not ok then return false, why end
+  local found, none = approach_next_target(seq)
+  if found then return follow(seq, true) end
+  local home = seq.home
+  if home and vec.dist(arm.tip("spoon").xyz, home.xyz) > 0.01 then
+    host.emit("via", "home pose: no scoop target within reach from here")
+    ok, why = follow(seq, arm.move_to{ tool = "spoon", xyz = home.xyz, rpy = home.rpy, speed = seq.config.move_speed })
+    if not ok then return false, "no scoop target within reach, and the way to the home pose is blocked: " .. why end
+    found, none = approach_next_target(seq)
+    if found then return follow(seq, true) end
+  end
+  return false, "no scoop target within reach: " .. none
+    .. "; jog the arm nearer its home pose or the plate nearer the arm, then press Eat again"
 end
 
 -- Step 2: the scoop (eq. 9, interrupted where the spoon is level, then a straight lift).
@@ -116,6 +165,13 @@ end
 -- ends with the inward push: both arcs leave their food piled past the far end of the plate,
 -- and the pusher, come down behind that pile facing the centre, pushes it in.
 function steps.regroup(seq)
+  local cfg = seq.config
+  local smallest = seq.plate.radius - cfg.regroup_clearance - (cfg.regroup_passes - 1) * cfg.regroup_pass_step
+  if smallest < 0.02 then  -- the whole plan is checked before anything moves
+    return false, string.format("%d regroup passes need an inner radius of at least %.3f m (the plate's is %.3f m): "
+                                .. "lower user.regroup_passes or user.regroup_pass_step", cfg.regroup_passes,
+                                seq.plate.radius - smallest + 0.02, seq.plate.radius)
+  end
   for pass = 1, seq.config.regroup_passes do
     for _, left in ipairs({ true, false }) do
       local last = pass == seq.config.regroup_passes and not left

@@ -62,6 +62,11 @@ struct UserDef {
   std::string mode = "hold";          // "hold": the arm moves only while a button is held; "toggle": a press starts a step, another stops it (Section VII.B)
   double mouth_height = 0.25;         // m above the plate floor: Record higher than this registers the mouth
   double vertical_tolerance_deg = 20.0;  // Record with the pusher (the hand's axis) within this of straight down registers the plate centre
+  // m in [0, 0.1]: edge points are recorded with the spoon tip this far above the plate floor
+  // (over the wall's foot); without a centre press the floor is their mean height minus this
+  double edge_height = 0.025;
+  double fit_max_rms = 0.003;         // m in (0, 0.02]: an edge point that leaves the plate fit's rms residual above this is refused, the last fit kept
+  double clear_hold_s = 2.0;          // s in (0, 10]: a Record press at the edge held this long clears the edge points and the radius they gave
   double mouth_slow_speed = 0.06;     // m/s: speed on the last mouth_slow_radius of the way to the mouth
   double mouth_slow_radius = 0.10;    // m
   std::string profile;                // user profile file (the recorded mouth is saved and reused); empty = none

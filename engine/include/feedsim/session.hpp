@@ -46,7 +46,7 @@ struct SessionOptions {
 // Something the sequencer reported: a step's start/pause/resume/end, a refusal, a recording...
 struct SessionEvent {
   double t = 0.0;        // simulated time (s)
-  std::string kind;      // "start", "pause", "resume", "end", "stopped", "interrupted", "refused", "skipped", "recorded", "fitted", "profile", "safety_stop", "retreat", "error"
+  std::string kind;      // "start", "pause", "resume", "end", "stopped", "interrupted", "refused", "skipped", "recorded", "fitted", "profile", "cleared", "via", "safety_stop", "retreat", "error"
   std::string detail;    // the step's name, or a message
 };
 

@@ -61,13 +61,15 @@ Result<int> setState(lua_State* L) {
 Result<int> config(lua_State* L) {
   const SceneDef& s = hostOf(L).sceneDef();
   const UserDef& u = s.user;
-  lua_createtable(L, 0, 24);
+  lua_createtable(L, 0, 27);
   lua_pushstring(L, u.mode.c_str());
   lua_setfield(L, -2, "mode");
   lua_pushstring(L, u.jog_frame.c_str());
   lua_setfield(L, -2, "jog_frame");
   for (auto [key, v] : {std::pair{"mouth_height", u.mouth_height}, std::pair{"vertical_tolerance_deg", u.vertical_tolerance_deg},
-                        std::pair{"mouth_slow_speed", u.mouth_slow_speed}, std::pair{"mouth_slow_radius", u.mouth_slow_radius},
+                        std::pair{"mouth_slow_speed", u.mouth_slow_speed},
+                        std::pair{"edge_height", u.edge_height}, std::pair{"fit_max_rms", u.fit_max_rms},
+                        std::pair{"clear_hold_s", u.clear_hold_s}, std::pair{"mouth_slow_radius", u.mouth_slow_radius},
                         std::pair{"jog_speed", u.jog_speed}, std::pair{"jog_angular_speed", u.jog_angular_speed},
                         std::pair{"move_speed", u.move_speed}, std::pair{"scoop_spacing", u.scoop_spacing},
                         std::pair{"scoop_margin", u.scoop_margin}, std::pair{"regroup_clearance", u.regroup_clearance},

@@ -1,6 +1,7 @@
 // Scene files (Lua) -> SceneDef.
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 
 #include "feedsim/number_text.hpp"
 #include "feedsim/rpy.hpp"
@@ -123,6 +124,13 @@ Status readScene(TableReader& t, SceneDef& s) {
           return a.invalid("vertical_tolerance_deg", "must be in (0, 90)");
         if (!(u.mouth_slow_speed > 0.0)) return a.invalid("mouth_slow_speed", "must be > 0 (m/s)");
         if (!(u.mouth_slow_radius >= 0.0)) return a.invalid("mouth_slow_radius", "must be >= 0 (m)");
+        for (auto [key, field, lo, hi, open_lo] : {std::tuple{"edge_height", &u.edge_height, 0.0, 0.1, false},
+                                                   std::tuple{"fit_max_rms", &u.fit_max_rms, 0.0, 0.02, true},
+                                                   std::tuple{"clear_hold_s", &u.clear_hold_s, 0.0, 10.0, true}}) {
+          if (Status e2 = a.number(key, *field)) return e2;
+          if (!((open_lo ? *field > lo : *field >= lo) && *field <= hi))
+            return a.invalid(key, std::string("must be in ") + (open_lo ? "(" : "[") + shortestNumber(lo) + ", " + shortestNumber(hi) + "]");
+        }
         if (Status e2 = a.string("profile", u.profile)) return e2;
         if (Status e2 = a.string("jog_frame", u.jog_frame)) return e2;
         if (u.jog_frame != "tool" && u.jog_frame != "world")
