@@ -53,6 +53,10 @@ pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(engine)
+# The data folder of the build tree: build/bin/* find ../share/feedsim (dataDir(), data_dir.hpp),
+# here a link to the source tree; an installed tree has PREFIX/share/feedsim instead.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/share/feedsim SYMBOLIC)
 if(FEEDSIM_FUZZ)
   add_subdirectory(tests/fuzz)
   return()

@@ -10,4 +10,4 @@ target_link_libraries(feedsim_engine PUBLIC Eigen3::Eigen
                                              assimp::assimp PkgConfig::LUA)
 get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
 set_target_properties(PkgConfig::BULLET PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_bullet_inc}")
-target_compile_definitions(feedsim_engine PUBLIC FEEDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Scripts and assets are found at run time through dataDir() (data_dir.hpp), not a compiled-in path.

@@ -1,5 +1,6 @@
 #include "kit/floor.hpp"
 
+#include "feedsim/data_dir.hpp"
 #include "kit/clock.hpp"
 #include "kit/profile_mark.hpp"
 
@@ -24,7 +25,7 @@ Result<std::unique_ptr<RunWorld>> buildWorld(const std::string& scene, const std
 }
 
 Result<std::unique_ptr<RunWorld>> buildRunWorld(const RunResult& run, bool track_contacts) {
-  return buildWorld(resolvePath(FEEDSIM_SOURCE_DIR, run.scene), run.settings, static_cast<int>(run.seed), track_contacts);
+  return buildWorld(resolvePath(dataDir(), run.scene), run.settings, static_cast<int>(run.seed), track_contacts);
 }
 
 Result<FloorRun> replayFloor(const TimedRun& run, bool track_contacts) {

@@ -1,5 +1,7 @@
 #include "kit/meal.hpp"
 
+#include "feedsim/data_dir.hpp"
+
 namespace feedsim::bench {
 
 Result<MealFigure> measureMeal(const std::string& scenario, double max_sim_s) {
@@ -19,7 +21,7 @@ Result<MealFigure> measureMeal(const std::string& scenario, double max_sim_s) {
     }
     return true;
   };
-  const std::string path = scenario.empty() ? FEEDSIM_SOURCE_DIR "/scripts/scenarios/default_meal.lua" : scenario;
+  const std::string path = scenario.empty() ? dataPath("scripts/scenarios/default_meal.lua") : scenario;
   m.run = runTimed(path, o);
   const RunResult& r = m.run->result;
   if (!r.errors.empty()) return Error{"meal (" + path + "): " + r.errors.front()};

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "feedsim/data_dir.hpp"
+
 namespace feedsim::bench {
 
 double foodVolumeMl(const FoodDef& def, int particles) { return particles * foodParticleVolume(def) * 1e6; }
@@ -34,7 +36,7 @@ Result<BitePoint> measureBite(int particles, double stop_time) {
   if (stop_time > 0.0) o.after_tick = [stop_time](const Session& s) { return s.time() < stop_time; };
   BitePoint p;
   p.particles = particles;
-  p.run = runTimed(FEEDSIM_SOURCE_DIR "/bench/scenarios/bite.lua", o);
+  p.run = runTimed(dataPath("bench/scenarios/bite.lua"), o);
   const RunResult& r = p.run->result;
   if (!r.errors.empty()) return Error{"bite with " + std::to_string(particles) + " particles: " + r.errors.front()};
   if (r.has_food != (particles > 0) || r.meal.food.initial != particles)

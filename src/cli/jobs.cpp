@@ -10,12 +10,13 @@
 #include <filesystem>
 #include <map>
 
+#include "feedsim/data_dir.hpp"
+
 namespace feedsim::cli {
 
 std::string selfExecutable() {
-  std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("feedsim") : p.string();
+  const std::string p = executablePath();
+  return p.empty() ? std::string("feedsim") : p;
 }
 
 namespace {

@@ -15,6 +15,7 @@
 #include "cli/stats.hpp"
 #include "commands/bench_figures.hpp"
 #include "feedsim/contacts.hpp"
+#include "feedsim/data_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -103,7 +104,7 @@ Result<std::map<int, Seed>> readBaseline(const std::string& path) {
 }  // namespace
 
 Result<Json> fidelity(const Options& o, Json& out) {
-  const std::string scenario = std::string(FEEDSIM_SOURCE_DIR) + (o.quick ? "/bench/scenarios/bite.lua" : "/scripts/scenarios/default_meal.lua");
+  const std::string scenario = dataPath(o.quick ? "bench/scenarios/bite.lua" : "scripts/scenarios/default_meal.lua");
   std::error_code ec;
   const fs::path dir = fs::temp_directory_path(ec) / ("feedsim-fidelity-" + std::to_string(::getpid()));
   fs::create_directories(dir, ec);

@@ -16,6 +16,7 @@
 #include "cli/jobs.hpp"
 #include "commands/bench_figures.hpp"
 #include "feedsim/contacts.hpp"
+#include "feedsim/data_dir.hpp"
 #include "feedsim/number_text.hpp"
 
 namespace fs = std::filesystem;
@@ -56,7 +57,7 @@ std::string joined(const std::vector<std::string>& v) {
 constexpr double kInvarianceRelative = 0.10, kInvarianceAbsolute = 0.5;  // N
 
 Result<Json> invariance(const Options& o, double step, Json& out) {
-  const fs::path root = FEEDSIM_SOURCE_DIR;
+  const fs::path root = dataDir();
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(root / "tests" / "collisions", ec))

@@ -130,7 +130,7 @@ struct SceneDef {
 };
 
 // A path written in a file of folder `dir`: absolute (or empty) as is; else relative to `dir` when
-// that file exists, else relative to the project root (FEEDSIM_SOURCE_DIR).
+// that file exists, else relative to the data folder (dataDir(), data_dir.hpp).
 std::string resolvePath(const std::string& dir, const std::string& path);
 // A path named by a file we did not write (a scene, a scenario, a key log), usable without
 // --allow-io: relative, without "..", and `resolved` (the file it names), its symbolic links

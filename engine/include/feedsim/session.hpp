@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "feedsim/controller.hpp"
+#include "feedsim/data_dir.hpp"
 #include "feedsim/error.hpp"
 #include "feedsim/food_state.hpp"
 #include "feedsim/keys.hpp"
@@ -30,7 +31,7 @@ namespace feedsim {
 
 struct SessionOptions {
   std::uint64_t seed = 1;            // math.random's seed in the sequencer's Lua
-  std::string entry = FEEDSIM_SOURCE_DIR "/scripts/feeding/mode.lua";  // the sequencer's entry script
+  std::string entry = dataPath("scripts/feeding/mode.lua");  // the sequencer's entry script
   long long instruction_budget = 50'000'000;  // Lua instructions per sequencer call (per key event, per tick)
   std::string trace_path;            // trace CSV file to write; empty = none (the hash is kept anyway)
   // The user profile to start from instead of reading the scene's profile file (replays), and

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "feedsim/data_dir.hpp"
+
 namespace feedsim::lua {
 
 struct SandboxOptions {
@@ -21,7 +23,7 @@ struct SandboxOptions {
   // Trusted scripts (--allow-io): io, the full os, dofile/loadfile, and require from anywhere.
   bool allow_io = false;
   // Folders `require` may load modules from, besides the folder of every file run by runFile.
-  std::vector<std::string> require_roots = {FEEDSIM_SOURCE_DIR "/scripts"};
+  std::vector<std::string> require_roots = {dataPath("scripts")};
 };
 
 }  // namespace feedsim::lua

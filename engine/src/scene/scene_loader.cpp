@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "feedsim/data_dir.hpp"
 #include "feedsim/number_text.hpp"
 #include "feedsim/rpy.hpp"
 #include "feedsim/scene.hpp"
@@ -29,7 +30,7 @@ std::string resolvePath(const std::string& dir, const std::string& path) {
   const fs::path local = fs::path(dir) / path;
   std::error_code ec;
   if (fs::exists(local, ec)) return local.lexically_normal().string();
-  return (fs::path(FEEDSIM_SOURCE_DIR) / path).lexically_normal().string();
+  return (fs::path(dataDir()) / path).lexically_normal().string();
 }
 
 Status checkConfinedPath(const std::string& path, const std::string& what, const std::string& resolved,
@@ -51,7 +52,7 @@ Status checkConfinedPath(const std::string& path, const std::string& what, const
                " (needs --allow-io)"};
 }
 
-std::string defaultScenePath() { return (fs::path(FEEDSIM_SOURCE_DIR) / "assets/scenes/default.lua").string(); }
+std::string defaultScenePath() { return dataPath("assets/scenes/default.lua"); }
 
 namespace {
 

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "feedsim/data_dir.hpp"
 #include "feedsim/number_text.hpp"
 #include "lua/lua_state.hpp"
 #include "lua/scenario_bindings.hpp"
@@ -17,13 +18,12 @@ namespace feedsim {
 namespace {
 
 constexpr double kSettleTime = 5.0;  // s the arm gets to come to rest after an error
-const char* const kPrelude = FEEDSIM_SOURCE_DIR "/scripts/session/scenario.lua";
 
-// A scene path as written in reports and key logs: project-relative when inside the project.
+// A scene path as written in reports and key logs: relative to the data folder when inside it.
 std::string displayPath(const std::string& path) {
   std::error_code ec;
   const fs::path abs = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  const fs::path root = fs::weakly_canonical(fs::path(FEEDSIM_SOURCE_DIR), ec);
+  const fs::path root = fs::weakly_canonical(fs::path(dataDir()), ec);
   const fs::path rel = abs.lexically_relative(root);
   if (!rel.empty() && *rel.begin() != "..") return rel.string();
   return abs.string();
@@ -44,7 +44,7 @@ struct Runner final : lua::ScenarioHost {
     if (started) return Error{"use_scene: the simulation has started: choose the scene before the first key or wait"};
     if (path.empty()) return Error{"use_scene: expected the scene file's path (got an empty string)"};
     if (!options.allow_io)
-      if (Status s = checkConfinedPath(path, "use_scene", resolvePath(base_dir, path), {folder(), FEEDSIM_SOURCE_DIR}))
+      if (Status s = checkConfinedPath(path, "use_scene", resolvePath(base_dir, path), {folder(), dataDir()}))
         return s;
     scene_path = resolvePath(base_dir, path);
     return std::nullopt;
@@ -299,9 +299,10 @@ RunResult runScenario(const std::string& path, const RunOptions& options) {
   int api = LUA_NOREF;
   auto setup = [&]() -> Status {
     if (Status s = lua::bindScenario(lua, r)) return s;
-    lua.addApiChunk(kPrelude);
-    if (Status s = lua.runFile(kPrelude, 1)) return s;
-    if (lua_type(L, -1) != LUA_TTABLE) return Error{std::string(kPrelude) + ": must return a table"};
+    const std::string prelude = dataPath("scripts/session/scenario.lua");
+    lua.addApiChunk(prelude);
+    if (Status s = lua.runFile(prelude, 1)) return s;
+    if (lua_type(L, -1) != LUA_TTABLE) return Error{prelude + ": must return a table"};
     api = luaL_ref(L, LUA_REGISTRYINDEX);
     // api.begin(chunk): the scenario's main chunk becomes the coroutine api.step() resumes.
     lua_rawgeti(L, LUA_REGISTRYINDEX, api);
