@@ -65,6 +65,11 @@ add_subdirectory(bench)  # the benchmark kit `feedsim bench` links; the micro-be
 add_subdirectory(src)
 add_subdirectory(tools)
 
+# `cmake --install`: the engine as a CMake and pkg-config package, the command, the data folder;
+# `make deb`: the same as a Debian package (CPack).
+include(cmake/FeedsimInstall.cmake)
+include(cmake/FeedsimPackage.cmake)
+
 if(FEEDSIM_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -3,7 +3,7 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: setup configure build demo test asan fuzz fuzz-smoke clean assets goldens screenshots
+.PHONY: setup configure build demo test asan fuzz fuzz-smoke clean assets goldens screenshots deb
 
 setup:
 	@tools/setup.sh
@@ -30,6 +30,12 @@ demo: setup
 test: setup
 	@$(MAKE) --no-print-directory build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# A Debian package of what `cmake --install` installs, under /usr: $(BUILD)/feedsim_VERSION_ARCH.deb
+# (`apt install ./$(BUILD)/feedsim_*.deb`; cmake/FeedsimPackage.cmake).
+deb: build
+	@cd $(BUILD) && cpack -G DEB
+	@ls $(BUILD)/feedsim_*.deb
 
 # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer, in build-asan/.
 asan: setup

@@ -94,3 +94,9 @@ foreach(scenario ${FEEDSIM_COLLISIONS})
            COMMAND $<TARGET_FILE:feedsim> run ${scenario} --quiet --golden ${PROJECT_SOURCE_DIR}/tests/collisions/golden/${name}.golden
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The installed package: `cmake --install` into a temporary prefix, docs/examples/ built against
+# it out of tree and run, the installed `feedsim run` from another folder (tests/install_test.sh).
+add_test(NAME Install.ThePackageBuildsTheExampleAndRunsFromElsewhere
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.ThePackageBuildsTheExampleAndRunsFromElsewhere PROPERTIES TIMEOUT 900)

@@ -1,9 +1,11 @@
-// The data folder (data_dir.hpp): FEEDSIM_DATA_DIR, else ../share/feedsim beside the executable.
+// The data folder (data_dir.hpp): FEEDSIM_DATA_DIR, else ../share/feedsim beside the executable;
+// and the umbrella header (feedsim/feedsim.hpp) includes every public header.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "feedsim/data_dir.hpp"
+#include "feedsim/feedsim.hpp"  // compiled here too: the umbrella stands on its own
 #include "test_util.hpp"
 
 namespace fs = std::filesystem;
@@ -33,6 +35,19 @@ TEST(DataDir, TheEnvironmentFirstThenBesideTheExecutable) {
 TEST(DataDir, TheBuildTreeFindsTheSourceTree) {
   EXPECT_EQ(dataDir(), fs::canonical(FEEDSIM_SOURCE_DIR).string());
   EXPECT_TRUE(fs::is_regular_file(dataPath("scripts/feeding/mode.lua")));
+}
+
+TEST(Umbrella, EveryPublicHeaderIsIncluded) {
+  const std::string dir = std::string(FEEDSIM_SOURCE_DIR) + "/engine/include/feedsim";
+  const std::string umbrella = test::readFile(dir + "/feedsim.hpp");
+  int headers = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".hpp" || name == "feedsim.hpp") continue;
+    ++headers;
+    EXPECT_NE(umbrella.find("#include \"feedsim/" + name + "\""), std::string::npos) << name << " is not in feedsim/feedsim.hpp";
+  }
+  EXPECT_GT(headers, 20);
 }
 
 }  // namespace
