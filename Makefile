@@ -3,7 +3,7 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: setup configure build demo test asan fuzz fuzz-smoke clean assets goldens screenshots deb
+.PHONY: setup configure build demo test check asan fuzz fuzz-smoke clean assets goldens screenshots deb
 
 setup:
 	@tools/setup.sh
@@ -30,6 +30,12 @@ demo: setup
 test: setup
 	@$(MAKE) --no-print-directory build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The fast tiers only (CTest labels unit and scenario, docs/testing.md): about 2 minutes after
+# the build, without the default meal, the long cases, the viewer's and the install test.
+check: setup
+	@$(MAKE) --no-print-directory build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L '^(unit|scenario)$$'
 
 # A Debian package of what `cmake --install` installs, under /usr: $(BUILD)/feedsim_VERSION_ARCH.deb
 # (`apt install ./$(BUILD)/feedsim_*.deb`; cmake/FeedsimPackage.cmake).

@@ -2,69 +2,88 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# feedsim_add_test(NAME SOURCES... [INCLUDES dirs...]): one GoogleTest executable, its tests
-# registered individually with CTest; they run with the project root as working directory.
+# Every test has one label, its tier (docs/testing.md): `unit` (seconds), `scenario` (scenario
+# and collision runs), `meal` (the long ones), `viewer` (under xvfb-run), `install` (the installed
+# package). `make check` runs unit and scenario, `make test` all; Labels.EveryTestHasOne fails on a
+# test without one of them.
+set(FEEDSIM_TEST_LABELS unit scenario meal viewer install)
+
+# feedsim_add_test(NAME LABEL TIER SOURCES... [INCLUDES dirs...] [LONG Suite.Case...]): one
+# GoogleTest executable, its tests registered individually with CTest under label TIER (the LONG
+# ones under `meal`); they run with the project root as working directory.
 function(feedsim_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;INCLUDES" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;INCLUDES;LONG" ${ARGN})
+  if(NOT T_LABEL IN_LIST FEEDSIM_TEST_LABELS)
+    message(FATAL_ERROR "feedsim_add_test(${name}): LABEL must be one of ${FEEDSIM_TEST_LABELS} (got '${T_LABEL}')")
+  endif()
   add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_util.cpp)
   target_link_libraries(${name} PRIVATE feedsim_engine GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${T_INCLUDES})
   target_compile_definitions(${name} PRIVATE FEEDSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin" FEEDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(T_LONG)
+    list(JOIN T_LONG ":" long)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${long}"
+                         PROPERTIES LABELS ${T_LABEL})
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_FILTER "${long}"
+                         PROPERTIES LABELS meal)
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL})
+  endif()
 endfunction()
 
-feedsim_add_test(kinematics_test SOURCES kinematics_test.cpp)
+feedsim_add_test(kinematics_test LABEL unit SOURCES kinematics_test.cpp)
 add_dependencies(kinematics_test feedsim)
-feedsim_add_test(cli_test SOURCES cli_test.cpp)
+feedsim_add_test(cli_test LABEL unit SOURCES cli_test.cpp)
 add_dependencies(cli_test feedsim)
-feedsim_add_test(scene_test SOURCES scene_test.cpp)
+feedsim_add_test(scene_test LABEL unit SOURCES scene_test.cpp)
 add_dependencies(scene_test feedsim feedsim-assetgen)
-feedsim_add_test(geom_test SOURCES geom_test.cpp)
-feedsim_add_test(plate_test SOURCES plate_test.cpp)
-feedsim_add_test(tool_geometry_test SOURCES tool_geometry_test.cpp ${PROJECT_SOURCE_DIR}/tools/assetgen/tool_geometry.cpp
+feedsim_add_test(geom_test LABEL unit SOURCES geom_test.cpp)
+feedsim_add_test(plate_test LABEL unit SOURCES plate_test.cpp)
+feedsim_add_test(tool_geometry_test LABEL unit SOURCES tool_geometry_test.cpp ${PROJECT_SOURCE_DIR}/tools/assetgen/tool_geometry.cpp
                  INCLUDES ${PROJECT_SOURCE_DIR}/tools/assetgen)
-feedsim_add_test(physics_test SOURCES physics_test.cpp)
-feedsim_add_test(contact_material_test SOURCES contact_material_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
+feedsim_add_test(physics_test LABEL unit SOURCES physics_test.cpp)
+feedsim_add_test(contact_material_test LABEL unit SOURCES contact_material_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(contact_material_test PRIVATE PkgConfig::BULLET)
-feedsim_add_test(food_test SOURCES food_test.cpp)
-feedsim_add_test(world_log_test SOURCES world_log_test.cpp)
-feedsim_add_test(urdf_test SOURCES urdf_test.cpp)
-feedsim_add_test(urdf_limits_test SOURCES urdf_limits_test.cpp)
-feedsim_add_test(trajectory_test SOURCES trajectory_test.cpp)
-feedsim_add_test(plot_test SOURCES plot_test.cpp)
+feedsim_add_test(food_test LABEL unit SOURCES food_test.cpp)
+feedsim_add_test(world_log_test LABEL unit SOURCES world_log_test.cpp)
+feedsim_add_test(urdf_test LABEL unit SOURCES urdf_test.cpp)
+feedsim_add_test(urdf_limits_test LABEL unit SOURCES urdf_limits_test.cpp)
+feedsim_add_test(trajectory_test LABEL unit SOURCES trajectory_test.cpp)
+feedsim_add_test(plot_test LABEL unit SOURCES plot_test.cpp)
 add_dependencies(plot_test feedsim)
-feedsim_add_test(motion_test SOURCES motion_test.cpp)
+feedsim_add_test(motion_test LABEL unit SOURCES motion_test.cpp)
 add_dependencies(motion_test feedsim)
-feedsim_add_test(lua_sandbox_test SOURCES lua_sandbox_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
+feedsim_add_test(lua_sandbox_test LABEL unit SOURCES lua_sandbox_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(lua_sandbox_test PRIVATE PkgConfig::LUA)
-feedsim_add_test(keys_test SOURCES keys_test.cpp)
-feedsim_add_test(circle_fit_test SOURCES circle_fit_test.cpp)
-feedsim_add_test(profile_test SOURCES profile_test.cpp)
-feedsim_add_test(sha256_test SOURCES sha256_test.cpp)
-feedsim_add_test(data_dir_test SOURCES data_dir_test.cpp)
-feedsim_add_test(arm_bindings_test SOURCES arm_bindings_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
+feedsim_add_test(keys_test LABEL unit SOURCES keys_test.cpp)
+feedsim_add_test(circle_fit_test LABEL unit SOURCES circle_fit_test.cpp)
+feedsim_add_test(profile_test LABEL unit SOURCES profile_test.cpp)
+feedsim_add_test(sha256_test LABEL unit SOURCES sha256_test.cpp)
+feedsim_add_test(data_dir_test LABEL unit SOURCES data_dir_test.cpp)
+feedsim_add_test(arm_bindings_test LABEL unit SOURCES arm_bindings_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(arm_bindings_test PRIVATE PkgConfig::LUA)
-feedsim_add_test(session_test SOURCES session_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
+feedsim_add_test(session_test LABEL unit SOURCES session_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src
+                 LONG Collisions.BrokenVariantsFail)
 target_link_libraries(session_test PRIVATE PkgConfig::LUA)
 add_dependencies(session_test feedsim)
-feedsim_add_test(viewer_core_test SOURCES viewer_core_test.cpp)
+feedsim_add_test(viewer_core_test LABEL unit SOURCES viewer_core_test.cpp)
 target_link_libraries(viewer_core_test PRIVATE feedsim_viewer_core)
 # The viewer's window and pictures, under xvfb-run (Xvfb and Mesa's software OpenGL); only in a
 # build with the viewer.
 if(FEEDSIM_HAVE_VIEWER)
   find_package(PNG REQUIRED)
-  feedsim_add_test(viewer_render_test SOURCES viewer_render_test.cpp)
+  feedsim_add_test(viewer_render_test LABEL viewer SOURCES viewer_render_test.cpp)
   target_link_libraries(viewer_render_test PRIVATE PNG::PNG)
   add_dependencies(viewer_render_test feedsim)
 endif()
-feedsim_add_test(run_outputs_test SOURCES run_outputs_test.cpp)
+feedsim_add_test(run_outputs_test LABEL unit SOURCES run_outputs_test.cpp)
 add_dependencies(run_outputs_test feedsim)
-feedsim_add_test(scenario_input_test SOURCES scenario_input_test.cpp)
+feedsim_add_test(scenario_input_test LABEL unit SOURCES scenario_input_test.cpp)
 add_dependencies(scenario_input_test feedsim)
-feedsim_add_test(fuzz_regressions_test SOURCES fuzz_regressions_test.cpp fuzz/fuzz_targets.cpp
+feedsim_add_test(fuzz_regressions_test LABEL unit SOURCES fuzz_regressions_test.cpp fuzz/fuzz_targets.cpp
                  INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(fuzz_regressions_test PRIVATE PkgConfig::LUA)
-feedsim_add_test(bench_test SOURCES bench_test.cpp)
+feedsim_add_test(bench_test LABEL unit SOURCES bench_test.cpp LONG BenchCommand.QuickWritesEveryFigure)
 target_link_libraries(bench_test PRIVATE feedsim_benchkit)
 add_dependencies(bench_test feedsim)
 
@@ -74,12 +93,13 @@ file(GLOB FEEDSIM_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/scen
 foreach(scenario ${FEEDSIM_SCENARIOS})
   get_filename_component(name ${scenario} NAME_WE)
   add_test(NAME Scenario.${name} COMMAND $<TARGET_FILE:feedsim> run ${scenario} --quiet WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Scenario.${name} PROPERTIES LABELS scenario)
 endforeach()
 # The default meal (issue 5's acceptance: ≤ 10 % left, ≥ 80 % of bites deliver, < 5 % spilled,
 # no safety stop, no arm–head contact) simulates ~28 minutes of eating: about 10 minutes of wall
 # time on one core. Scheduled first (COST) so the other tests run beside it under `ctest -j`.
-set_tests_properties(Scenario.default_meal PROPERTIES COST 100000 TIMEOUT 2700)
-feedsim_add_test(docs_examples_test SOURCES docs_examples_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
+set_tests_properties(Scenario.default_meal PROPERTIES COST 100000 TIMEOUT 2700 LABELS meal)
+feedsim_add_test(docs_examples_test LABEL unit SOURCES docs_examples_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(docs_examples_test PRIVATE PkgConfig::LUA)
 add_dependencies(docs_examples_test feedsim)
 
@@ -93,10 +113,19 @@ foreach(scenario ${FEEDSIM_COLLISIONS})
   add_test(NAME Collision.${name}
            COMMAND $<TARGET_FILE:feedsim> run ${scenario} --quiet --golden ${PROJECT_SOURCE_DIR}/tests/collisions/golden/${name}.golden
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Collision.${name} PROPERTIES LABELS scenario)
 endforeach()
+# with the default meal's 350 mL of food: a long one
+set_tests_properties(Collision.normal_meal PROPERTIES LABELS meal)
 
 # The installed package: `cmake --install` into a temporary prefix, docs/examples/ built against
 # it out of tree and run, the installed `feedsim run` from another folder (tests/install_test.sh).
 add_test(NAME Install.ThePackageBuildsTheExampleAndRunsFromElsewhere
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Install.ThePackageBuildsTheExampleAndRunsFromElsewhere PROPERTIES TIMEOUT 900)
+set_tests_properties(Install.ThePackageBuildsTheExampleAndRunsFromElsewhere PROPERTIES LABELS install TIMEOUT 900)
+
+list(JOIN FEEDSIM_TEST_LABELS "," labels)
+add_test(NAME Labels.EveryTestHasOne
+         COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DLABELS=${labels}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_labels.cmake)
+set_tests_properties(Labels.EveryTestHasOne PROPERTIES LABELS unit)
