@@ -79,13 +79,16 @@ assets: build
 	@$(BUILD)/bin/feedsim-assetgen assets
 
 # Regenerate the golden contact summaries of the collision regression scenarios
-# (tests/collisions/golden/); review the diff before committing it.
+# (tests/collisions/golden/) and the golden trace hashes (tests/goldens/trace_hashes.txt);
+# review the diff before committing it.
 goldens: build
 	@for s in tests/collisions/*.lua; do \
 	  n=$$(basename $$s .lua); \
 	  $(BUILD)/bin/feedsim run $$s --quiet --write-golden tests/collisions/golden/$$n.golden || exit 1; \
 	  echo "tests/collisions/golden/$$n.golden"; \
 	done
+	@cmake -DFEEDSIM=$(BUILD)/bin/feedsim -DWORK=$(BUILD)/trace_hashes -P tests/goldens/trace_hashes.cmake
+	@echo "tests/goldens/trace_hashes.txt"
 
 # Regenerate the viewer's pictures in docs/images/ (docs/viewer.md): the default meal with 120 mL
 # of food, seen mid-scoop of the first bite (52.3 s) from each named camera, drawn off screen

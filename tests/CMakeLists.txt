@@ -118,6 +118,23 @@ endforeach()
 # with the default meal's 350 mL of food: a long one
 set_tests_properties(Collision.normal_meal PROPERTIES LABELS meal)
 
+# Golden trace hashes (tests/goldens/trace_hashes.txt, `make goldens` rewrites them): one test a
+# line, TraceHash.NAME.SEED, runs the scenario and compares its trace hash with the file's.
+set(FEEDSIM_TRACE_HASHES ${CMAKE_CURRENT_SOURCE_DIR}/goldens/trace_hashes.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FEEDSIM_TRACE_HASHES})
+file(STRINGS ${FEEDSIM_TRACE_HASHES} FEEDSIM_TRACE_HASH_LINES REGEX "^[^#]")
+foreach(line ${FEEDSIM_TRACE_HASH_LINES})
+  string(REGEX REPLACE "[ \t]+" ";" fields "${line}")
+  list(GET fields 0 scenario)
+  list(GET fields 1 seed)
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME TraceHash.${name}.${seed}
+           COMMAND ${CMAKE_COMMAND} -DFEEDSIM=$<TARGET_FILE:feedsim> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/trace_hashes
+                   -DSCENARIO=${scenario} -DSEED=${seed} -P ${CMAKE_CURRENT_SOURCE_DIR}/goldens/trace_hashes.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(TraceHash.${name}.${seed} PROPERTIES LABELS scenario)
+endforeach()
+
 # The installed package: `cmake --install` into a temporary prefix, docs/examples/ built against
 # it out of tree and run, the installed `feedsim run` from another folder (tests/install_test.sh).
 add_test(NAME Install.ThePackageBuildsTheExampleAndRunsFromElsewhere
