@@ -5,9 +5,11 @@
 
 #include <cmath>
 
+#include "feedsim/data_dir.hpp"
 #include "feedsim/run.hpp"
 #include "test_util.hpp"
 #include "viewer/core/camera.hpp"
+#include "viewer/core/default_view.hpp"
 #include "viewer/core/keyboard.hpp"
 #include "viewer/core/viewer_core.hpp"
 
@@ -200,6 +202,25 @@ TEST(ViewerCore, SyntheticKeysRecordAndReplayToTheSameTrace) {
   EXPECT_EQ(replay.trace_sha256, s.traceSha256());
   EXPECT_EQ(replay.sim_time, s.time());
   EXPECT_FALSE(test::readFile(dir + "/view.csv").empty());
+}
+
+// `feedsim view` without a file: the default meal's scene and settings, its food on the plate.
+TEST(ViewerDefault, NoFileOpensTheDefaultMealWithItsFood) {
+  auto meal = viewer::defaultMeal();
+  ASSERT_TRUE(meal) << meal.error().message;
+  EXPECT_EQ(meal->scene, dataPath("assets/scenes/default.lua"));
+  EXPECT_FALSE(meal->playback) << "the meal's key events are the user's to press";
+  bool food = false;
+  for (const SceneSetting& s : meal->settings)
+    if (s.field == "food.volume_ml") food = std::get<double>(s.value) == 350.0;
+  EXPECT_TRUE(food) << "the default meal's 350 mL";
+  auto live = viewer::LiveSession::start(meal.value());
+  ASSERT_TRUE(live) << live.error().message;
+  const FoodState* f = live.value()->session().food();
+  ASSERT_NE(f, nullptr) << "no food in the viewer's scene";
+  const FoodCounts& n = live.value()->session().meal().food;
+  EXPECT_EQ(n.initial, 1857);
+  EXPECT_GT(n.on_plate, 1800);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "commands/commands.hpp"
 #include "commands/run_options.hpp"
 #include "viewer/app.hpp"
+#include "viewer/core/default_view.hpp"
 #include "viewer/core/viewer_core.hpp"
 
 namespace feedsim::cli {
@@ -14,8 +15,9 @@ namespace {
 
 const CommandSpec kViewSpec{
     "view", "[SCENE.lua | SCENARIO.lua | FILE.keys] [options]",
-    "Opens a window on a scene (default: the default scene) and lets you drive the feeding mode with\n"
-    "the keyboard: E Eat, G Gather, R Record (held = button held), the jog keys, Space pause, N one\n"
+    "Opens a window on a scene (default: the default meal's, scripts/scenarios/default_meal.lua, with\n"
+    "its food on the plate and none of its keys) and lets you drive the feeding mode with the\n"
+    "keyboard: E Eat, G Gather, R Record (held = button held), the jog keys, Space pause, N one\n"
     "tick, Esc quit (docs/viewer.md lists every key and how a scene changes them). A key log is played\n"
     "at its times; a scenario is run headless first and its key log played. With --frames and\n"
     "--screenshot it draws that many frames off screen and writes the last as a PNG (under xvfb-run\n"
@@ -90,6 +92,14 @@ Result<viewer::LiveOptions> liveOptions(const ParsedArgs& args, const RunOptions
     live.playback = r.keys;
     live.playback_source = path;
     return live;
+  }
+  if (run.scene.empty()) {  // no file, no --scene: the default meal, food on the plate
+    auto meal = viewer::defaultMeal();
+    if (!meal) return meal.error();
+    meal->trace_path = live.trace_path;
+    if (run.seed) meal->seed = run.seed;
+    meal->settings.insert(meal->settings.end(), run.settings.begin(), run.settings.end());
+    return meal;
   }
   live.scene = run.scene;
   live.settings = run.settings;
