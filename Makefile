@@ -3,7 +3,7 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: setup configure build demo test asan fuzz fuzz-smoke clean assets goldens screenshots
+.PHONY: setup configure build demo test check asan fuzz fuzz-smoke clean assets goldens screenshots deb
 
 setup:
 	@tools/setup.sh
@@ -30,6 +30,18 @@ demo: setup
 test: setup
 	@$(MAKE) --no-print-directory build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The fast tiers only (CTest labels unit and scenario, docs/testing.md): about 2 minutes after
+# the build, without the default meal, the long cases, the viewer's and the install test.
+check: setup
+	@$(MAKE) --no-print-directory build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L '^(unit|scenario)$$'
+
+# A Debian package of what `cmake --install` installs, under /usr: $(BUILD)/feedsim_VERSION_ARCH.deb
+# (`apt install ./$(BUILD)/feedsim_*.deb`; cmake/FeedsimPackage.cmake).
+deb: build
+	@cd $(BUILD) && cpack -G DEB
+	@ls $(BUILD)/feedsim_*.deb
 
 # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer, in build-asan/.
 asan: setup
@@ -67,13 +79,16 @@ assets: build
 	@$(BUILD)/bin/feedsim-assetgen assets
 
 # Regenerate the golden contact summaries of the collision regression scenarios
-# (tests/collisions/golden/); review the diff before committing it.
+# (tests/collisions/golden/) and the golden trace hashes (tests/goldens/trace_hashes.txt);
+# review the diff before committing it.
 goldens: build
 	@for s in tests/collisions/*.lua; do \
 	  n=$$(basename $$s .lua); \
 	  $(BUILD)/bin/feedsim run $$s --quiet --write-golden tests/collisions/golden/$$n.golden || exit 1; \
 	  echo "tests/collisions/golden/$$n.golden"; \
 	done
+	@cmake -DFEEDSIM=$(BUILD)/bin/feedsim -DWORK=$(BUILD)/trace_hashes -P tests/goldens/trace_hashes.cmake
+	@echo "tests/goldens/trace_hashes.txt"
 
 # Regenerate the viewer's pictures in docs/images/ (docs/viewer.md): the default meal with 120 mL
 # of food, seen mid-scoop of the first bite (52.3 s) from each named camera, drawn off screen
