@@ -133,13 +133,14 @@ function steps.go_back(seq)
 end
 
 local SWEEP_WALL_GAP = 0.01  -- m: the inward push starts this far inside the inner radius
+local MIN_REGROUP_RADIUS = 0.02  -- m: no regroup arc on a smaller radius
 
 -- One regroup arc of pass `pass` (1 = along the inner edge) on the user's left or right half;
 -- `sweep`: then the inward push (user.regroup_sweep_to).
 local function arc(seq, pass, left, approach_only, sweep)
   local cfg, plate = seq.config, seq.plate
   local radius = plate.radius - cfg.regroup_clearance - (pass - 1) * cfg.regroup_pass_step
-  if radius < 0.02 then return false, string.format("regroup radius %.3f m is too small", radius) end
+  if radius < MIN_REGROUP_RADIUS then return false, string.format("regroup radius %.3f m is too small", radius) end
   local centre = { plate.centre[1], plate.centre[2], plate.floor_z + cfg.regroup_height }
   -- The arc lasts pi R / v (eq. 10) and turns the pusher by pi: on a small radius, slower than
   -- regroup_speed where the turning rate and acceleration limits need it (motions use 90 % of
@@ -167,10 +168,10 @@ end
 function steps.regroup(seq)
   local cfg = seq.config
   local smallest = seq.plate.radius - cfg.regroup_clearance - (cfg.regroup_passes - 1) * cfg.regroup_pass_step
-  if smallest < 0.02 then  -- the whole plan is checked before anything moves
+  if smallest < MIN_REGROUP_RADIUS then  -- the whole plan is checked before anything moves
     return false, string.format("%d regroup passes need an inner radius of at least %.3f m (the plate's is %.3f m): "
                                 .. "lower user.regroup_passes or user.regroup_pass_step", cfg.regroup_passes,
-                                seq.plate.radius - smallest + 0.02, seq.plate.radius)
+                                seq.plate.radius - smallest + MIN_REGROUP_RADIUS, seq.plate.radius)
   end
   for pass = 1, seq.config.regroup_passes do
     for _, left in ipairs({ true, false }) do
