@@ -96,4 +96,11 @@ Result<std::vector<double>> parseNumberList(const std::string& option, const std
   return out;
 }
 
+Result<int> parseWholeNumber(const std::string& option, const std::string& text, int lo, int hi) {
+  auto v = parseNumberList(option, text);
+  if (!v || v->size() != 1 || !(v->front() >= lo && v->front() <= hi && v->front() == std::floor(v->front())))
+    return Error{"--" + option + ": expected a whole number " + std::to_string(lo) + ".." + std::to_string(hi) + " (got '" + text + "')"};
+  return static_cast<int>(v->front());
+}
+
 }  // namespace feedsim::cli

@@ -44,5 +44,7 @@ std::string helpText(const CommandSpec& spec);
 
 // Parses "a,b,c" into doubles; error names the option and the bad item.
 Result<std::vector<double>> parseNumberList(const std::string& option, const std::string& text);
+// Parses one whole number in lo..hi; error "--OPTION: expected a whole number LO..HI".
+Result<int> parseWholeNumber(const std::string& option, const std::string& text, int lo, int hi);
 
 }  // namespace feedsim::cli

@@ -33,4 +33,11 @@ Interval meanInterval(const std::vector<double>& v) {
   return r;
 }
 
+Json intervalJson(const std::vector<double>& values) { return intervalJson(meanInterval(values)); }
+
+Json intervalJson(const Interval& i) {
+  auto n = [](double x) { return std::isfinite(x) ? Json(x) : Json(); };
+  return Json::object().set("mean", n(i.mean)).set("lo", n(i.lo)).set("hi", n(i.hi));
+}
+
 }  // namespace feedsim::cli

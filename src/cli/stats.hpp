@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "cli/json.hpp"
+
 namespace feedsim::cli {
 
 struct Interval {
@@ -12,5 +14,9 @@ struct Interval {
 
 // The mean of `values` with its two-sided 95 % confidence interval, mean ± t(0.975, n-1) s/sqrt(n).
 Interval meanInterval(const std::vector<double>& values);
+// An interval as {"mean", "lo", "hi"}, null where not finite (no values).
+Json intervalJson(const Interval& interval);
+// intervalJson(meanInterval(values)).
+Json intervalJson(const std::vector<double>& values);
 
 }  // namespace feedsim::cli

@@ -70,11 +70,9 @@ Result<Options> options(const ParsedArgs& args) {
   if (o.quick) o.seeds = 2;
   for (auto [name, field, hi] : {std::tuple{"seeds", &o.seeds, 1000}, std::tuple{"jobs", &o.jobs, 64}}) {
     if (!args.has(name)) continue;
-    auto v = parseNumberList(name, args.get(name));
+    auto v = parseWholeNumber(name, args.get(name), 1, hi);
     if (!v) return v.error();
-    if (v->size() != 1 || !(v->front() >= 1 && v->front() <= hi && v->front() == std::floor(v->front())))
-      return Error{std::string("--") + name + ": expected a whole number 1.." + std::to_string(hi)};
-    *field = static_cast<int>(v->front());
+    *field = v.value();
   }
   if (args.has("baseline")) o.baseline = args.get("baseline");
   if (args.has("scenarios"))

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/jobs.hpp"
+#include "cli/run_report.hpp"
 #include "cli/stats.hpp"
 #include "commands/bench_figures.hpp"
-#include "feedsim/contacts.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,51 +27,14 @@ const char* const kMetrics[] = {"spilled", "left", "particles_per_bite", "bites_
 
 using Seed = std::map<std::string, double>;
 
-// The largest max_force_n of the report's pairs of a name matching `a` with one matching `b`.
-double largestForce(const nlohmann::json& contacts, const char* a, const char* b) {
-  double f = 0.0;
-  for (const auto& c : contacts) {
-    const std::string x = c.at("a"), y = c.at("b");
-    if ((nameMatches(a, x) && nameMatches(b, y)) || (nameMatches(a, y) && nameMatches(b, x))) f = std::max(f, c.at("max_force_n").get<double>());
-  }
-  return f;
-}
-
-// One seed's metrics from its run report.
+// One seed's metrics from its run report (cli/run_report.hpp), with "ok".
 Result<Seed> readSeed(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path, "no report (the run did not start?)");
-  try {
-    const nlohmann::json r = nlohmann::json::parse(in);
-    const auto& food = r.at("food");
-    if (food.is_null()) return fail(path, "the run has no food");
-    const double initial = food.at("initial").get<double>();
-    const auto& per_bite = r.at("particles_per_bite");
-    double delivered = 0.0;
-    for (const auto& n : per_bite) delivered += n.get<double>();
-    const double attempted = r.at("bites").at("attempted").get<double>();
-    const double wall = r.at("wall_time_s").get<double>();
-    Seed s;
-    s["spilled"] = food.at("spilled").get<double>() / initial;
-    s["left"] = food.at("on_plate").get<double>() / initial;
-    s["particles_per_bite"] = attempted > 0 ? delivered / attempted : 0.0;
-    s["bites_per_min"] = r.at("bites_per_min").get<double>();
-    s["delivering_bites"] = attempted > 0 ? r.at("bites").at("successful").get<double>() / attempted : 0.0;
-    s["safety_stops"] = static_cast<double>(r.at("safety_stops").size());
-    s["max_plate_force_n"] = largestForce(r.at("contacts"), "spoon", "plate");
-    s["max_mouth_force_n"] = largestForce(r.at("contacts"), "spoon", "head/mouth");
-    s["rtf"] = wall > 0 ? r.at("sim_time_s").get<double>() / wall : 0.0;
-    s["ok"] = r.at("ok").get<bool>() ? 1.0 : 0.0;
-    return s;
-  } catch (const nlohmann::json::exception& e) {
-    return fail(path, std::string("unreadable report: ") + e.what());
-  }
-}
-
-Json interval(const std::vector<double>& v) {
-  const Interval i = meanInterval(v);
-  auto n = [](double x) { return std::isfinite(x) ? Json(x) : Json(); };
-  return Json::object().set("mean", n(i.mean)).set("lo", n(i.lo)).set("hi", n(i.hi));
+  auto r = readRunReport(path);
+  if (!r) return r.error();
+  if (!r->food) return fail(path, "the run has no food");
+  Seed s = runMetrics(r.value());
+  s["ok"] = r->ok ? 1.0 : 0.0;
+  return s;
 }
 
 std::string shown(const char* metric, double v) {
@@ -142,7 +105,7 @@ Result<Json> fidelity(const Options& o, Json& out) {
     for (const char* k : kMetrics) by_metric[k].push_back(s.at(k));
   for (const char* k : kMetrics) {
     const Interval i = meanInterval(by_metric[k]);
-    summary.set(k, interval(by_metric[k]));
+    summary.set(k, intervalJson(by_metric[k]));
     row((std::string("  ") + k).c_str(), shown(k, i.mean) + " [" + shown(k, i.lo) + ", " + shown(k, i.hi) + "]");
   }
   // The acceptance of a physics change (issue 15 §3).
@@ -168,7 +131,7 @@ Result<Json> fidelity(const Options& o, Json& out) {
         const auto b = base.value().find(static_cast<int>(i + 1));
         if (b != base.value().end()) d.push_back(seeds[i].at(k) - b->second.at(k));
       }
-      paired.set(k, interval(d));
+      paired.set(k, intervalJson(d));
       const Interval di = meanInterval(d);
       row((std::string("  ") + k + " - baseline").c_str(), shown(k, di.mean) + " [" + shown(k, di.lo) + ", " + shown(k, di.hi) + "]");
     }

@@ -6,16 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/jobs.hpp"
+#include "cli/run_report.hpp"
 #include "commands/bench_figures.hpp"
-#include "feedsim/contacts.hpp"
 #include "feedsim/number_text.hpp"
 
 namespace fs = std::filesystem;
@@ -29,20 +26,13 @@ struct Outcome {
 };
 
 Result<Outcome> readOutcome(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path, "no report (the run did not start?)");
-  try {
-    const nlohmann::json r = nlohmann::json::parse(in);
-    Outcome o;
-    for (const auto& s : r.at("safety_stops"))
-      o.stops.push_back(s.at("a").get<std::string>() + " / " + s.at("b").get<std::string>() + ": " + s.at("rule").get<std::string>());
-    std::sort(o.stops.begin(), o.stops.end());
-    for (const auto& c : r.at("contacts"))
-      o.forces[c.at("a").get<std::string>() + " / " + c.at("b").get<std::string>()] = c.at("max_force_n").get<double>();
-    return o;
-  } catch (const nlohmann::json::exception& e) {
-    return fail(path, std::string("unreadable report: ") + e.what());
-  }
+  auto r = readRunReport(path);
+  if (!r) return r.error();
+  Outcome o;
+  for (const RunReport::Stop& s : r->safety_stops) o.stops.push_back(s.a + " / " + s.b + ": " + s.rule);
+  std::sort(o.stops.begin(), o.stops.end());
+  for (const RunReport::Pair& c : r->contacts) o.forces[c.a + " / " + c.b] = c.max_force_n;
+  return o;
 }
 
 std::string joined(const std::vector<std::string>& v) {
