@@ -219,12 +219,13 @@ function user.record_mouth(ahead)
   return select(2, user.record())
 end
 
--- The plate centre: the pusher pointing straight down, its tip 3 mm above the centre of the floor.
+-- The plate centre: the pusher pointing straight down, its tip 3 mm above the centre of the floor
+-- (off it by the scene's user.record_error, a user who misjudges where the centre is).
 function user.record_plate_centre()
   local sc = scene()
-  local c = sc.plate_centre
-  user.move_along("pusher", { c[1], c[2], sc.floor_z + 0.03 }, { 0, 0, -1 }, nil, 0.002)
-  user.jog_to({ c[1], c[2], sc.floor_z + 0.003 }, "pusher", 0.0005)
+  local c, e = sc.plate_centre, sc.record_error
+  user.move_along("pusher", { c[1] + e[1], c[2] + e[2], sc.floor_z + 0.03 + e[3] }, { 0, 0, -1 }, nil, 0.002)
+  user.jog_to({ c[1] + e[1], c[2] + e[2], sc.floor_z + 0.003 + e[3] }, "pusher", 0.0005)
   local out = select(2, user.record())
   user.jog_to({ c[1], c[2], sc.floor_z + 0.15 }, "pusher", 0.002)
   return out

@@ -81,6 +81,9 @@ struct UserDef {
   double regroup_blade_angle_deg = 0.0;  // deg in (-60, 60): the blade's outer end ahead of perpendicular to the edge on the arcs (ploughs food inwards); 0 = the paper's
   int regroup_passes = 1;             // regroup sequences per third Gather press; extra passes shrink the radius (Section VII.A)
   double regroup_pass_step = 0.015;   // m: radius decrease of each extra pass
+  // m, world: where the simulated user's Record of the plate centre lands off the true centre
+  // (scenario helpers only: session/user.lua; each component within ±0.05); zero = exactly on it
+  Eigen::Vector3d record_error = Eigen::Vector3d::Zero();
 };
 
 // The safety monitor (Session): it stops the arm, recording a safety_stop event, when any arm

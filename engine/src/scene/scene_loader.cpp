@@ -150,6 +150,8 @@ Status readScene(TableReader& t, SceneDef& s) {
         if (!(u.scoop_clearance >= -0.01 && u.scoop_clearance <= 0.05)) return a.invalid("scoop_clearance", "must be in [-0.01, 0.05] (m)");
         if (Status e2 = a.integer("regroup_passes", u.regroup_passes)) return e2;
         if (u.regroup_passes < 1 || u.regroup_passes > 5) return a.invalid("regroup_passes", "must be in 1..5");
+        if (Status e2 = a.vec3("record_error", u.record_error)) return e2;
+        if (!(u.record_error.array().abs() <= 0.05).all()) return a.invalid("record_error", "must have each component in [-0.05, 0.05] (m)");
         return std::nullopt;
       }))
     return e;
