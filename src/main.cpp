@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"replay", feedsim::cli::cmdReplay, "replay a key log (.keys) headless, with the same outputs as run"},
     {"view", feedsim::cli::cmdView, "open a window on a scene, a scenario or a key log: drive it with E, G, R; screenshots"},
     {"plot", feedsim::cli::cmdPlot, "plot the scoop curve (paper Fig. 1) with an executed trace, as SVG"},
+    {"sweep", feedsim::cli::cmdSweep, "run a scenario over a grid or random sample of scene fields and seeds, J at once: summary"},
     {"bench", feedsim::cli::cmdBench, "measure the performance figures (meal, floor, scaling, load, contacts): table and JSON"},
 };
 

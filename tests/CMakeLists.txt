@@ -66,6 +66,8 @@ target_link_libraries(fuzz_regressions_test PRIVATE PkgConfig::LUA)
 feedsim_add_test(bench_test SOURCES bench_test.cpp)
 target_link_libraries(bench_test PRIVATE feedsim_benchkit)
 add_dependencies(bench_test feedsim)
+feedsim_add_test(sweep_test SOURCES sweep_test.cpp)
+add_dependencies(sweep_test feedsim)
 
 # Scenario tests: every scripts/scenarios/*.lua is a simulated user whose asserts must hold
 # (`feedsim run` exits non-zero on any Lua error, with file:line).

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -44,11 +45,21 @@ pid_t start(const Job& job) {
 
 }  // namespace
 
-Result<std::vector<int>> runJobs(const std::vector<Job>& jobs, int parallel, const std::function<void(size_t, int)>& done) {
+Result<std::vector<int>> runJobs(const std::vector<Job>& jobs, int parallel, const std::function<void(size_t, int)>& done,
+                                 const std::function<int()>& stop) {
   std::vector<int> codes(jobs.size(), -1);
   std::map<pid_t, size_t> running;
   size_t next = 0;
+  bool stopping = false;
+  auto check = [&] {
+    const int sig = !stopping && stop ? stop() : 0;
+    if (sig == 0) return;
+    stopping = true;
+    next = jobs.size();
+    for (const auto& [p, i] : running) ::kill(p, sig);
+  };
   while (next < jobs.size() || !running.empty()) {
+    check();
     while (next < jobs.size() && static_cast<int>(running.size()) < std::max(1, parallel)) {
       const pid_t pid = start(jobs[next]);
       if (pid < 0) {
@@ -58,8 +69,13 @@ Result<std::vector<int>> runJobs(const std::vector<Job>& jobs, int parallel, con
       }
       running[pid] = next++;
     }
+    if (running.empty()) break;  // stopped before anything else started
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);  // polled, so that stop() is asked every 20 ms
+    if (pid == 0) {
+      ::usleep(20000);
+      continue;
+    }
     if (pid < 0) {
       if (errno == EINTR) continue;
       return Error{std::string("waiting for child processes: ") + std::strerror(errno)};

@@ -20,9 +20,12 @@ struct Job {
 std::string selfExecutable();
 
 // Runs `jobs`, at most `parallel` (>= 1) at once, in order of start; `done(i, exit_code)` is
-// called as each ends (exit code, or 128 + signal when killed). Returns the exit codes by job;
-// an error when a process cannot be started.
+// called as each ends (exit code, or 128 + signal when killed). `stop()`, asked before each start
+// and whenever a wait is interrupted by a signal, returning a signal number: no more jobs start,
+// that signal is sent once to each running one, and they are waited for. Returns the exit codes by
+// job (-1 for those never started); an error when a process cannot be started.
 Result<std::vector<int>> runJobs(const std::vector<Job>& jobs, int parallel,
-                                 const std::function<void(size_t, int)>& done = {});
+                                 const std::function<void(size_t, int)>& done = {},
+                                 const std::function<int()>& stop = {});
 
 }  // namespace feedsim::cli

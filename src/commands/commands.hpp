@@ -8,11 +8,14 @@ int cmdCheck(int argc, const char* const* argv, int first);
 int cmdFk(int argc, const char* const* argv, int first);
 int cmdDemo(int argc, const char* const* argv, int first);
 int cmdPlot(int argc, const char* const* argv, int first);
+// feedsim plot sweep (plot_sweep.cpp), reached through cmdPlot.
+int cmdPlotSweep(int argc, const char* const* argv, int first);
 int cmdMotion(int argc, const char* const* argv, int first);
 int cmdRun(int argc, const char* const* argv, int first);
 int cmdReplay(int argc, const char* const* argv, int first);
 // src/viewer/view_command.cpp, or src/viewer/view_unavailable.cpp in a build without the viewer.
 int cmdView(int argc, const char* const* argv, int first);
 int cmdBench(int argc, const char* const* argv, int first);
+int cmdSweep(int argc, const char* const* argv, int first);
 
 }  // namespace feedsim::cli

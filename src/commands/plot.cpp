@@ -28,7 +28,8 @@ namespace {
 
 const CommandSpec kSpec{
     "plot", "KIND --svg FILE.svg [--trace FILE.csv]",
-    "Writes a plot as SVG. KIND is 'scoop': the eq. (9) scoop polynomial y(z) for z in [0, 2] cm\n"
+    "Writes a plot as SVG. KIND is 'scoop' or 'sweep' (a sweep's heat map: `feedsim plot sweep --help`).\n"
+    "'scoop': the eq. (9) scoop polynomial y(z) for z in [0, 2] cm\n"
     "(the paper's Fig. 1), with the point where the utensil is horizontal marked. With --trace, the\n"
     "trace's scoop rows (and the lift after them, dashed) are drawn in the scoop's start frame C:\n"
     "origin at the first scoop row's tip, z = its tool z axis made horizontal, y = world up; and\n"
@@ -37,7 +38,7 @@ const CommandSpec kSpec{
      {"trace", "FILE.csv", "executed trace to overlay (columns by name: state, tip_x..tip_z, tip_qx..tip_qw)"}},
     1, 1};
 
-constexpr const char* kKinds = "scoop";
+constexpr const char* kKinds = "scoop, sweep";
 constexpr const char* kStateScoop = "scoop";
 constexpr const char* kStateLift = "lift";
 
@@ -300,11 +301,12 @@ std::string plotSvg(const motion::ToolCurve& curve, const std::vector<Scoop>& tr
 }  // namespace
 
 int cmdPlot(int argc, const char* const* argv, int first) {
+  if (first < argc && std::string(argv[first]) == "sweep") return cmdPlotSweep(argc, argv, first + 1);
   ParsedArgs args;
   int code = kExitOk;
   if (!parseOrExit(kSpec, argc, argv, first, args, code)) return code;
   const std::string kind = args.positional[0];
-  if (kind != kKinds) {
+  if (kind != "scoop") {
     std::cerr << "feedsim plot: unknown plot kind '" << kind << "' (kinds: " << kKinds
               << "; see 'feedsim plot --help')\n";
     return kExitUsage;
