@@ -186,10 +186,10 @@ TEST(Sweep, CollectMergesFoldersWithIntervalsOverSeeds) {
   test::writeFile(b + "/other.json", report(1, 9.0, false, "0.12"));
   test::writeFile(b + "/half.json", report(4, 4.0, true, "0.1").substr(0, 100));
   test::writeFile(b + "/stopped.json", report(5, 4.0, true, "0.1", true));
-  const auto r = test::run("feedsim", "sweep collect " + a + " " + b + " --out " + out);
+  const auto r = test::run("feedsim", "sweep collect " + a + " " + b + " --out " + out + "/new");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("2 configurations, 4 runs (3 ok), 3 reports skipped"), std::string::npos) << r.out;
-  const std::string json = test::readFile(out + "/summary.json");
+  const std::string json = test::readFile(out + "/new/summary.json");
   // seeds 1, 2, 3 at 1, 2, 3 s: mean 2, half width t(0.975, 2) s / sqrt(3) = 4.303 / sqrt(3)
   EXPECT_NE(json.find("\"sim_time_s\": {\n        \"mean\": 2,\n        \"lo\": -0.48433"), std::string::npos) << json;
   EXPECT_NE(json.find("\"hi\": 4.48433"), std::string::npos) << json;

@@ -120,6 +120,9 @@ int collect(int argc, const char* const* argv, int first) {
   auto summary = summarizeReports(args.positional);
   if (!summary) return reportError(summary.error().message);
   const std::string out = args.get("out", args.positional.front());
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) return reportError(fail(out, "cannot create the summary's folder: " + ec.message()).message);
   if (Status s = writeSummary(out, summary.value())) return reportError(s->message);
   if (!args.has("quiet"))
     std::printf("feedsim sweep collect: %zu configurations, %d runs (%d ok), %zu reports skipped; wrote %s/summary.json and summary.csv\n",
