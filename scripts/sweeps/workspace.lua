@@ -1,4 +1,4 @@
--- The workspace sweep of issue 16 (docs/sweeps.md §6): the short meal (short_meal.lua) with the
+-- The workspace sweep of issue 16 (docs/sweeps.md §7): the short meal (short_meal.lua) with the
 -- plate anywhere on the table the arm reaches, of each of the three sizes, the user's head moved and
 -- turned, and the plate centre recorded off the true one.
 --   feedsim sweep scripts/sweeps/workspace.lua --out build/workspace        (108 runs)
