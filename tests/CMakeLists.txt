@@ -86,7 +86,7 @@ target_link_libraries(fuzz_regressions_test PRIVATE PkgConfig::LUA)
 feedsim_add_test(bench_test LABEL unit SOURCES bench_test.cpp LONG BenchCommand.QuickWritesEveryFigure)
 target_link_libraries(bench_test PRIVATE feedsim_benchkit)
 add_dependencies(bench_test feedsim)
-feedsim_add_test(sweep_test SOURCES sweep_test.cpp)
+feedsim_add_test(sweep_test LABEL unit SOURCES sweep_test.cpp)
 add_dependencies(sweep_test feedsim)
 
 # Scenario tests: every scripts/scenarios/*.lua is a simulated user whose asserts must hold
