@@ -9,6 +9,7 @@
 #include "feedsim/contacts.hpp"
 #include "feedsim/controller.hpp"
 #include "feedsim/data_dir.hpp"
+#include "feedsim/data_file.hpp"
 #include "feedsim/dh.hpp"
 #include "feedsim/error.hpp"
 #include "feedsim/feeding_motions.hpp"
