@@ -23,6 +23,7 @@ const Command kCommands[] = {
     {"view", feedsim::cli::cmdView, "open a window on a scene, a scenario or a key log: drive it with E, G, R; screenshots"},
     {"plot", feedsim::cli::cmdPlot, "plot the scoop curve (paper Fig. 1) with an executed trace, as SVG"},
     {"sweep", feedsim::cli::cmdSweep, "run a scenario over a grid or random sample of scene fields and seeds, J at once: summary"},
+    {"fields", feedsim::cli::cmdFields, "list the scene's fields: type, default, range, unit (the names --set takes)"},
     {"bench", feedsim::cli::cmdBench, "measure the performance figures (meal, floor, scaling, load, contacts): table and JSON"},
 };
 

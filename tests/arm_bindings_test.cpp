@@ -1,10 +1,10 @@
-// The arm interface from Lua (scripts/feeding/arm.lua over engine/src/lua/arm_bindings.cpp):
+// The arm interface from Lua (scripts/feeding/arm.lua over engine/src/session/arm_bindings.cpp):
 // motions run in the simulator, refusals come back as answers, bad arguments as errors with file:line.
 #include <gtest/gtest.h>
 
 #include "feedsim/arm_interface.hpp"
 #include "feedsim/scene_model.hpp"
-#include "lua/arm_bindings.hpp"
+#include "session/arm_bindings.hpp"
 #include "lua/lua_state.hpp"
 
 namespace feedsim {

@@ -8,7 +8,7 @@
 
 #include "feedsim/arm_interface.hpp"
 #include "feedsim/scene_model.hpp"
-#include "lua/arm_bindings.hpp"
+#include "session/arm_bindings.hpp"
 #include "lua/lua_state.hpp"
 #include "test_util.hpp"
 

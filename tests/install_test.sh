@@ -17,8 +17,8 @@ for f in bin/feedsim include/feedsim/feedsim.hpp include/feedsim/session.hpp sha
          share/feedsim/assets/scenes/default.lua share/feedsim/bench/scenarios/bite.lua; do
   [[ -e $prefix/$f ]] || fail "PREFIX/$f is not installed"
 done
-ls "$prefix"/lib*/libfeedsim_engine.a "$prefix"/lib*/cmake/feedsim/feedsimConfig.cmake "$prefix"/lib*/pkgconfig/feedsim.pc >/dev/null ||
-  fail "the library, its CMake package or feedsim.pc is not installed"
+ls "$prefix"/lib*/libfeedsim_core.a "$prefix"/lib*/libfeedsim_session.a "$prefix"/lib*/cmake/feedsim/feedsimConfig.cmake "$prefix"/lib*/pkgconfig/feedsim.pc >/dev/null ||
+  fail "the layer libraries, the CMake package or feedsim.pc is not installed"
 if refs=$(grep -rlF "$source" "$prefix"); then fail "installed files name the source tree $source: $refs"; fi
 
 # docs/examples against the installed package, out of tree, a fresh CMake cache
@@ -31,7 +31,9 @@ grep -q "trace sha256 [0-9a-f]\{64\}" <<<"$out" || fail "the example printed no 
 
 # pkg-config: the flags name the installed headers and library
 pc=$(PKG_CONFIG_PATH=$(echo "$prefix"/lib*/pkgconfig) pkg-config --static --cflags --libs feedsim) || fail "pkg-config feedsim failed"
-grep -q -- "-lfeedsim_engine" <<<"$pc" || fail "pkg-config --libs feedsim has no -lfeedsim_engine: $pc"
+# every layer's library, the highest first (a static link resolves downwards)
+grep -q -- "-lfeedsim_session .*-lfeedsim_scene .*-lfeedsim_core" <<<"$pc" ||
+  fail "pkg-config --libs feedsim does not list the layers session ... scene ... core in that order: $pc"
 incdir=$(PKG_CONFIG_PATH=$(echo "$prefix"/lib*/pkgconfig) pkg-config --variable=includedir feedsim)
 [[ -f $incdir/feedsim/feedsim.hpp ]] || fail "feedsim.pc's includedir $incdir has no feedsim/feedsim.hpp"
 

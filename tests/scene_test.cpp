@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <set>
+#include <tuple>
+#include <type_traits>
 #include <sstream>
 
 #include "feedsim/kinematics.hpp"
+#include "feedsim/scene_fields.hpp"
 #include "feedsim/scene_model.hpp"
 #include "test_util.hpp"
 
@@ -140,9 +145,9 @@ TEST_F(BadScene, LimitsAndUserSettingsAreReadAndChecked) {
   expectError("return { user = { jog_frame = 'base' } }", "s.lua: user.jog_frame must be \"tool\" or \"world\" (got \"base\")");
   expectError("return { user = { regroup_passes = 0 } }", "s.lua: user.regroup_passes must be in 1..5");
   expectError("return { user = { scoop_spacing = 0 } }", "s.lua: user.scoop_spacing must be > 0");
-  expectError("return { user = { regroup_clearance = -0.01 } }", "s.lua: user.regroup_clearance must be >= 0 (m)");
-  expectError("return { user = { regroup_sweep_to = 0.06 } }", "s.lua: user.regroup_sweep_to must be <= 0.05 (m; < 0 = no inward push)");
-  expectError("return { user = { regroup_height = 0.03 } }", "s.lua: user.regroup_height must be in [-0.005, 0.02] (m)");
+  expectError("return { user = { regroup_clearance = -0.01 } }", "s.lua: user.regroup_clearance must be >= 0 (m; got -0.01)");
+  expectError("return { user = { regroup_sweep_to = 0.06 } }", "s.lua: user.regroup_sweep_to must be <= 0.05 (m; got 0.06)");
+  expectError("return { user = { regroup_height = 0.03 } }", "s.lua: user.regroup_height must be in [-0.005, 0.02] (m; got 0.03)");
   // The physics step: a whole number of steps per 10 ms control tick.
   auto step = load("return { physics = { step_s = 0.0025 } }");
   ASSERT_TRUE(step) << step.error().message;
@@ -220,6 +225,112 @@ TEST(HomeClearance, StaticBodiesOverlappingTheArmAreRefusedAtLoad) {
   const auto r = test::run("feedsim", "replay " + test::writeFile(dir + "/k.keys", "0 eat down\n") + " --quiet --scene " + scene);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("s.lua: head overlaps the arm's link"), std::string::npos) << r.err;
+}
+
+// --- sceneFields(): one declaration per field --------------------------------------------------
+
+TEST(SceneFields, NamesAreUniqueAndEachTableIsDeclaredInOnePiece) {
+  std::set<std::string> names, tables_done;
+  std::string table;
+  for (const SceneField& f : sceneFields()) {
+    EXPECT_TRUE(names.insert(f.name).second) << "declared twice: " << f.name;
+    const std::string name = f.name;
+    const std::string t = name.find('.') == std::string::npos ? "" : name.substr(0, name.find('.'));
+    if (t != table) {
+      EXPECT_FALSE(tables_done.count(t)) << "table '" << t << "' is declared in two pieces (at " << name << ")";
+      tables_done.insert(table);
+      table = t;
+    }
+    EXPECT_NE(std::string(f.doc), "") << f.name << " has no doc";
+    EXPECT_EQ(findSceneField(f.name), &f);
+  }
+  EXPECT_EQ(findSceneField("user.no_such_field"), nullptr);
+  EXPECT_GE(sceneFields().size(), 60u);
+}
+
+// The reader reads every declared field (set to its default, the scene still loads and keeps it)
+// and refuses every declared range just outside its bounds, with the field's name; the bounds
+// themselves load.
+TEST(SceneFields, EveryFieldIsReadAndEveryRangeHoldsAtItsBounds) {
+  const std::string scene = test::writeFile(test::tempDir() + "/fields.lua", "return {}\n");
+  auto load = [&](const std::string& field, SceneSetting::Value v) { return loadSceneFile(scene, {SceneSetting{field, std::move(v)}}); };
+  SceneDef defaults;
+  int ranges = 0;
+  for (const SceneField& f : sceneFields()) {
+    const SceneFieldRef r = f.at(defaults);
+    std::vector<std::pair<std::string, SceneSetting::Value>> same;
+    if (auto* d = std::get_if<double*>(&r)) same = {{f.name, **d}};
+    else if (auto* i = std::get_if<int*>(&r)) same = {{f.name, static_cast<double>(**i)}};
+    else if (auto* b = std::get_if<bool*>(&r)) same = {{f.name, **b}};
+    else if (auto* t = std::get_if<std::string*>(&r)) same = {{f.name, **t}};
+    else if (auto* v = std::get_if<Eigen::Vector3d*>(&r)) same = {{f.name, std::vector<double>{(*v)->x(), (*v)->y(), (*v)->z()}}};
+    else if (auto* p = std::get_if<PoseDef*>(&r))
+      same = {{std::string(f.name) + ".xyz", std::vector<double>{(*p)->xyz.x(), (*p)->xyz.y(), (*p)->xyz.z()}}};
+    else same = {{f.name, std::vector<double>{}}};  // an empty list or map
+    if (std::string(f.name) == "name") same = {{f.name, std::string("fields")}};
+    if (std::string(f.name) == "arm.home") continue;  // {} = zeros, checked against the model later (compileScene)
+    for (auto& [field, value] : same) {
+      auto d = load(field, value);
+      ASSERT_TRUE(d) << field << " set to its default: " << d.error().message;
+      if (std::string(f.name) == "name") continue;
+      SceneDef got = d.value();
+      const bool kept = std::visit(
+          [&](auto* g) {
+            using T = std::remove_pointer_t<decltype(g)>;
+            const T& want = **std::get_if<T*>(&r);
+            if constexpr (std::is_same_v<T, PoseDef>) return g->xyz == want.xyz && g->rpy == want.rpy;
+            else return *g == want;
+          },
+          f.at(got));
+      EXPECT_TRUE(kept) << field << " read back is not its default " << sceneFieldDefault(f);
+    }
+    if (f.checked_by || f.choices) continue;
+    const bool integer = std::holds_alternative<int*>(r), vec = std::holds_alternative<Eigen::Vector3d*>(r);
+    if (!integer && !vec && !std::holds_alternative<double*>(r)) continue;
+    auto value = [&](double x) -> SceneSetting::Value {
+      if (vec) return std::vector<double>{x, x, x};
+      return x;
+    };
+    const double step = integer ? 1.0 : 1e-9 * std::max(1.0, std::abs(std::isfinite(f.lo) ? f.lo : f.hi));
+    for (auto [bound, open, outside] : {std::tuple{f.lo, f.lo_open, -1.0}, std::tuple{f.hi, f.hi_open, 1.0}}) {
+      if (!std::isfinite(bound)) continue;
+      ++ranges;
+      auto out = load(f.name, value(open ? bound : bound + outside * step));
+      ASSERT_FALSE(out) << f.name << " just outside " << sceneFieldRule(f) << " loaded";
+      EXPECT_NE(out.error().message.find(std::string(f.name) + " must be " + sceneFieldRule(f)), std::string::npos) << out.error().message;
+      if (std::string(f.name) == "physics.step_s" && outside > 0) continue;
+      if (!open) {
+        auto in = load(f.name, value(bound));
+        EXPECT_TRUE(in) << f.name << " = " << bound << ": " << in.error().message;
+      }
+    }
+  }
+  EXPECT_GE(ranges, 30);
+}
+
+TEST(SceneFields, ChoicesAreRefusedByName) {
+  const std::string scene = test::writeFile(test::tempDir() + "/choices.lua", "return {}\n");
+  for (const SceneField& f : sceneFields()) {
+    if (!f.choices) continue;
+    auto d = loadSceneFile(scene, {SceneSetting{f.name, std::string("bogus")}});
+    ASSERT_FALSE(d) << f.name;
+    EXPECT_NE(d.error().message.find(std::string(f.name) + " must be " + sceneFieldRule(f) + " (got \"bogus\")"), std::string::npos)
+        << d.error().message;
+  }
+}
+
+// docs/conventions.md §9.2 holds sceneFieldsMarkdown() between its markers (`make docs` writes it).
+TEST(SceneFields, TheDocsTableIsTheDeclaration) {
+  std::ifstream in(std::string(FEEDSIM_SOURCE_DIR) + "/docs/conventions.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const std::string begin = "<!-- scene fields: generated by `feedsim fields --markdown` (make docs) -->\n", end = "<!-- end of scene fields -->";
+  const std::size_t a = doc.find(begin), b = doc.find(end);
+  ASSERT_NE(a, std::string::npos) << "docs/conventions.md has no '" << begin << "'";
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(doc.substr(a + begin.size(), b - a - begin.size()), sceneFieldsMarkdown())
+      << "docs/conventions.md §9.2 is stale: run `make docs`";
 }
 
 }  // namespace

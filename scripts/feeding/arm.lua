@@ -1,5 +1,5 @@
 -- The arm interface of the feeding sequencer: the engine's arm_* bindings gathered in one table
--- (engine/src/lua/arm_bindings.cpp). Motions answer true, or false and the refusal message.
+-- (engine/src/session/arm_bindings.cpp). Motions answer true, or false and the refusal message.
 --   arm.move_to{tool = "spoon"|"pusher", xyz = {x, y, z}, rpy = {r, p, y}?, speed = m/s?}
 --   arm.scoop{at = {x, y, z}, heading_deg = deg, speed = m/s?, approach_speed = m/s?, approach_only = bool?}
 --                                                                     -- eq. 9, then a straight lift

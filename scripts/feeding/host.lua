@@ -1,10 +1,11 @@
--- What the sequencer needs from its host besides the arm (engine/src/lua/feeding_bindings.cpp):
+-- What the sequencer needs from its host besides the arm (engine/src/session/feeding_bindings.cpp):
 --   host.emit(kind, detail)      report an event (kinds: docs/feeding-mode.md)
 --   host.now() -> s              simulated time
 --   host.set_state(name)         the sequencer's state, as reported in traces and sessions
---   host.config() -> table       the scene's user settings (scene.user.*), table_z, scoop_start_height,
---                                scoop_speed, the arm's limits (linear_speed, angular_speed, linear_accel,
---                                angular_accel), and profile = {mouth, mouth_rpy, plate_centre, plate_radius, file}
+--   host.config() -> table       the scene fields marked for the sequencer (docs/conventions.md §9.2,
+--                                column "sequencer": user.* and limits.* by their last name part), table_z,
+--                                scoop_start_height, scoop_speed, scoop_length, motion_limit_share, and
+--                                profile = {mouth, mouth_rpy, plate_centre, plate_radius, file}
 --   host.set_record{mouth, mouth_rpy, plate_centre, plate_radius, edge_points} -> true | false, why
 --                                keep the recorded points; saves the user profile when the scene names one
 --   host.fit_circle(points) -> {centre, radius, rms} | nil, why   least-squares circle (Section III.A.3)

@@ -6,8 +6,6 @@
 -- plate; every scoop (from a to a + scoop length) stays `margin` inside the inner radius.
 local pattern = {}
 
-local SCOOP_LENGTH = 0.02  -- m the scoop travels forward (motion::ScoopDef length)
-
 -- 0, +1, -1, +2, -2, ... up to +-n
 local function middle_out(n)
   local out = { 0 }
@@ -18,16 +16,16 @@ local function middle_out(n)
   return out
 end
 
--- The targets for a plate of `radius` (m) scooped along `heading_deg`, as a list of
--- { sideways = b, forward = a } offsets (m).
-function pattern.offsets(radius, spacing, margin)
+-- The targets for a plate of `radius` (m) with scoops `scoop_length` long (m, host.config()'s
+-- scoop_length: the engine's scoop), as a list of { sideways = b, forward = a } offsets (m).
+function pattern.offsets(radius, spacing, margin, scoop_length)
   local usable = radius - margin
   local n = math.floor(usable / spacing)
   local out = {}
   for _, i in ipairs(middle_out(n)) do
     for _, j in ipairs(middle_out(n)) do
       local a, b = i * spacing, j * spacing
-      if math.sqrt(a * a + b * b) <= usable and math.sqrt((a + SCOOP_LENGTH) ^ 2 + b * b) <= usable then
+      if math.sqrt(a * a + b * b) <= usable and math.sqrt((a + scoop_length) ^ 2 + b * b) <= usable then
         out[#out + 1] = { forward = a, sideways = b }
       end
     end

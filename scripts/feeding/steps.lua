@@ -60,7 +60,7 @@ end
 local function approach_next_target(seq)
   local centre, z, heading = scoop_frame(seq)
   local targets = pattern.offsets(seq.plate.radius or seq.config.scoop_margin + 2 * seq.config.scoop_spacing,
-                                  seq.config.scoop_spacing, seq.config.scoop_margin)
+                                  seq.config.scoop_spacing, seq.config.scoop_margin, seq.config.scoop_length)
   local first
   for _ = 1, #targets do
     seq.cycle_target = seq.cycle_target % #targets + 1
@@ -143,10 +143,12 @@ local function arc(seq, pass, left, approach_only, sweep)
   if radius < MIN_REGROUP_RADIUS then return false, string.format("regroup radius %.3f m is too small", radius) end
   local centre = { plate.centre[1], plate.centre[2], plate.floor_z + cfg.regroup_height }
   -- The arc lasts pi R / v (eq. 10) and turns the pusher by pi: on a small radius, slower than
-  -- regroup_speed where the turning rate and acceleration limits need it (motions use 90 % of
-  -- the limits; a trapezoid covering X at rate r and acceleration a takes X / r + r / a).
-  local w, aw = 0.9 * cfg.angular_speed, 0.9 * cfg.angular_accel
-  local v, av = 0.9 * cfg.linear_speed, 0.9 * cfg.linear_accel
+  -- regroup_speed where the turning rate and acceleration limits need it (motions use the share
+  -- motion_limit_share of the limits; a trapezoid covering X at rate r and acceleration a takes
+  -- X / r + r / a).
+  local share = cfg.motion_limit_share
+  local w, aw = share * cfg.angular_speed, share * cfg.angular_accel
+  local v, av = share * cfg.linear_speed, share * cfg.linear_accel
   local t_min = math.max(math.pi / w + w / aw, math.pi * radius / v + v / av)
   local speed = math.min(cfg.regroup_speed, math.pi * radius / (1.01 * t_min))
   return arm.regroup{ centre = centre, radius = radius, start_deg = host.bottom_angle(centre, seq.mouth.xyz),

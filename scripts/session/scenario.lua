@@ -1,5 +1,5 @@
 -- The scenario API (docs/lua-api.md, "Scenario scripts"): the globals a scenario script — a
--- simulated user — calls, built on the engine's sim_* bindings (engine/src/lua/scenario_bindings.cpp).
+-- simulated user — calls, built on the engine's sim_* bindings (engine/src/session/scenario_bindings.cpp).
 -- The engine runs the scenario's main chunk as a coroutine and resumes it once per control tick
 -- (10 ms of simulated time), before the sequencer and the arm; every wait yields until its
 -- condition holds. The simulation starts at the first call that needs it (a key, a wait, a

@@ -17,5 +17,6 @@ int cmdReplay(int argc, const char* const* argv, int first);
 int cmdView(int argc, const char* const* argv, int first);
 int cmdBench(int argc, const char* const* argv, int first);
 int cmdSweep(int argc, const char* const* argv, int first);
+int cmdFields(int argc, const char* const* argv, int first);
 
 }  // namespace feedsim::cli

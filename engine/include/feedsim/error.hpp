@@ -49,5 +49,8 @@ Error fieldError(const std::string& prefix, const std::string& field, const std:
 // One real field: finite ("must be finite"), then `ok`, else fieldError with `rule`; the value
 // is shown as its shortest round-trip text.
 Status checkReal(const std::string& prefix, const std::string& field, double v, bool ok, const std::string& rule);
+// A real field in [lo, hi] ((lo, hi] with lo_open): checkRange("limits.linear_speed", 0.3, 0.04, 0.2) ->
+// "limits.linear_speed must be in [0.04, 0.2] (got 0.3)"; NaN and infinities fail the same way.
+Status checkRange(const std::string& field, double v, double lo, double hi, bool lo_open = false);
 
 }  // namespace feedsim

@@ -31,6 +31,7 @@
 #include "feedsim/run.hpp"
 #include "feedsim/safety_monitor.hpp"
 #include "feedsim/scene.hpp"
+#include "feedsim/scene_fields.hpp"
 #include "feedsim/scene_model.hpp"
 #include "feedsim/session.hpp"
 #include "feedsim/sha256.hpp"

@@ -14,6 +14,10 @@
 
 namespace feedsim::motion {
 
+// Motions' references use this share of the arm's speed and acceleration limits (makeMotion); the
+// rest is for the curvature term of the acceleration and the controller's feedback corrections.
+inline constexpr double kMotionLimitShare = 0.9;
+
 // A point of a path: the tip pose and its derivatives with respect to u (world frame).
 struct PathPoint {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();  // T_world_tip at u

@@ -28,4 +28,11 @@ Status checkReal(const std::string& prefix, const std::string& field, double v, 
   return std::nullopt;
 }
 
+Status checkRange(const std::string& field, double v, double lo, double hi, bool lo_open) {
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (ok) return std::nullopt;
+  return Error{field + " must be in " + (lo_open ? "(" : "[") + shortestNumber(lo) + ", " + shortestNumber(hi) + "] (got " +
+               shortestNumber(v) + ")"};
+}
+
 }  // namespace feedsim

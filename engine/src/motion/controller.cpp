@@ -17,12 +17,6 @@ std::string num(double v, const char* fmt = "%.4g") {
   return buf;
 }
 
-Status rangeCheck(const std::string& field, double v, double lo, double hi, bool lo_open = false) {
-  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
-  if (ok) return std::nullopt;
-  return Error{field + " must be in " + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "] (got " + num(v) + ")"};
-}
-
 Eigen::Vector3d rotationError(const Eigen::Matrix3d& R_ref, const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R_ref * R.transpose());
   return aa.axis() * aa.angle();
@@ -42,28 +36,17 @@ const char* tipLinkOf(const std::string& tool) {
 
 }  // namespace
 
-Status validate(const ControlLimits& l, const std::string& p) {
-  if (Status s = rangeCheck(p + ".linear_speed", l.linear_speed, 0.04, 0.20)) return s;
-  if (Status s = rangeCheck(p + ".angular_speed", l.angular_speed, 0.0, 1.07, true)) return s;
-  if (Status s = rangeCheck(p + ".linear_accel", l.linear_accel, 0.0, 0.64, true)) return s;
-  if (Status s = rangeCheck(p + ".angular_accel", l.angular_accel, 0.0, 100.0, true)) return s;
-  if (Status s = rangeCheck(p + ".joint_limit_margin", l.joint_limit_margin, 0.0, 1.0, true)) return s;
-  if (Status s = rangeCheck(p + ".singular_stop", l.singular_stop, 0.0, 1.0, true)) return s;
-  if (Status s = rangeCheck(p + ".singular_slow", l.singular_slow, l.singular_stop, 1.0, true)) return s;
-  return std::nullopt;
-}
-
 Status validate(const ControllerDef& d, const std::string& p) {
-  if (Status s = rangeCheck(p + ".physics_dt", d.physics_dt, 0.0, 0.01, true)) return s;
-  if (Status s = rangeCheck(p + ".control_dt", d.control_dt, d.physics_dt, 0.1)) return s;
+  if (Status s = checkRange(p + ".physics_dt", d.physics_dt, 0.0, 0.01, true)) return s;
+  if (Status s = checkRange(p + ".control_dt", d.control_dt, d.physics_dt, 0.1)) return s;
   const double ratio = d.control_dt / d.physics_dt;
   if (std::abs(ratio - std::round(ratio)) > 1e-9)
     return Error{p + ".control_dt must be a multiple of " + p + ".physics_dt (got " + num(d.control_dt) + " and " +
                  num(d.physics_dt) + ")"};
-  if (Status s = rangeCheck(p + ".damping", d.damping, 0.0, 1.0)) return s;
-  if (Status s = rangeCheck(p + ".position_gain", d.position_gain, 0.0, 100.0)) return s;
-  if (Status s = rangeCheck(p + ".orientation_gain", d.orientation_gain, 0.0, 100.0)) return s;
-  if (Status s = rangeCheck(p + ".max_tracking_error", d.max_tracking_error, 0.0, 1.0, true)) return s;
+  if (Status s = checkRange(p + ".damping", d.damping, 0.0, 1.0)) return s;
+  if (Status s = checkRange(p + ".position_gain", d.position_gain, 0.0, 100.0)) return s;
+  if (Status s = checkRange(p + ".orientation_gain", d.orientation_gain, 0.0, 100.0)) return s;
+  if (Status s = checkRange(p + ".max_tracking_error", d.max_tracking_error, 0.0, 1.0, true)) return s;
   return validate(d.limits, p + ".limits");
 }
 

@@ -6,7 +6,7 @@
 #include "feedsim/number_text.hpp"
 #include "feedsim/scene.hpp"
 #include "lua/lua_state.hpp"
-#include "lua/scene_setting_lua.hpp"
+#include "scene/scene_setting_lua.hpp"
 
 namespace feedsim {
 namespace {

@@ -10,7 +10,7 @@
 #include "feedsim/data_dir.hpp"
 #include "feedsim/number_text.hpp"
 #include "lua/lua_state.hpp"
-#include "lua/scenario_bindings.hpp"
+#include "session/scenario_bindings.hpp"
 
 namespace fs = std::filesystem;
 

@@ -11,8 +11,8 @@
 #include "feedsim/safety_monitor.hpp"
 #include "feedsim/sha256.hpp"
 #include "feedsim/trace.hpp"
-#include "lua/arm_bindings.hpp"
-#include "lua/feeding_bindings.hpp"
+#include "session/arm_bindings.hpp"
+#include "session/feeding_bindings.hpp"
 #include "lua/lua_state.hpp"
 
 namespace fs = std::filesystem;

@@ -1,5 +1,5 @@
 // Thin bindings over ScenarioHost and the Session; bodies go through guarded<>.
-#include "lua/scenario_bindings.hpp"
+#include "session/scenario_bindings.hpp"
 
 #include <cmath>
 
@@ -8,7 +8,7 @@
 #include "feedsim/rpy.hpp"
 #include "lua/guarded.hpp"
 #include "lua/message_handler.hpp"
-#include "lua/scene_setting_lua.hpp"
+#include "scene/scene_setting_lua.hpp"
 #include "lua/values.hpp"
 
 namespace feedsim::lua {

@@ -152,9 +152,7 @@ Motion makeMotion(std::string state, std::string tool, std::shared_ptr<const Pat
     dp = std::max(dp, pt.dp.norm());
     dw = std::max(dw, pt.dw.norm());
   }
-  // References use 90 % of the limits: the rest is for the curvature term of the acceleration
-  // and for the controller's feedback corrections.
-  constexpr double kShare = 0.9;
+  constexpr double kShare = kMotionLimitShare;
   const double v = std::min(speed, kShare * lim.linear_speed);
   double vmax = 1e9, amax = 1e9;
   if (dp > 1e-12) {

@@ -1,6 +1,6 @@
 // Each binding checks its arguments without raising, calls the arm once and pushes its results
 // (LÖVE's wrap_* style); errors go through guarded<> so no Lua error crosses a C++ frame.
-#include "lua/arm_bindings.hpp"
+#include "session/arm_bindings.hpp"
 
 #include <algorithm>
 #include <cmath>

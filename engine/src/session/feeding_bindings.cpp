@@ -1,12 +1,14 @@
 // Thin bindings over FeedingHost and the plate geometry (circle_fit.hpp, feeding_motions.hpp);
 // every body goes through guarded<> so no Lua error crosses a C++ frame.
-#include "lua/feeding_bindings.hpp"
+#include "session/feeding_bindings.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "feedsim/circle_fit.hpp"
 #include "feedsim/feeding_motions.hpp"
 #include "feedsim/rpy.hpp"
+#include "feedsim/scene_fields.hpp"
 #include "feedsim/trajectory.hpp"
 #include "lua/guarded.hpp"
 #include "lua/message_handler.hpp"
@@ -33,6 +35,16 @@ std::optional<Eigen::Vector3d> vecField(lua_State* L, int t, const char* key) {
   return v;
 }
 
+void pushField(lua_State* L, double v) { lua_pushnumber(L, v); }
+void pushField(lua_State* L, int v) { lua_pushinteger(L, v); }
+void pushField(lua_State* L, bool v) { lua_pushboolean(L, v); }
+void pushField(lua_State* L, const std::string& v) { lua_pushlstring(L, v.data(), v.size()); }
+void pushField(lua_State* L, const Eigen::Vector3d& v) { pushVec3(L, v); }
+template <class T>
+void pushField(lua_State* L, const T&) {  // poses and lists: no sequencer field is one
+  lua_pushnil(L);
+}
+
 void setNumber(lua_State* L, const char* key, double v) {
   lua_pushnumber(L, v);
   lua_setfield(L, -2, key);
@@ -56,31 +68,24 @@ Result<int> setState(lua_State* L) {
   return 0;
 }
 
-// feeding.config() -> the user settings, the table height, the scoop's start height above the
-// floor, the arm's Cartesian limits and what the user profile holds.
+// feeding.config() -> the scene fields marked for the sequencer (sceneFields(), `host`) under
+// their last name part, the table height, the scoop's start height above the floor, and the
+// engine constants the sequencer's plans need (the scoop's speed and length, the share of the
+// limits that motions use), and what the user profile holds.
 Result<int> config(lua_State* L) {
   const SceneDef& s = hostOf(L).sceneDef();
-  const UserDef& u = s.user;
-  lua_createtable(L, 0, 27);
-  lua_pushstring(L, u.mode.c_str());
-  lua_setfield(L, -2, "mode");
-  lua_pushstring(L, u.jog_frame.c_str());
-  lua_setfield(L, -2, "jog_frame");
-  for (auto [key, v] : {std::pair{"mouth_height", u.mouth_height}, std::pair{"vertical_tolerance_deg", u.vertical_tolerance_deg},
-                        std::pair{"mouth_slow_speed", u.mouth_slow_speed},
-                        std::pair{"edge_height", u.edge_height}, std::pair{"fit_max_rms", u.fit_max_rms},
-                        std::pair{"clear_hold_s", u.clear_hold_s}, std::pair{"mouth_slow_radius", u.mouth_slow_radius},
-                        std::pair{"jog_speed", u.jog_speed}, std::pair{"jog_angular_speed", u.jog_angular_speed},
-                        std::pair{"move_speed", u.move_speed}, std::pair{"scoop_spacing", u.scoop_spacing},
-                        std::pair{"scoop_margin", u.scoop_margin}, std::pair{"regroup_clearance", u.regroup_clearance},
-                        std::pair{"regroup_speed", u.regroup_speed}, std::pair{"regroup_sweep_to", u.regroup_sweep_to}, std::pair{"regroup_height", u.regroup_height},
-                        std::pair{"regroup_blade_angle_deg", u.regroup_blade_angle_deg}, std::pair{"regroup_pass_step", u.regroup_pass_step},
-                        std::pair{"regroup_passes", static_cast<double>(u.regroup_passes)},
-                        std::pair{"table_z", s.table.top.transform().translation().z()},
-                        std::pair{"scoop_start_height", motion::ScoopDef{}.depth + u.scoop_clearance},
-                        std::pair{"scoop_speed", motion::ScoopDef{}.speed},
-                        std::pair{"linear_speed", s.limits.linear_speed}, std::pair{"angular_speed", s.limits.angular_speed},
-                        std::pair{"linear_accel", s.limits.linear_accel}, std::pair{"angular_accel", s.limits.angular_accel}})
+  SceneDef copy = s;  // sceneFields() reach fields through a mutable SceneDef
+  lua_createtable(L, 0, 40);
+  for (const SceneField& f : sceneFields()) {
+    if (!f.host) continue;
+    std::visit([&](auto* v) { pushField(L, *v); }, f.at(copy));
+    const char* key = std::strrchr(f.name, '.');
+    lua_setfield(L, -2, key ? key + 1 : f.name);
+  }
+  const motion::ScoopDef scoop;
+  for (auto [key, v] : {std::pair{"table_z", s.table.top.transform().translation().z()},
+                        std::pair{"scoop_start_height", scoop.depth + s.user.scoop_clearance}, std::pair{"scoop_speed", scoop.speed},
+                        std::pair{"scoop_length", scoop.length}, std::pair{"motion_limit_share", motion::kMotionLimitShare}})
     setNumber(L, key, v);
   const UserProfile& p = hostOf(L).profile();
   lua_createtable(L, 0, 4);

@@ -1,4 +1,4 @@
-#include "lua/scene_setting_lua.hpp"
+#include "scene/scene_setting_lua.hpp"
 
 #include <cmath>
 

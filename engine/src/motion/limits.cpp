@@ -1,0 +1,17 @@
+// The arm's Cartesian limits (feedsim/limits.hpp): their stated ranges.
+#include "feedsim/limits.hpp"
+
+namespace feedsim {
+
+Status validate(const ControlLimits& l, const std::string& p) {
+  if (Status s = checkRange(p + ".linear_speed", l.linear_speed, 0.04, 0.20)) return s;
+  if (Status s = checkRange(p + ".angular_speed", l.angular_speed, 0.0, 1.07, true)) return s;
+  if (Status s = checkRange(p + ".linear_accel", l.linear_accel, 0.0, 0.64, true)) return s;
+  if (Status s = checkRange(p + ".angular_accel", l.angular_accel, 0.0, 100.0, true)) return s;
+  if (Status s = checkRange(p + ".joint_limit_margin", l.joint_limit_margin, 0.0, 1.0, true)) return s;
+  if (Status s = checkRange(p + ".singular_stop", l.singular_stop, 0.0, 1.0, true)) return s;
+  if (Status s = checkRange(p + ".singular_slow", l.singular_slow, l.singular_stop, 1.0, true)) return s;
+  return std::nullopt;
+}
+
+}  // namespace feedsim
