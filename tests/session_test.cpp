@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <regex>
+#include <set>
 
 #include "feedsim/golden.hpp"
 #include "feedsim/keys.hpp"
@@ -102,6 +103,22 @@ TEST(Session, EntryScriptErrorsNameTheFile) {
   s = Session::create(defaultScene(), o);
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("syntax.lua:2:"), std::string::npos) << s.error().message;
+}
+
+// The expectation kinds are declared once (expectKinds()); the scenario API and the docs offer
+// exactly those: an expect.NAME in scripts/session/scenario.lua and in docs/lua-api.md for each.
+TEST(Run, EveryExpectationKindIsOfferedAndDocumented) {
+  const std::string lua = test::readFile(std::string(FEEDSIM_SOURCE_DIR) + "/scripts/session/scenario.lua");
+  const std::string doc = test::readFile(std::string(FEEDSIM_SOURCE_DIR) + "/docs/lua-api.md");
+  std::set<std::string> offered;
+  const std::regex fn(R"(function expect\.([a-z_]+)\()");
+  for (auto it = std::sregex_iterator(lua.begin(), lua.end(), fn); it != std::sregex_iterator(); ++it) offered.insert((*it)[1]);
+  std::set<std::string> declared;
+  for (const ExpectKindDef& k : expectKinds()) {
+    declared.insert(k.name);
+    EXPECT_NE(doc.find(std::string("`expect.") + k.name + "("), std::string::npos) << k.name << " is not in docs/lua-api.md";
+  }
+  EXPECT_EQ(offered, declared);
 }
 
 TEST(Run, ScenarioErrorWritesTheReportAndExitsNonZero) {

@@ -69,6 +69,29 @@ struct RunResult {
   bool ok() const;
 };
 
+// The expectations a scenario can declare (expect.NAME in scripts/session/scenario.lua), each
+// declared once here; what it takes and how it is checked is in run.cpp's table.
+enum class ExpectKind {
+  NoContact,             // no_contact(a, b): no pair matching (a, b) ever touched
+  Contact,               // contact(a, b[, during]): some pair touched (in that state)
+  MaxForce,              // max_force(a, b, N): the pairs' sensor-style force stayed at most N
+  MaxPenetration,        // max_penetration(a, b, m)
+  NoSafetyStop,          // no_safety_stop()
+  SafetyStop,            // safety_stop(): at least one
+  FoodDeliveredAtLeast,  // food_delivered_at_least(n): particles
+  MaxSpilled,            // max_spilled(share) of the initial food
+  MaxLeft,               // max_left(share)
+  MinSuccessfulBites,    // min_successful_bites(share) of the bites attempted
+};
+struct ExpectKindDef {
+  ExpectKind kind;
+  const char* name;  // as scenarios spell it: "max_force"
+  bool pair;         // takes two name patterns (a, b)
+  bool limit;        // takes a number, shown in the expectation's name
+};
+// Every kind, in the order above.
+const std::vector<ExpectKindDef>& expectKinds();
+
 // Runs scenario script `path`. Errors before the simulation can start (scene, sequencer) and
 // errors of the scenario itself all land in RunResult::errors: the caller always gets a report.
 RunResult runScenario(const std::string& path, const RunOptions& options = {});

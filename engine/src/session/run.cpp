@@ -117,21 +117,19 @@ struct Runner final : lua::ScenarioHost {
   void log(const std::string& line) override { std::cout << line << "\n"; }
 
   struct Expect {
-    std::string kind, a, b, state;
+    const ExpectKindDef* def;
+    std::string a, b, state;
     double value = 0.0;
   };
   std::vector<Expect> expects;
   Status expect(const std::string& kind, const std::string& a, const std::string& b, double value,
                 const std::string& state) override {
-    static const char* kKinds[] = {"no_contact",     "contact",     "max_force",           "max_penetration",
-                                   "no_safety_stop", "safety_stop", "food_delivered_at_least", "max_spilled",
-                                   "max_left",       "min_successful_bites"};
-    bool known = false;
-    for (const char* k : kKinds) known = known || kind == k;
-    if (!known) return Error{"expect: unknown expectation '" + kind + "'"};
-    if ((kind == "no_contact" || kind == "contact" || kind == "max_force" || kind == "max_penetration") && (a.empty() || b.empty()))
-      return Error{"expect." + kind + ": needs two name patterns"};
-    expects.push_back({kind, a, b, state, value});
+    const ExpectKindDef* def = nullptr;
+    for (const ExpectKindDef& k : expectKinds())
+      if (kind == k.name) def = &k;
+    if (!def) return Error{"expect: unknown expectation '" + kind + "'"};
+    if (def->pair && (a.empty() || b.empty())) return Error{"expect." + kind + ": needs two name patterns"};
+    expects.push_back({def, a, b, state, value});
     return std::nullopt;
   }
 
@@ -142,11 +140,11 @@ struct Runner final : lua::ScenarioHost {
     };
     for (const Expect& e : expects) {
       RunResult::Expectation out;
-      const bool food_kind = e.kind == "food_delivered_at_least" || e.kind == "max_spilled" || e.kind == "max_left" ||
-                             e.kind == "min_successful_bites";
-      out.name = e.kind + "(" + e.a + (e.b.empty() ? "" : ", " + e.b) +
-                 (e.kind == "max_force" || e.kind == "max_penetration" ? ", " + shortestNumber(e.value) : "") +
-                 (food_kind ? shortestNumber(e.value) : "") +
+      const ExpectKind kind = e.def->kind;
+      const bool food_kind = kind == ExpectKind::FoodDeliveredAtLeast || kind == ExpectKind::MaxSpilled ||
+                             kind == ExpectKind::MaxLeft || kind == ExpectKind::MinSuccessfulBites;
+      out.name = std::string(e.def->name) + "(" + e.a + (e.b.empty() ? "" : ", " + e.b) +
+                 (e.def->limit ? (e.def->pair ? ", " : "") + shortestNumber(e.value) : "") +
                  (e.state.empty() ? "" : ", during " + e.state) + ")";
       if (!session_) {
         out.detail = "the simulation did not start";
@@ -157,17 +155,17 @@ struct Runner final : lua::ScenarioHost {
         const FoodCounts& f = session_->meal().food;
         if (!session_->food()) {
           out.detail = "the scene has no food";
-        } else if (e.kind == "food_delivered_at_least") {
+        } else if (kind == ExpectKind::FoodDeliveredAtLeast) {
           out.ok = f.delivered >= e.value;
           out.detail = std::to_string(f.delivered) + " delivered";
-        } else if (e.kind == "min_successful_bites") {  // a share of the bites attempted
+        } else if (kind == ExpectKind::MinSuccessfulBites) {  // a share of the bites attempted
           const MealStats& m = session_->meal();
           const int n = m.successfulBites(), all = static_cast<int>(m.bites.size());
           const double share = all ? static_cast<double>(n) / all : 0.0;
           out.ok = all > 0 && share >= e.value;
           out.detail = std::to_string(n) + " of " + std::to_string(all) + " bites delivered (" + shortestNumber(share) + ")";
         } else {  // max_spilled, max_left: a share of the initial food
-          const int n = e.kind == "max_spilled" ? f.spilled : f.initial - f.delivered - f.spilled;
+          const int n = kind == ExpectKind::MaxSpilled ? f.spilled : f.initial - f.delivered - f.spilled;
           const double share = f.initial ? static_cast<double>(n) / f.initial : 0.0;
           out.ok = share <= e.value;
           out.detail = std::to_string(n) + " of " + std::to_string(f.initial) + " (" + shortestNumber(share) + ")";
@@ -181,17 +179,17 @@ struct Runner final : lua::ScenarioHost {
       for (const ContactPairSummary& c : session_->contactSummaries()) {
         if (e.a.empty() || !pairMatches(e, c.a, c.b)) continue;
         ++n;
-        const double v = e.kind == "max_penetration" ? c.max_penetration_m : c.max_force_n;
+        const double v = kind == ExpectKind::MaxPenetration ? c.max_penetration_m : c.max_force_n;
         if (found.empty() || v > worst) {
           worst = v;
           found = c.a + " / " + c.b + " (" + std::to_string(c.count) + "x, max " + shortestNumber(c.max_force_n) + " N, " +
                   shortestNumber(c.max_penetration_m * 1000.0) + " mm)";
         }
       }
-      if (e.kind == "no_contact") {
+      if (kind == ExpectKind::NoContact) {
         out.ok = n == 0;
         out.detail = out.ok ? "none" : found;
-      } else if (e.kind == "contact") {
+      } else if (kind == ExpectKind::Contact) {
         if (e.state.empty()) {
           out.ok = n > 0;
           out.detail = out.ok ? found : "never touched";
@@ -204,12 +202,12 @@ struct Runner final : lua::ScenarioHost {
             }
           if (!out.ok) out.detail = n > 0 ? "touched, but not during " + e.state + ": " + found : "never touched";
         }
-      } else if (e.kind == "max_force" || e.kind == "max_penetration") {
+      } else if (kind == ExpectKind::MaxForce || kind == ExpectKind::MaxPenetration) {
         out.ok = worst <= e.value;
         out.detail = n == 0 ? "never touched" : found;
       } else {
         const auto& stops = session_->safetyStops();
-        out.ok = e.kind == "no_safety_stop" ? stops.empty() : !stops.empty();
+        out.ok = kind == ExpectKind::NoSafetyStop ? stops.empty() : !stops.empty();
         out.detail = stops.empty() ? "none" : std::to_string(stops.size()) + ", first at " + shortestNumber(stops[0].t) +
                                                   " s: " + stops[0].rule + " (" + stops[0].a + " / " + stops[0].b + ")";
       }
@@ -278,6 +276,23 @@ struct Runner final : lua::ScenarioHost {
 };
 
 }  // namespace
+
+const std::vector<ExpectKindDef>& expectKinds() {
+  using K = ExpectKind;
+  static const std::vector<ExpectKindDef> kinds = {
+      {K::NoContact, "no_contact", true, false},
+      {K::Contact, "contact", true, false},
+      {K::MaxForce, "max_force", true, true},
+      {K::MaxPenetration, "max_penetration", true, true},
+      {K::NoSafetyStop, "no_safety_stop", false, false},
+      {K::SafetyStop, "safety_stop", false, false},
+      {K::FoodDeliveredAtLeast, "food_delivered_at_least", false, true},
+      {K::MaxSpilled, "max_spilled", false, true},
+      {K::MaxLeft, "max_left", false, true},
+      {K::MinSuccessfulBites, "min_successful_bites", false, true},
+  };
+  return kinds;
+}
 
 bool RunResult::ok() const {
   for (const Expectation& e : expectations)
