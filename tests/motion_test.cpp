@@ -441,6 +441,30 @@ TEST(Motion, JoggingTowardsASingularitySlowsAndStopsWithAReason) {
   EXPECT_GT(b.arm.smallestSingularValue(), 0.9 * b.arm.def().limits.singular_stop) << "stopped before the singularity";
 }
 
+// Stopped at a singularity, the arm does not stay caught: a jog that leads away from it (the
+// smallest singular value grows) runs at its speed, while jogging on into it stays stopped.
+TEST(Motion, JoggingAwayFromASingularityIsNotSlowed) {
+  Bench b;
+  Eigen::Vector3d out = b.arm.tipPose().translation() - b.base();
+  out.z() = 0.0;
+  out.normalize();
+  b.arm.commandTwist({0.08 * out, Eigen::Vector3d::Zero()}, TwistFrame::World);
+  for (int k = 0; k < 2000; ++k) b.arm.tick();
+  ASSERT_NE(b.arm.lastLimit().find("near a singularity"), std::string::npos) << b.arm.lastLimit();
+  const Eigen::Vector3d stuck = b.arm.tipPose().translation();
+  const double s_stuck = b.arm.smallestSingularValue();
+  for (int k = 0; k < 100; ++k) b.arm.tick();
+  EXPECT_LT((b.arm.tipPose().translation() - stuck).norm(), 0.002) << "jogging on into it stays stopped";
+  b.arm.commandTwist({-0.08 * out, Eigen::Vector3d::Zero()}, TwistFrame::World);
+  for (int k = 0; k < 100; ++k) b.arm.tick();  // 1 s (at first the joint velocity limits hold it back)
+  const Eigen::Vector3d back = b.arm.tipPose().translation() - stuck;
+  EXPECT_GT(-back.dot(out), 0.02) << "it backs out (m in 1 s)";
+  EXPECT_GT(b.arm.smallestSingularValue(), s_stuck);
+  const Eigen::Vector3d p0 = b.arm.tipPose().translation();
+  for (int k = 0; k < 50; ++k) b.arm.tick();
+  EXPECT_NEAR((b.arm.tipPose().translation() - p0).norm() / 0.5, 0.08, 0.01) << "then at the jog's speed; " << b.arm.lastLimit();
+}
+
 TEST(Motion, LimitsAndControllerSettingsAreValidatedByName) {
   ControllerDef d;
   EXPECT_FALSE(validate(d));

@@ -59,9 +59,19 @@ local function decide(err, vel, tol, accel)
   return want
 end
 
+-- True when a contact pair names `tool` and a body whose name starts with `body` (a person sees
+-- and feels the utensil touch the plate and stops pushing).
+local function touching(r, tool, body)
+  for _, c in ipairs(r.contacts) do
+    if (c.a == tool and c.b:sub(1, #body) == body) or (c.b == tool and c.a:sub(1, #body) == body) then return true end
+  end
+  return false
+end
+
 -- Servo loop over the jog groups `groups` (each { names, error_of(r) -> world vector, tol, accel_of(sc) }):
--- all groups move at once; done when every error is within its tolerance and the arm is still.
-local function servo(groups, timeout, what)
+-- all groups move at once; done when every error is within its tolerance and the arm is still,
+-- or (with `touch` = { tool, body }) as soon as that tool touches that body.
+local function servo(groups, timeout, what, touch)
   local sc = scene()
   local t_end = now() + (timeout or 60)
   local prev, prev_t = {}, nil
@@ -83,6 +93,10 @@ local function servo(groups, timeout, what)
       for i = 1, 3 do done = done and math.abs(err[i]) <= group.tol and math.abs(vel[i]) < 1e-3 end
     end
     prev_t = r.t
+    if touch and touching(r, touch[1], touch[2]) then
+      release_all()
+      return "touched"
+    end
     if done then
       release_all()
       return
@@ -158,9 +172,13 @@ local function orientation_group(tool, target, tol)
            error_of = function(r) return rotation_vector(frame(r[tool].forward, r[tool].up), target) end }
 end
 
--- Jogs `tool`'s tip ("spoon" or "pusher") to world point `xyz` (m) within `tol` (default 0.3 mm).
-function user.jog_to(xyz, tool, tol, timeout)
-  servo({ position_group(xyz, tool or "spoon", tol) }, timeout, "jog_to")
+-- Jogs `tool`'s tip ("spoon" or "pusher") to world point `xyz` (m) within `tol` (default 0.3 mm);
+-- with `until_touching` (a body name prefix, "plate") it stops short where the tool touches that
+-- body, as a person does, and returns "touched".
+function user.jog_to(xyz, tool, tol, timeout, until_touching)
+  tool = tool or "spoon"
+  local touched = servo({ position_group(xyz, tool, tol) }, timeout, "jog_to", until_touching and { tool, until_touching })
+  return touched  -- not a tail call: an error names the caller's line
 end
 
 -- Turns the arm until `tool`'s forward axis points along the world direction `dir` (unit) and
@@ -220,12 +238,13 @@ function user.record_mouth(ahead)
 end
 
 -- The plate centre: the pusher pointing straight down, its tip 3 mm above the centre of the floor
--- (off it by the scene's user.record_error, a user who misjudges where the centre is).
+-- (off it by the scene's user.record_error, a user who misjudges where the centre is); aiming
+-- lower than the floor, the user stops where the pusher touches the plate.
 function user.record_plate_centre()
   local sc = scene()
   local c, e = sc.plate_centre, sc.record_error
   user.move_along("pusher", { c[1] + e[1], c[2] + e[2], sc.floor_z + 0.03 + e[3] }, { 0, 0, -1 }, nil, 0.002)
-  user.jog_to({ c[1] + e[1], c[2] + e[2], sc.floor_z + 0.003 + e[3] }, "pusher", 0.0005)
+  user.jog_to({ c[1] + e[1], c[2] + e[2], sc.floor_z + 0.003 + e[3] }, "pusher", 0.0005, nil, "plate")
   local out = select(2, user.record())
   user.jog_to({ c[1], c[2], sc.floor_z + 0.15 }, "pusher", 0.002)
   return out
@@ -257,13 +276,77 @@ end
 -- 130 degrees of the edge, each seen with a heading the wrist allows.
 user.DEFAULT_EDGES = { { -40, -10 }, { 20, 20 }, { 90, 60 } }
 
+-- Runs f(...) as an attempt: when a jog stalls (an error: a pose the arm cannot take on that
+-- way), the user jogs back to where the tool was before and tries something else, as a person
+-- does. Returns true and f's result, or false and why.
+local function attempt(tool, f, ...)
+  local r = robot()
+  local back = { xyz = r[tool].xyz, forward = r[tool].forward, up = r[tool].up }
+  local ok, result = pcall(f, ...)
+  if ok then return true, result end
+  wait(0.05)  -- the keys released on the error reach the arm
+  local ok_back, why_back = pcall(user.move_along, tool, back.xyz, back.forward, back.up, 0.003)
+  if not ok_back then error(tostring(result) .. "; then backing out: " .. tostring(why_back), 0) end
+  return false, result
+end
+
+-- The default edge points turned with the direction from the arm's base to the plate: the same
+-- points as seen from the arm, for a plate elsewhere (the default scene's direction is 61 deg).
+local function turned_edges(sc)
+  local c, b = sc.plate_centre, sc.arm_base
+  local turn = math.deg(math.atan(c[2] - b[2], c[1] - b[1])) - 61
+  local out = {}
+  for _, ah in ipairs(user.DEFAULT_EDGES) do out[#out + 1] = { ah[1] + turn, ah[2] + turn } end
+  for _, ah in ipairs({ { -10, 5 }, { 55, 40 } }) do out[#out + 1] = { ah[1] + turn, ah[2] + turn } end
+  return out
+end
+
 -- The whole initialization: the plate centre, the default edge points, the mouth. Returns every
--- event the Record presses caused.
+-- event the Record presses caused. Where a pose cannot be reached on the way the user takes, the
+-- user backs out and goes on: without the centre press (the floor then comes from the edge
+-- points, user.edge_height), with edge points turned towards the arm until three are recorded,
+-- and to the mouth by way of 12 cm higher, or of the point halfway to it at its height.
 function user.initialize()
   local out = {}
-  for _, part in ipairs({ user.record_plate_centre(), user.record_edges(user.DEFAULT_EDGES), user.record_mouth() }) do
-    for _, e in ipairs(part) do out[#out + 1] = e end
+  local function add(events)
+    for _, e in ipairs(events or {}) do out[#out + 1] = e end
   end
+  local sc = scene()
+  local why = {}
+  local ok, centre = attempt("pusher", user.record_plate_centre)
+  if ok then add(centre) else why[#why + 1] = "centre: " .. tostring(centre) end
+  local edges = 0
+  local candidates = {}
+  for _, p in ipairs(user.DEFAULT_EDGES) do candidates[#candidates + 1] = p end
+  if sc.arm_base then
+    for _, p in ipairs(turned_edges(sc)) do candidates[#candidates + 1] = p end
+  end
+  for _, p in ipairs(candidates) do
+    if edges == 3 then break end
+    local done, events = attempt("spoon", user.record_edges, { p })
+    if done then
+      add(events)
+      edges = edges + 1
+    else
+      why[#why + 1] = string.format("edge %.0f/%.0f: %s", p[1], p[2], tostring(events))
+    end
+  end
+  if edges < 3 then error("initialize: only " .. edges .. " edge points reached (" .. table.concat(why, "; ") .. ")", 2) end
+  -- the mouth: straight from the last edge point; else first up, clear of the plate; else by way
+  -- of the point halfway to the mouth at its height
+  local c, m = sc.plate_centre, sc.mouth.xyz
+  local vias = {
+    function() local p = robot().spoon.xyz; user.jog_to({ p[1], p[2], p[3] + 0.12 }, "spoon", 0.003) end,
+    function() user.move_along("spoon", { (c[1] + m[1]) / 2, (c[2] + m[2]) / 2, m[3] }, { 0, 1, 0 }, { 0, 0, 1 }, 0.003) end,
+  }
+  local done, mouth = attempt("spoon", user.record_mouth)
+  for _, via in ipairs(vias) do
+    if done then break end
+    why[#why + 1] = "mouth: " .. tostring(mouth)
+    if attempt("spoon", via) then done, mouth = attempt("spoon", user.record_mouth) end
+  end
+  if not done then error("initialize: the mouth not reached (" .. table.concat(why, "; ") .. ")", 2) end
+  add(mouth)
   return out
 end
 

@@ -130,7 +130,11 @@ class ArmController {
     double smin = 0.0;
   };
   Sample sample() const;
-  Eigen::VectorXd jointCommand(const Sample& s, const Twist& twist_world, double& scale, std::string& limit_reason) const;
+  // The joint velocities for a world twist within the limits (docs/motion.md §5.3, steps 4-6);
+  // `leaving`: near a singularity a command that leads away from it (the smallest singular value
+  // grows along it) is not slowed, only damped, so a jog can always back out of one.
+  Eigen::VectorXd jointCommand(const Sample& s, const Twist& twist_world, double& scale, std::string& limit_reason,
+                               bool leaving = false) const;
 
   PhysicsWorld& world_;
   int robot_;
@@ -156,6 +160,7 @@ class ArmController {
   std::optional<std::string> stop_reason_;
   std::string hold_ = "hold";
   mutable KinematicsData kin_;
+  mutable KinematicsData probe_kin_;  // jointCommand's look one tick ahead
 };
 
 }  // namespace feedsim

@@ -232,7 +232,8 @@ ArmController::Sample ArmController::sample() const {
   return s;
 }
 
-Eigen::VectorXd ArmController::jointCommand(const Sample& arm, const Twist& tw, double& scale, std::string& reason) const {
+Eigen::VectorXd ArmController::jointCommand(const Sample& arm, const Twist& tw, double& scale, std::string& reason,
+                                            bool leaving) const {
   const Eigen::VectorXd& q = arm.q;
   const Eigen::MatrixXd& J = arm.J;
   const double smin = arm.smin;
@@ -240,10 +241,18 @@ Eigen::VectorXd ArmController::jointCommand(const Sample& arm, const Twist& tw, 
   x << T_world_root_.linear().transpose() * tw.v, T_world_root_.linear().transpose() * tw.w;
   const ControlLimits& L = def_.limits;
   // Near a singularity: damp, and slow down to a stop at singular_stop.
-  scale = std::clamp((smin - L.singular_stop) / (L.singular_slow - L.singular_stop), 0.0, 1.0);
-  if (scale < 1.0) reason = "near a singularity (smallest singular value " + num(smin) + ")";
-  const double lambda = def_.damping * (1.0 - scale);
+  const double near = std::clamp((smin - L.singular_stop) / (L.singular_slow - L.singular_stop), 0.0, 1.0);
+  const double lambda = def_.damping * (1.0 - near);
   const Eigen::MatrixXd A = J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6);
+  scale = near;
+  if (near < 1.0 && leaving && x.squaredNorm() > 0.0) {
+    // Does the command lead away? The smallest singular value one tick ahead along it.
+    const Eigen::VectorXd ahead = q + J.transpose() * A.ldlt().solve(x) * def_.control_dt;
+    forwardKinematics(model_, ahead, probe_kin_);
+    const double s_ahead = Eigen::JacobiSVD<Eigen::MatrixXd>(jacobian(model_, probe_kin_, tip_link_)).singularValues().minCoeff();
+    if (s_ahead > smin) scale = 1.0;
+  }
+  if (scale < 1.0) reason = "near a singularity (smallest singular value " + num(smin) + ")";
   Eigen::VectorXd qd = J.transpose() * A.ldlt().solve(x * scale);
   // Joint velocity limits: scale the whole command (its direction is kept).
   const std::vector<int> actuated = model_.actuatedJoints();
@@ -346,7 +355,7 @@ void ArmController::tick() {
 
   double scale = 1.0;
   std::string reason;
-  const Eigen::VectorXd qd = jointCommand(arm, cmd, scale, reason);
+  const Eigen::VectorXd qd = jointCommand(arm, cmd, scale, reason, jogging);
   last_cmd_.v = cmd.v * scale;
   last_cmd_.w = cmd.w * scale;
   last_scale_ = scale;
@@ -354,7 +363,12 @@ void ArmController::tick() {
                                   " mm behind its reference (contact?)"
                             : reason;
   if (running && scale <= 0.0) stop(reason);
-  if (jogging) {
+  if (jogging && scale < 1e-3 && arm.smin < L.singular_stop + 1e-3 * (L.singular_slow - L.singular_stop)) {
+    // Stopped at a singularity (the slow-down nears singular_stop and never quite gets there): the reference waits at the tip, so that what it lagged behind
+    // on the way in does not hold a jog that leads back out (jointCommand's `leaving`).
+    hold_pose_ = T;
+    jog_ff_ = Twist{};
+  } else if (jogging) {
     // The reference goes on only as far as the arm can follow (slowed by the same scale), so it
     // never runs away from a tip held back by a limit.
     const Eigen::Vector3d w = jog_ff_.w * scale;

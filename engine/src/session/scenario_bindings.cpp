@@ -256,7 +256,7 @@ Result<int> recorded(lua_State* L) {
 
 // sim_scene() -> the scene's truth: { plate_centre, plate_radius, floor_z, rim_height, wall_slope_deg,
 // mouth = pose, table_z, mode, jog_frame, jog_speed, jog_angular_speed, linear_accel, angular_accel,
-// mouth_height, record_error, seed, file }
+// mouth_height, record_error, arm_base (the arm's mount, world), seed, file }
 Result<int> scene(lua_State* L) {
   auto s = sessionOf(L, "scene");
   if (!s) return s.error();
@@ -281,6 +281,7 @@ Result<int> scene(lua_State* L) {
   setNumber(L, "angular_accel", d.limits.angular_accel);
   setNumber(L, "mouth_height", d.user.mouth_height);
   setVec(L, "record_error", d.user.record_error);
+  setVec(L, "arm_base", d.arm.mount.xyz);
   lua_pushinteger(L, d.seed);
   lua_setfield(L, -2, "seed");
   lua_pushstring(L, d.source.c_str());
