@@ -280,6 +280,7 @@ Status startRun(const ParsedArgs& args, const char* input, RunOptions& options) 
 
 Result<RunOptions> runOptions(const ParsedArgs& args) {
   RunOptions o;
+  o.log = [](const std::string& line) { std::cout << line << "\n"; };  // the scenario's log() lines
   o.scene = args.get("scene");
   o.trace_path = args.get("trace");
   o.allow_io = args.has("allow-io");

@@ -35,6 +35,9 @@ struct RunOptions {
   // a long run). May be empty.
   std::function<bool(const Session&)> after_tick;
   WorldLog* world_log = nullptr;       // SessionOptions::world_log
+  // Where a scenario's log() lines go ("[12.3 s] text"); the engine prints nothing itself, so
+  // empty = dropped (`feedsim run` and `feedsim view` print them on stdout).
+  std::function<void(const std::string&)> log;
 };
 
 // What a run did: the report's content.

@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <iostream>
 #include <limits>
 #include <sstream>
 
@@ -114,7 +113,9 @@ struct Runner final : lua::ScenarioHost {
     return result.seed;
   }
   Session* session() override { return session_.get(); }
-  void log(const std::string& line) override { std::cout << line << "\n"; }
+  void log(const std::string& line) override {
+    if (options.log) options.log(line);
+  }
 
   struct Expect {
     const ExpectKindDef* def;
