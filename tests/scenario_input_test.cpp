@@ -1,5 +1,5 @@
 // What a scenario, a scene or a key log may not do, and the messages a user sees (issue 18):
-// no file outside its folders without --allow-io (profiles, use_scene), errors of the scenario
+// no file outside its folders without --allow-io (profiles, use_scene, the files a scene names), errors of the scenario
 // API placed at the scenario's own line, durations that are not numbers, hangs and memory
 // refused, options out of range.
 #include <gtest/gtest.h>
@@ -61,6 +61,38 @@ TEST_F(ScenarioInput, SymbolicLinksLeadingOutAreRefused) {
   // a profile that does not exist yet, below the folder, is fine
   const auto ok = run("set_scene('user.profile', 'mine/new.profile')\nwait(0.1)\n");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+// --allow-io reaches the scene loader: a scene's absolute URDF is refused by run, replay, demo
+// and motion without it and loads with it; set_scene and "# set:" of a scene's file likewise.
+TEST_F(ScenarioInput, TheFilesASceneNamesStayConfinedWithoutAllowIo) {
+  const std::string urdf = std::string(FEEDSIM_SOURCE_DIR) + "/assets/jaco/j2n6s300.urdf";
+  std::string text = test::readFile(std::string(FEEDSIM_SOURCE_DIR) + "/assets/scenes/default.lua");  // the default scene, its URDF absolute
+  const std::string own = "\"assets/jaco/j2n6s300.urdf\"";
+  ASSERT_NE(text.find(own), std::string::npos);
+  text.replace(text.find(own), own.size(), "'" + urdf + "'");
+  const std::string scene = test::writeFile(dir + "/s.lua", text);
+  const std::string refused = scene + ": arm.urdf '" + urdf + "': must be a relative path without '..' (absolute paths and '..' need --allow-io)";
+  expectError("wait(0.1)\n", refused, "--scene " + scene);
+  const auto ok = run("wait(0.1)\n", "--scene " + scene + " --allow-io");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  for (const char* command : {"demo", "motion --scoop"}) {
+    const auto r = test::run("feedsim", std::string(command) + " " + scene);
+    EXPECT_EQ(r.exit_code, 1) << command;
+    EXPECT_NE(r.err.find(refused), std::string::npos) << command << "\n" << r.err;
+    EXPECT_EQ(test::run("feedsim", std::string(command) + " " + scene + " --allow-io").exit_code, 0) << command;
+  }
+  expectError("set_scene('arm.urdf', '" + urdf + "')\nwait(0.1)\n",
+              dir + "/x.lua:1: set_scene arm.urdf '" + urdf + "': must be a relative path without '..'");
+  expectError("set_scene('head.mesh', '../../etc/passwd')\n", dir + "/x.lua:1: set_scene head.mesh '../../etc/passwd'");
+  const std::string keys = test::writeFile(dir + "/k.keys", "# set: arm.urdf = \"" + urdf + "\"\n0 eat down\n");
+  const auto k = test::run("feedsim", "replay " + keys + " --quiet");
+  EXPECT_EQ(k.exit_code, 1);
+  EXPECT_NE(k.err.find(keys + ":1: # set: arm.urdf '" + urdf + "': must be a relative path"), std::string::npos) << k.err;
+  EXPECT_EQ(test::run("feedsim", "replay " + keys + " --quiet --allow-io").exit_code, 0);
+  // the command line's own --set is the user's: not confined
+  const auto set = run("wait(0.1)\n", "--set arm.urdf='\"" + urdf + "\"'");
+  EXPECT_EQ(set.exit_code, 0) << set.err;
 }
 
 TEST_F(ScenarioInput, ScenarioApiErrorsArePlacedAtTheScenariosLine) {

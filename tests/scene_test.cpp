@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
+#include "feedsim/data_dir.hpp"
 #include "feedsim/kinematics.hpp"
 #include "feedsim/scene_model.hpp"
+#include "feedsim/urdf.hpp"
 #include "test_util.hpp"
 
 namespace feedsim {
@@ -110,6 +113,57 @@ TEST_F(BadScene, ErrorsNameTheFileAndField) {
   expectError("return { arm = { urdf = 'nothere.urdf' } }", "s.lua: arm.urdf: file 'nothere.urdf' not found");
   expectError("return 42", "s.lua: the scene must be a table (got number)");
   expectError("return { 1, 2 }", "must have only named fields");
+}
+
+// The files a scene names (and its URDF's meshes) stay in its folder or the data folder unless
+// --allow-io (SceneLoadOptions::allow_io); C++ callers of loadUrdfFile are not confined.
+TEST_F(BadScene, TheFilesASceneNamesStayInItsOrTheDataFolder) {
+  const std::string head = dataPath("assets/head/head.obj");
+  expectError("return { arm = { urdf = '" + dataPath("assets/jaco/j2n6s300.urdf") + "' } }",
+              "s.lua: arm.urdf '" + dataPath("assets/jaco/j2n6s300.urdf") +
+                  "': must be a relative path without '..' (absolute paths and '..' need --allow-io)");
+  expectError("return { head = { mesh = '../x/head.obj' } }", "s.lua: head.mesh '../x/head.obj': must be a relative path");
+  expectError("return { plate = { mesh = '/etc/passwd' } }", "s.lua: plate.mesh '/etc/passwd': must be a relative path");
+  expectError("return { arm = { package_paths = { 'ok', '/etc' } } }", "s.lua: arm.package_paths '/etc': must be a relative path");
+  // a symbolic link leading out of both folders
+  const std::string elsewhere = test::tempDir();
+  test::writeFile(elsewhere + "/head.obj", test::readFile(head));
+  std::filesystem::create_directory_symlink(elsewhere, dir + "/out");
+  expectError("return { head = { mesh = 'out/head.obj' } }",
+              "s.lua: head.mesh 'out/head.obj': leads outside its folder (through a symbolic link) to " +
+                  std::filesystem::canonical(elsewhere).string() + "/head.obj (needs --allow-io)");
+  // --allow-io, and a field the command line set (--set), are not confined
+  const std::string path = test::writeFile(dir + "/s.lua", "return { head = { mesh = '" + elsewhere + "/head.obj' } }");
+  auto trusted = loadSceneFile(path, {}, SceneLoadOptions{true, {}});
+  ASSERT_TRUE(trusted) << trusted.error().message;
+  EXPECT_TRUE(trusted->confine_to.empty());
+  EXPECT_TRUE(compileScene(trusted.value()));
+  auto set = loadSceneFile(test::writeFile(dir + "/t.lua", "return {}"), {{"head.mesh", elsewhere + "/head.obj"}},
+                           SceneLoadOptions{false, {"head.mesh"}});
+  ASSERT_TRUE(set) << set.error().message;
+  EXPECT_FALSE(loadSceneFile(dir + "/t.lua", {{"head.mesh", elsewhere + "/head.obj"}}));
+  // a URDF in the scene's folder whose mesh leads out: refused when the scene is compiled
+  test::writeFile(dir + "/r.urdf", "<robot name='r'><link name='a'><visual><geometry><mesh filename='" + elsewhere +
+                                       "/head.obj'/></geometry></visual></link></robot>\n");
+  auto arm = load("return { arm = { urdf = 'r.urdf' } }");
+  ASSERT_TRUE(arm) << arm.error().message;
+  auto compiled = compileScene(arm.value());
+  ASSERT_FALSE(compiled);
+  EXPECT_NE(compiled.error().message.find("s.lua: arm.urdf: " + dir + "/r.urdf:1: <link name=\"a\">: mesh '" + elsewhere +
+                                          "/head.obj' leads outside the allowed folders to "),
+            std::string::npos)
+      << compiled.error().message;
+  arm->confine_to.clear();  // as --allow-io
+  EXPECT_TRUE(compileScene(arm.value())) << compileScene(arm.value()).error().message;
+  // the URDF's own folder and relative meshes inside it are fine; so is the loader called from C++
+  test::writeFile(dir + "/m.obj", test::readFile(head));
+  test::writeFile(dir + "/r.urdf", "<robot name='r'><link name='a'><visual><geometry><mesh filename='m.obj'/></geometry></visual></link></robot>\n");
+  EXPECT_TRUE(compileScene(load("return { arm = { urdf = 'r.urdf' } }").value()));
+  if (!test::kinovaFixture().empty()) {
+    UrdfOptions kinova;
+    kinova.packages.dirs = {test::kinovaFixture()};
+    EXPECT_TRUE(loadUrdfFile(test::kinovaUrdf(), kinova));
+  }
 }
 
 TEST_F(BadScene, MathRandomIsReproducibleAndDefaultsAreSensible) {

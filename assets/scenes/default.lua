@@ -7,7 +7,7 @@ return {
   seed = 1,
 
   arm = {
-    urdf = "../jaco/j2n6s300.urdf",
+    urdf = "assets/jaco/j2n6s300.urdf",         -- from the data folder (no "..": docs/reliability.md)
     mount = { xyz = { 0.25, -0.50, 0.72 }, rpy = { 0, 0, 0 } },  -- base on the wheelchair's right side
     -- ready pose: spoon tip 10 cm above the plate centre, pitched 31 deg nose-down as for a scoop
     home = { 2.73, 4.08, 0.95, 4.05, 1.91, 0.16 },
@@ -36,7 +36,7 @@ return {
   },
 
   head = {
-    mesh = "../head/head.obj",
+    mesh = "assets/head/head.obj",
     pose = { xyz = { -0.10, 0.0, 1.20 } },        -- head centre of the seated user, facing +x
     mouth = { xyz = { 0.095, 0.0, -0.045 } },     -- front of the lips, in the head frame
   },

@@ -36,8 +36,10 @@ Result<RobotModel> loadModel(const std::string& path, const ParsedArgs& args) {
   return loadUrdfFile(path, opt);
 }
 
-Result<std::unique_ptr<LoadedScene>> loadScene(const std::string& path, const PhysicsDef& physics) {
-  auto def = loadSceneFile(path.empty() ? defaultScenePath() : path);
+Result<std::unique_ptr<LoadedScene>> loadScene(const std::string& path, const PhysicsDef& physics, bool allow_io) {
+  SceneLoadOptions o;
+  o.allow_io = allow_io;
+  auto def = loadSceneFile(path.empty() ? defaultScenePath() : path, {}, o);
   if (!def) return def.error();
   auto scene = compileScene(def.value());
   if (!scene) return scene.error();

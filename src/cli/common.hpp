@@ -31,6 +31,7 @@ struct LoadedScene {
   SceneBodies bodies;
 };
 // Loads `path` (default scene when empty), compiles it and populates a world (arm at home).
-Result<std::unique_ptr<LoadedScene>> loadScene(const std::string& path, const PhysicsDef& physics = {});
+// Without allow_io the files the scene names stay in its folder or the data folder (SceneLoadOptions).
+Result<std::unique_ptr<LoadedScene>> loadScene(const std::string& path, const PhysicsDef& physics = {}, bool allow_io = false);
 
 }  // namespace feedsim::cli

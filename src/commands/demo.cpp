@@ -19,7 +19,7 @@ const CommandSpec kSpec{"demo", "[SCENE.lua]",
                         "table, the plate and the user's head into a Bullet world, and prints a summary: the model,\n"
                         "the bodies, the home pose, and whether the default scoop (along its whole path) and the\n"
                         "mouth are within reach.",
-                        {},
+                        {{"allow-io", "", "trusted scene: the files it names (URDF, meshes) from anywhere"}},
                         0, 1};
 
 void printVec(const char* label, const Eigen::Vector3d& v) { std::printf("%s(%.3f, %.3f, %.3f)", label, v.x(), v.y(), v.z()); }
@@ -43,7 +43,7 @@ int cmdDemo(int argc, const char* const* argv, int first) {
   ParsedArgs args;
   int code = kExitOk;
   if (!parseOrExit(kSpec, argc, argv, first, args, code)) return code;
-  auto loaded = loadScene(args.positional.empty() ? "" : args.positional[0]);
+  auto loaded = loadScene(args.positional.empty() ? "" : args.positional[0], {}, args.has("allow-io"));
   if (!loaded) return reportError(loaded.error().message);
   const SceneModel& s = loaded.value()->scene;
   PhysicsWorld& world = *loaded.value()->world;

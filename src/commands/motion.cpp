@@ -32,7 +32,8 @@ const CommandSpec kSpec{
      {"speed", "M_S", "forward speed along the curve or arc (m/s; default 0.02 scoop, 0.05 regroup)"},
      {"radius", "R", "regroup: radius of the pusher tip's half circle (m)"},
      {"direction", "left|right", "regroup: which half of the plate (default left)"},
-     {"trace", "FILE.csv", "write the trace CSV (one row per 10 ms control tick)"}},
+     {"trace", "FILE.csv", "write the trace CSV (one row per 10 ms control tick)"},
+     {"allow-io", "", "trusted scene: the files it names (URDF, meshes) from anywhere"}},
     0, 1};
 
 }  // namespace
@@ -46,7 +47,7 @@ int cmdMotion(int argc, const char* const* argv, int first) {
     std::cerr << "feedsim motion: give exactly one of --scoop and --regroup (see 'feedsim motion --help')\n";
     return kExitUsage;
   }
-  auto loaded = loadScene(args.positional.empty() ? "" : args.positional[0]);
+  auto loaded = loadScene(args.positional.empty() ? "" : args.positional[0], {}, args.has("allow-io"));
   if (!loaded) return reportError(loaded.error().message);
   LoadedScene& L = *loaded.value();
   const SceneDef& sd = L.scene.def;

@@ -48,7 +48,7 @@ const CommandSpec kRunSpec{
     "report is written either way).",
     [] {
       auto o = outputOptions();
-      o.push_back({"allow-io", "", "trusted scenario: io, os and require from anywhere"});
+      o.push_back({"allow-io", "", "trusted scenario: io, os and require from anywhere, and the files it and its scene name"});
       return o;
     }(),
     1, 1};
@@ -57,7 +57,12 @@ const CommandSpec kReplaySpec{"replay", "FILE.keys [options]",
                               "Replays a key log (docs/formats.md) headless: the scene and seed of its header unless\n"
                               "--scene / --seed say otherwise, until its recorded duration (or until the arm rests\n"
                               "after the last event). Same outputs as `feedsim run`.",
-                              outputOptions(), 1, 1};
+                              [] {
+                                auto o = outputOptions();
+                                o.push_back({"allow-io", "", "trusted key log: the files its scene and its settings name from anywhere"});
+                                return o;
+                              }(),
+                              1, 1};
 
 Json vecJson(const Eigen::Vector3d& v) { return Json::numbers(v.data(), v.data() + 3); }
 

@@ -58,6 +58,7 @@ Result<viewer::LiveOptions> liveOptions(const ParsedArgs& args, const RunOptions
   viewer::LiveOptions live;
   live.trace_path = args.get("trace");
   live.seed = run.seed;
+  live.allow_io = run.allow_io;
   const std::string path = args.positional.empty() ? "" : args.positional[0];
   if (endsWith(path, ".keys")) {
     auto log = loadKeysFile(path);
@@ -69,7 +70,10 @@ Result<viewer::LiveOptions> liveOptions(const ParsedArgs& args, const RunOptions
     return live;
   }
   if (!path.empty()) {
-    auto scene = loadSceneFile(path, run.settings);
+    SceneLoadOptions load;
+    load.allow_io = run.allow_io;
+    for (const SceneSetting& s : run.settings) load.trusted_fields.push_back(s.field);
+    auto scene = loadSceneFile(path, run.settings, load);
     if (scene) {
       if (!run.scene.empty()) return Error{"--scene: " + path + " is a scene already"};
       live.scene = path;

@@ -16,6 +16,9 @@ struct PackagePaths {
   bool use_ros_package_path = true;  // also search the ROS_PACKAGE_PATH variable (':'-separated)
 };
 
+// The folders of the ROS_PACKAGE_PATH variable, in order (none when it is not set).
+std::vector<std::string> rosPackagePath();
+
 // A URI resolved to a file, or the list of paths tried.
 struct ResolvedUri {
   std::string path;                 // the existing file, empty when not found

@@ -130,6 +130,10 @@ struct SceneDef {
   FoodDef food;                          // the meal on the plate (food.hpp)
   ViewerDef viewer;                      // the interactive viewer's keys and camera
   PhysicsSceneDef physics;               // the physics step
+  // Folders the files the scene names must stay in, their symbolic links followed: its URDF's
+  // meshes (compileScene); empty = anywhere (--allow-io, or a SceneDef built in C++). A scene
+  // file read without --allow-io gets its own folder and the data folder.
+  std::vector<std::string> confine_to;
 
   // Resolves a path written in the scene (resolvePath from the scene's folder).
   std::string resolve(const std::string& path) const;
@@ -161,6 +165,14 @@ std::string formatSceneSetting(const SceneSetting& setting);
 // Parses "FIELD = LITERAL"; errors say what is wrong ("expected FIELD = VALUE", "bad value ...").
 Result<SceneSetting> parseSceneSetting(std::string_view text);
 
+// How a scene file is read. Without allow_io the files it names (arm.urdf, arm.package_paths,
+// plate.mesh, head.mesh) must be relative paths without ".." that stay, symbolic links followed,
+// in the scene's folder or the data folder, and so must its URDF's meshes (SceneDef::confine_to).
+struct SceneLoadOptions {
+  bool allow_io = false;                    // --allow-io: they may be anywhere
+  std::vector<std::string> trusted_fields;  // fields set from the command line (--set): not confined
+};
+
 // Reads a scene file. Errors: "scene.lua:12: syntax error ..." for Lua errors,
 // "scene.lua: plate.inner_radius must be > 0 (got -1)" for bad fields, and unknown fields are
 // errors ("scene.lua: unknown field 'plate.raduis'").
@@ -168,6 +180,11 @@ Result<SceneDef> loadSceneFile(const std::string& path);
 // The same with `settings` applied, in order, to the file's table before it is checked; a
 // setting through a field that is not a table is an error naming it.
 Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneSetting>& settings);
+Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneSetting>& settings,
+                               const SceneLoadOptions& options);
+// The fields of a scene that name files (arm.urdf, arm.package_paths and its elements, plate.mesh,
+// head.mesh): what a scene setting from a scenario or a key log may only set to a confined path.
+bool isScenePathField(const std::string& field);
 
 // The project's default scene, assets/scenes/default.lua.
 std::string defaultScenePath();

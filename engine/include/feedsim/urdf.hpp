@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "feedsim/error.hpp"
 #include "feedsim/mesh_io.hpp"
@@ -14,6 +15,11 @@ namespace feedsim {
 struct UrdfOptions {
   PackagePaths packages;       // where package:// mesh URIs are searched
   bool load_meshes = true;     // false: mesh elements keep mesh = -1 and no file is read
+  // Not empty: every mesh file must be, its symbolic links followed, below one of these folders
+  // or of ROS_PACKAGE_PATH's (a URDF a scene names without --allow-io; compileScene sets it).
+  // Error: "x.urdf:12: <link name=\"a\">: mesh '../../etc/m.stl' leads outside the allowed
+  // folders to /etc/m.stl (needs --allow-io)".
+  std::vector<std::string> confine_meshes_to;
   // Limits checked before any parser or Bullet sees the file (docs/reliability.md):
   std::size_t max_file_bytes = 16u << 20;  // bytes of URDF text
   int max_xml_depth = 64;                  // nesting of XML elements

@@ -220,6 +220,8 @@ Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) 
 
 }  // namespace
 
+std::vector<std::string> rosPackagePath() { return splitColon(std::getenv("ROS_PACKAGE_PATH")); }
+
 Result<ResolvedUri> resolveMeshUri(const std::string& uri, const std::string& base_dir,
                                    const PackagePaths& paths) {
   ResolvedUri r;
@@ -236,7 +238,7 @@ Result<ResolvedUri> resolveMeshUri(const std::string& uri, const std::string& ba
     const std::string name = rest.substr(0, slash), rel = rest.substr(slash + 1);
     std::vector<std::string> dirs = paths.dirs;
     if (paths.use_ros_package_path)
-      for (const auto& d : splitColon(std::getenv("ROS_PACKAGE_PATH"))) dirs.push_back(d);
+      for (const auto& d : rosPackagePath()) dirs.push_back(d);
     for (const auto& d : dirs) {
       fs::path dir = fs::path(d).lexically_normal();
       if (dir.filename().empty()) dir = dir.parent_path();  // "pkg/" -> "pkg"

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "feedsim/number_text.hpp"
+#include "io/confined_path.hpp"
 #include "io/xml_scan.hpp"
 
 #include <console_bridge/console.h>
@@ -109,6 +110,13 @@ class Loader {
   }
   Status convertGeometry(const urdf::Geometry& g, const urdf::Pose& origin, const Link& link,
                          Geometry& out);
+  // The folders meshes must stay in (UrdfOptions::confine_meshes_to and ROS_PACKAGE_PATH's); none = anywhere.
+  std::vector<std::string> meshFolders() const {
+    std::vector<std::string> dirs = opt_.confine_meshes_to;
+    if (dirs.empty() || !opt_.packages.use_ros_package_path) return dirs;
+    for (const std::string& d : rosPackagePath()) dirs.push_back(d);
+    return dirs;
+  }
 
   std::string source_, base_dir_;
   const UrdfOptions& opt_;
@@ -289,6 +297,9 @@ Status Loader::convertGeometry(const urdf::Geometry& g, const urdf::Pose& origin
         return at(link.line, where + "mesh '" + m.filename + "' not found (tried: " + tried + ")");
       }
       const std::string path = resolved->path;
+      if (auto out_of = io::outsideFolders(path, meshFolders()))
+        return at(link.line, where + "mesh '" + m.filename + "' leads outside the allowed folders to " + *out_of +
+                                 " (needs --allow-io)");
       if (auto it = mesh_by_path_.find(path); it != mesh_by_path_.end()) {
         out.mesh = it->second;
       } else {

@@ -7,6 +7,7 @@
 #include "feedsim/number_text.hpp"
 #include "feedsim/rpy.hpp"
 #include "feedsim/scene.hpp"
+#include "io/confined_path.hpp"
 #include "lua/lua_state.hpp"
 #include "lua/scene_setting_lua.hpp"
 #include "lua/table_reader.hpp"
@@ -42,15 +43,9 @@ Status checkConfinedPath(const std::string& path, const std::string& what, const
   if (p.is_absolute() || up || path.empty())
     return Error{what + " '" + path + "': must be a relative path without '..' (absolute paths and '..' need --allow-io)"};
   // symbolic links on the way may still lead out: the resolved file must be below one of the folders
-  std::error_code ec;
-  const fs::path real = fs::weakly_canonical(fs::absolute(resolved, ec), ec);
-  for (const std::string& dir : folders) {
-    const fs::path rel = real.lexically_relative(fs::weakly_canonical(fs::absolute(dir, ec), ec));
-    if (!rel.empty() && *rel.begin() != "..") return std::nullopt;
-  }
-  if (folders.empty()) return std::nullopt;
-  return Error{what + " '" + path + "': leads outside its folder (through a symbolic link) to " + real.string() +
-               " (needs --allow-io)"};
+  if (auto real = io::outsideFolders(resolved, folders))
+    return Error{what + " '" + path + "': leads outside its folder (through a symbolic link) to " + *real + " (needs --allow-io)"};
+  return std::nullopt;
 }
 
 std::string defaultScenePath() { return dataPath("assets/scenes/default.lua"); }
@@ -235,9 +230,42 @@ Status checkOwnProfile(lua_State* L, const std::string& path) {
 
 }  // namespace
 
-Result<SceneDef> loadSceneFile(const std::string& path) { return loadSceneFile(path, {}); }
+bool isScenePathField(const std::string& field) {
+  return field == "arm.urdf" || field == "plate.mesh" || field == "head.mesh" || field.rfind("arm.package_paths", 0) == 0;
+}
+
+namespace {
+
+// The files the scene names, confined to def.confine_to unless a trusted setting named them.
+Status checkScenePaths(const SceneDef& def, const std::vector<std::string>& trusted) {
+  auto isTrusted = [&](const std::string& field) {
+    for (const std::string& t : trusted)
+      if (t == field || (field == "arm.package_paths" && t.rfind(field, 0) == 0)) return true;
+    return false;
+  };
+  std::vector<std::pair<std::string, std::string>> named;  // field, path
+  for (const auto& [field, file] : {std::pair{"arm.urdf", &def.arm.urdf}, std::pair{"plate.mesh", &def.plate.mesh},
+                                    std::pair{"head.mesh", &def.head.mesh}})
+    if (!file->empty()) named.emplace_back(field, *file);
+  for (std::size_t i = 0; i < def.arm.package_paths.size(); ++i)
+    named.emplace_back("arm.package_paths", def.arm.package_paths[i]);
+  for (const auto& [field, file] : named) {
+    if (isTrusted(field)) continue;
+    if (Status s = checkConfinedPath(file, field, def.resolve(file), def.confine_to)) return fail(def.source, s->message);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<SceneDef> loadSceneFile(const std::string& path) { return loadSceneFile(path, {}, {}); }
 
 Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneSetting>& settings) {
+  return loadSceneFile(path, settings, {});
+}
+
+Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneSetting>& settings,
+                               const SceneLoadOptions& options) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return fail(path, "cannot open scene: file not found");
   lua::LuaState lua;
@@ -255,6 +283,10 @@ Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneS
   if (Status s = validate(def.plate.shape, "plate")) return fail(path, s->message);
   if (Status s = validate(def.limits, "limits")) return fail(path, s->message);
   if (Status s = validate(def.food, "food")) return fail(path, s->message);
+  if (!options.allow_io) {
+    def.confine_to = {def.dir.empty() ? "." : def.dir, dataDir()};
+    if (Status s = checkScenePaths(def, options.trusted_fields)) return *s;
+  }
   for (const auto& [field, file] : {std::pair{"arm.urdf", def.arm.urdf}, std::pair{"plate.mesh", def.plate.mesh},
                                     std::pair{"head.mesh", def.head.mesh}}) {
     if (file.empty()) continue;

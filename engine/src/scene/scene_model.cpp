@@ -1,5 +1,7 @@
 #include "feedsim/scene_model.hpp"
 
+#include <filesystem>
+
 #include "feedsim/mesh_io.hpp"
 #include "feedsim/urdf.hpp"
 
@@ -10,7 +12,13 @@ Result<SceneModel> compileScene(const SceneDef& def) {
   s.def = def;
   UrdfOptions opt;
   for (const auto& p : def.arm.package_paths) opt.packages.dirs.push_back(def.resolve(p));
-  auto arm = loadUrdfFile(def.resolve(def.arm.urdf), opt);
+  const std::string urdf = def.resolve(def.arm.urdf);
+  if (!def.confine_to.empty()) {  // its meshes stay in its own folder, its packages' or the scene's folders
+    opt.confine_meshes_to = def.confine_to;
+    opt.confine_meshes_to.push_back(std::filesystem::path(urdf).parent_path().string());
+    for (const std::string& d : opt.packages.dirs) opt.confine_meshes_to.push_back(d);
+  }
+  auto arm = loadUrdfFile(urdf, opt);
   if (!arm) return fail(def.source, "arm.urdf: " + arm.error().message);
   s.arm = std::move(arm.value());
   s.home = Eigen::VectorXd::Zero(s.arm.nq);

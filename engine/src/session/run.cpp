@@ -52,7 +52,7 @@ struct Runner final : lua::ScenarioHost {
   Status setScene(const SceneSetting& setting) override {
     if (started) return Error{"set_scene: the simulation has started: set scene fields before the first key or wait"};
     SceneSetting s = setting;
-    if (Status e = confinedProfile(s, "set_scene")) return e;
+    if (Status e = confinedSetting(s, "set_scene")) return e;
     // a profile named by a scenario is relative to the scenario's folder (a scene's, to the scene's)
     if (const auto* path = std::get_if<std::string>(&s.value); s.field == "user.profile" && path && !path->empty() &&
                                                                   !fs::path(*path).is_absolute())
@@ -61,18 +61,28 @@ struct Runner final : lua::ScenarioHost {
     return std::nullopt;
   }
   std::string folder() const { return base_dir.empty() ? "." : base_dir; }
-  // A user.profile setting from a file we did not write: confined unless --allow-io.
-  Status confinedProfile(const SceneSetting& s, const std::string& what) const {
+  // A user.profile or a file of the scene (arm.urdf, head.mesh, ...) set by a file we did not
+  // write: confined unless --allow-io (the scene's files stay in its or the data folder: loadScene).
+  Status confinedSetting(const SceneSetting& s, const std::string& what) const {
     const auto* path = std::get_if<std::string>(&s.value);
-    if (options.allow_io || s.field != "user.profile" || !path || path->empty()) return std::nullopt;
+    if (options.allow_io || !path || path->empty()) return std::nullopt;
+    if (isScenePathField(s.field)) return checkConfinedPath(*path, what + " " + s.field);
+    if (s.field != "user.profile") return std::nullopt;
     return checkConfinedPath(*path, what + " user.profile", (fs::path(folder()) / *path).string(), {folder()});
+  }
+  // The scene file with `with` applied, its files confined unless --allow-io (the --set ones are the user's own).
+  Result<SceneDef> loadScene(const std::vector<SceneSetting>& with) const {
+    SceneLoadOptions o;
+    o.allow_io = options.allow_io;
+    for (const SceneSetting& s : options.settings) o.trusted_fields.push_back(s.field);
+    return loadSceneFile(scene_path, with, o);
   }
   // A scene that fails only with the command line's settings (the last ones applied): the error
   // names those --set options.
   Error blameOptions(const Error& e) const {
     if (options.settings.empty()) return e;
     const std::vector<SceneSetting> own(settings.begin(), settings.end() - static_cast<std::ptrdiff_t>(options.settings.size()));
-    if (!loadSceneFile(scene_path, own)) return e;
+    if (!loadScene(own)) return e;
     std::string named;
     for (const SceneSetting& s : options.settings) named += (named.empty() ? "--set " : ", --set ") + formatSceneSetting(s);
     return Error{named + ": " + e.message};
@@ -88,7 +98,7 @@ struct Runner final : lua::ScenarioHost {
     if (scene_path.empty()) scene_path = defaultScenePath();
     result.scene = displayPath(scene_path);
     result.settings = settings;
-    auto def = loadSceneFile(scene_path, settings);
+    auto def = loadScene(settings);
     if (!def) return blameOptions(def.error());
     if (options.seed) {
       if (*options.seed > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
@@ -356,8 +366,10 @@ RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOpti
   if (log.scene) r.scene_path = resolvePath(r.base_dir, *log.scene);
   for (std::size_t i = 0; i < log.settings.size(); ++i) {
     auto s = parseSceneSetting(log.settings[i]);
-    // without a "# profile:" header the replay reads the profile file: it must stay confined
-    Status bad = !s ? Status(s.error()) : log.profile ? std::nullopt : r.confinedProfile(s.value(), "# set:");
+    // without a "# profile:" header the replay reads the profile file: it must stay confined (so must
+    // the scene's files it names)
+    const bool read = !(log.profile && s && s->field == "user.profile");
+    Status bad = !s ? Status(s.error()) : read ? r.confinedSetting(s.value(), "# set:") : std::nullopt;
     if (bad) {
       const int line = i < log.setting_lines.size() ? log.setting_lines[i] : 0;
       r.result.errors.push_back(line > 0 ? source + ":" + std::to_string(line) + ": " + bad->message

@@ -43,7 +43,10 @@ Result<std::unique_ptr<LiveSession>> LiveSession::start(const LiveOptions& o) {
   }
   for (const SceneSetting& s : o.settings) settings.push_back(s);
 
-  auto def = loadSceneFile(scene_path, settings);
+  SceneLoadOptions load;
+  load.allow_io = o.allow_io;
+  for (const SceneSetting& s : o.settings) load.trusted_fields.push_back(s.field);
+  auto def = loadSceneFile(scene_path, settings, load);
   if (!def) return def.error();
   if (seed) {
     if (*seed > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))

@@ -22,6 +22,7 @@ struct LiveOptions {
   std::string scene;                   // scene file; empty = the played key log's "# scene:", else the default scene
   std::vector<SceneSetting> settings;  // applied after the played key log's "# set:" lines
   std::optional<std::uint64_t> seed;   // overrides the scene's and the key log's seed
+  bool allow_io = false;               // --allow-io: the scene's files may be anywhere (SceneLoadOptions)
   std::string trace_path;              // trace CSV to write; empty = none (the hash is kept anyway)
   std::optional<KeyLog> playback;      // key events to deliver at their times (a .keys file, a scenario's run)
   std::string playback_source;         // names the key log in errors; its folder resolves "# scene:"
