@@ -4,6 +4,7 @@
 // error reads "file:line: message" with a traceback and leaves the stack as it was.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -352,6 +353,43 @@ TEST_F(Sandbox, TheMemoryLimitStopsAScriptWithItsPlace) {
   ASSERT_FALSE(c.has_value()) << c->message;
   EXPECT_STREQ(lua_tostring(lua2.L(), -1), "not enough memory");  // what the script sees is Lua's own
   EXPECT_LT(lua_gc(lua2.L(), LUA_GCCOUNT), 17 * 1024);
+}
+
+// Lua cuts file names to LUA_IDSIZE (60) characters in its messages ("...der/deep/x.lua:2:");
+// the sandbox gives them back whole: runtime, C function and syntax errors, tracebacks, modules,
+// the instruction budget.
+TEST_F(Sandbox, ErrorsInADeepFolderNameTheWholePath) {
+  const std::string deep = "a-folder-with-a-rather-long-name/another-long-folder-name/deep";
+  SandboxOptions o = options();
+  auto error = [&](const std::string& text, const SandboxOptions& with) {
+    LuaState lua(with);
+    const Status st = run(lua, text, deep + "/x.lua");
+    EXPECT_EQ(lua_gettop(lua.L()), 0);
+    return st ? st->message : std::string("(accepted)");
+  };
+  const std::string path = at(deep + "/x.lua");
+  ASSERT_GT(path.size(), 60u);
+  std::string m = error("local t = nil\nreturn t.x", o);
+  EXPECT_EQ(m.rfind(path + ":2: attempt to index a nil value (local 't')", 0), 0u) << m;
+  EXPECT_NE(m.find("\t" + path + ":2: in main chunk"), std::string::npos) << m;
+  EXPECT_EQ(m.find("..." + path.substr(path.size() - 56)), std::string::npos) << m;  // Lua's cut name
+  m = error("return string.rep()", o);
+  EXPECT_EQ(m.rfind(path + ":1: bad argument #1 to 'rep'", 0), 0u) << m;
+  m = error("\nreturn (", o);
+  EXPECT_EQ(m.rfind(path + ":2: unexpected symbol near <eof>", 0), 0u) << m;
+  m = error("(function()\n  error('boom')\nend)()", o);
+  EXPECT_EQ(m.rfind(path + ":2: boom", 0), 0u) << m;
+  EXPECT_NE(m.find("in function <" + path + ":1>"), std::string::npos) << m;
+  // a module in a deep folder of the roots
+  test::writeFile(root + "/" + deep + "/m.lua", "local x = nil\nreturn x.y");
+  std::string module = deep + "/m";
+  std::replace(module.begin(), module.end(), '/', '.');
+  m = error("return require('" + module + "')", o);
+  EXPECT_EQ(m.rfind(root + "/" + deep + "/m.lua:2: attempt to index a nil value", 0), 0u) << m;
+  SandboxOptions tight = o;
+  tight.instruction_budget = 100000;
+  m = error("while true do end", tight);
+  EXPECT_EQ(m.rfind(path + ":1: instruction budget of 100000 exceeded", 0), 0u) << m;
 }
 
 TEST_F(Sandbox, ErrorObjectsThatAreNotStringsCarryThePlace) {

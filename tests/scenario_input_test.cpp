@@ -95,6 +95,16 @@ TEST_F(ScenarioInput, TheFilesASceneNamesStayConfinedWithoutAllowIo) {
   EXPECT_EQ(set.exit_code, 0) << set.err;
 }
 
+TEST_F(ScenarioInput, ErrorsOfAScenarioInADeepFolderNameItsWholePath) {
+  const std::string path = test::writeFile(dir + "/some-folders/with-rather-long-names/and-deeper/still/x.lua",
+                                           "wait(0.1)\nlocal t = nil\nlocal y = t.x\n");
+  ASSERT_GT(path.size(), 60u);
+  const auto r = test::run("feedsim", "run " + path + " --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(path + ":3: attempt to index a nil value (local 't')"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("..." + path.substr(path.size() - 56)), std::string::npos) << r.err;  // Lua's cut name
+}
+
 TEST_F(ScenarioInput, ScenarioApiErrorsArePlacedAtTheScenariosLine) {
   expectError("wait(0.1)\npress('bogus')\n", dir + "/x.lua:2: key: unknown key 'bogus'");
   expectError("\nset_scene(5)\n", dir + "/x.lua:2: set_scene: expected a field name");

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "lua/budget.hpp"
+#include "lua/chunk_names.hpp"
 #include "lua/memory.hpp"
 #include "lua/message_handler.hpp"
 #include "lua/sandbox.hpp"
@@ -70,7 +71,7 @@ Status LuaState::call(int nargs, int nresults, long long budget) {
   const std::string stopped = outermost && (rt_.exceeded || rt_.late) ? rt_.stop_message : "";
   if (outermost) stopBudget(L_);
   if (status != LUA_OK || !stopped.empty()) {
-    Error e{status != LUA_OK ? explainMemoryError(rt_, topMessage(L_)) : stopped};
+    Error e{withWholeChunkNames(rt_, status != LUA_OK ? explainMemoryError(rt_, topMessage(L_)) : stopped)};
     lua_settop(L_, base - 1);
     return e;
   }
@@ -80,9 +81,10 @@ Status LuaState::call(int nargs, int nresults, long long budget) {
 
 Status LuaState::loadChunk(const char* text, size_t size, const std::string& chunkname) {
   if (init_) return init_;
+  rememberChunkName(rt_, chunkname);
   // lua_load is protected inside Lua: it returns an error instead of raising.
   if (luaL_loadbufferx(L_, text, size, ("@" + chunkname).c_str(), "t") != LUA_OK) {
-    std::string message = topMessage(L_);
+    std::string message = withWholeChunkNames(rt_, topMessage(L_));
     lua_pop(L_, 1);
     if (message.rfind("attempt to load", 0) == 0) message = chunkname + ": " + message;  // binary chunk
     return Error{message};

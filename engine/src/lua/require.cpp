@@ -1,5 +1,6 @@
 #include "lua/require.hpp"
 
+#include "lua/chunk_names.hpp"
 #include "lua/message_handler.hpp"
 #include "lua/module_resolver.hpp"
 
@@ -24,6 +25,10 @@ int sandboxRequire(lua_State* L) {
   char path[4096];
   if (!resolveModule(runtimeOf(L), name, path, sizeof path)) return luaL_error(L, "%s", path);
   lua_pushcfunction(L, messageHandler);  // 3
+  try {
+    rememberChunkName(runtimeOf(L), path);  // its messages get its whole name back (LuaState::call)
+  } catch (...) {  // out of memory: the name stays cut; nothing C++ crosses Lua's frames
+  }
   if (luaL_loadfilex(L, path, "t") != LUA_OK) return lua_error(L);  // "path:line: ..." as Lua wrote it
   lua_pushlightuserdata(L, &loadingSentinel);
   lua_setfield(L, 2, name);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <lua.hpp>
@@ -14,6 +15,7 @@ namespace feedsim::lua {
 struct Runtime {
   SandboxOptions options;
   std::vector<std::string> api_chunks;   // chunk names ("@path") of API preludes: errors of bindings blame their caller
+  std::vector<std::pair<std::string, std::string>> cut_chunk_names;  // files Lua names cut: {"...tail", whole} (chunk_names.hpp)
   std::vector<std::string> script_dirs;  // folders of the files run by runFile (require searches the newest first)
   long long limit = 0;                   // instruction budget of the running outermost call; 0 = none
   long long used = 0;                    // instructions counted so far in that call
