@@ -392,6 +392,15 @@ TEST_F(Sandbox, ErrorsInADeepFolderNameTheWholePath) {
   EXPECT_EQ(m.rfind(path + ":1: instruction budget of 100000 exceeded", 0), 0u) << m;
 }
 
+// Lua raises its out-of-memory error without calling the message handler, so the main thread's has
+// no traceback: the place is taken where the allocator refused.
+TEST_F(Sandbox, OutOfMemoryInTheMainThreadNamesTheLine) {
+  SandboxOptions o = options();
+  o.memory_limit = std::size_t{16} << 20;
+  expectError("local s = 'x'\nfor i = 1, 40 do\n  s = s .. s\nend", at("x.lua:3: Lua memory limit of 16 MB exceeded (not enough memory)"), o);
+  expectError("local t = {}\nfor i = 1, 1e8 do\n  t[i] = i\nend", at("x.lua:3: Lua memory limit of 16 MB exceeded"), o);
+}
+
 TEST_F(Sandbox, ErrorObjectsThatAreNotStringsCarryThePlace) {
   expectError("local x = 1\nerror({ code = 1 })", at("x.lua:2: (error object is a table value)"));
   expectError("local x = 1\nerror(setmetatable({}, { __tostring = function() error('broken') end }))",

@@ -166,6 +166,11 @@ TEST_F(BadScene, TheFilesASceneNamesStayInItsOrTheDataFolder) {
   }
 }
 
+TEST_F(BadScene, AHugeStringUnderTheMemoryCapNamesTheLine) {
+  expectError("local s = 'x'\nfor i = 1, 40 do s = s .. s end\nreturn {}",
+              dir + "/s.lua:2: Lua memory limit of 256 MB exceeded (not enough memory)");
+}
+
 TEST_F(BadScene, MathRandomIsReproducibleAndDefaultsAreSensible) {
   const std::string text = "return { seed = math.random(1, 1000000) }";
   auto a = load(text), b = load(text);

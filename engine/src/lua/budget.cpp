@@ -66,6 +66,7 @@ void startBudget(lua_State* L, long long limit) {
   rt.stop_message.clear();
   rt.deadline = rt.options.call_seconds > 0.0 ? nowSeconds() + rt.options.call_seconds : 0.0;
   rt.memory_refused = false;
+  rt.memory_place.clear();
   lua_sethook(L, budgetHook, LUA_MASKCOUNT, stepFor(rt));
 }
 

@@ -42,6 +42,7 @@ LuaState::LuaState(const SandboxOptions& options) : L_(nullptr) {
     return;
   }
   attachRuntime(L_, &rt_);
+  rt_.main = L_;
   lua_pushcfunction(L_, openSandbox);
   if (lua_pcall(L_, 0, 0, 0) != LUA_OK) {
     init_ = Error{"cannot build the Lua sandbox: " + topMessage(L_)};

@@ -26,6 +26,8 @@ struct Runtime {
   std::string stop_message;              // the budget's or the deadline's first error ("file:line: ...")
   std::size_t memory_used = 0;           // bytes the state holds (lua/memory.cpp)
   bool memory_refused = false;           // an allocation was refused at options.memory_limit
+  std::string memory_place;              // "file:line: " of the main thread's Lua frame at the last refusal, or ""
+  lua_State* main = nullptr;             // the state's main thread (LuaState), for memory_place
 };
 
 // Registry keys of the sandbox's own tables.
