@@ -83,7 +83,7 @@ add_dependencies(scenario_input_test feedsim)
 feedsim_add_test(fuzz_regressions_test LABEL unit SOURCES fuzz_regressions_test.cpp fuzz/fuzz_targets.cpp
                  INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(fuzz_regressions_test PRIVATE PkgConfig::LUA)
-feedsim_add_test(bench_test LABEL unit SOURCES bench_test.cpp LONG BenchCommand.QuickWritesEveryFigure)
+feedsim_add_test(bench_test LABEL unit SOURCES bench_test.cpp LONG BenchCommand.QuickWritesEveryFigure BenchCommand.ASoakWritesItsFigures)
 target_link_libraries(bench_test PRIVATE feedsim_benchkit)
 add_dependencies(bench_test feedsim)
 feedsim_add_test(sweep_test LABEL unit SOURCES sweep_test.cpp)

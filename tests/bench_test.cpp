@@ -117,6 +117,26 @@ TEST(BenchCommand, OnlyMeasuresWhatIsAskedAndBadOptionsAreErrors) {
   const auto time = test::run("feedsim", "bench --meal-time -3");
   EXPECT_EQ(time.exit_code, 1);
   EXPECT_NE(time.err.find("--meal-time"), std::string::npos) << time.err;
+  const auto soak = test::run("feedsim", "bench --only soak --soak-minutes 0");
+  EXPECT_EQ(soak.exit_code, 1);
+  EXPECT_NE(soak.err.find("--soak-minutes: expected one number of minutes in (0, 1440]"), std::string::npos) << soak.err;
+}
+
+// A one-minute soak (the figure's plumbing; the 2-hour figures are in docs/reliability.md §4):
+// memory sampled, the trace scanned, the limits checked, no verdict for a shortened soak.
+TEST(BenchCommand, ASoakWritesItsFigures) {
+  const std::string json = test::tempDir() + "/soak.json";
+  const auto r = test::run("feedsim", "bench --only soak --soak-minutes 1 --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("soak: memory growth after baseline"), std::string::npos) << r.out;
+  const std::string text = test::readFile(json);
+  EXPECT_EQ(value(text, "soak_non_finite"), "0,");
+  EXPECT_EQ(value(text, "soak_outside_limits"), "0,");
+  EXPECT_TRUE(std::regex_match(value(text, "soak_rss_growth"), std::regex("-?[0-9][0-9.e+-]*,"))) << value(text, "soak_rss_growth");
+  for (const char* k : {"\"meals\": 1,", "\"rss_baseline_kb\": ", "\"rss_samples\": [", "\"trace_rows\": ", "\"errors\": []"})
+    EXPECT_NE(text.find(k), std::string::npos) << k << "\n" << text;
+  EXPECT_TRUE(std::regex_search(text, std::regex("\"trace_rows\": [1-9][0-9]{3}"))) << text;  // 6000 ticks in a minute
+  EXPECT_TRUE(std::regex_search(text, std::regex("\"targets\": \\{[^}]*\"soak\": \"no verdict\""))) << text;
 }
 
 }  // namespace

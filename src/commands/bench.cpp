@@ -21,7 +21,7 @@ namespace {
 using bench_figures::Options;
 namespace fig = bench_figures;
 
-const char* const kFigures[] = {"load", "meal", "scaling", "contacts", "fidelity", "invariance"};
+const char* const kFigures[] = {"load", "meal", "scaling", "contacts", "fidelity", "invariance", "soak"};
 
 const CommandSpec kSpec{
     "bench", "[options]",
@@ -32,17 +32,20 @@ const CommandSpec kSpec{
     "scene; the cost of contact reporting idle and during a scoop. Prints a table; --json writes every\n"
     "figure (docs/performance.md); the fidelity figure runs the default meal at 8 seeds (one process\n"
     "each) and judges its outcomes as means with 95 % intervals; the invariance figure runs every collision\n"
-    "regression at the physics step and at half of it. The full run takes about an hour.",
+    "regression at the physics step and at half of it. The full run takes about an hour. --only soak (never\n"
+    "part of a run without --only) runs hours of simulated feeding in this process and judges its memory,\n"
+    "its trace's numbers and the joint limits (docs/reliability.md).",
     {{"json", "FILE", "write the figures as JSON"},
      {"quick", "", "a short measurement: 3 s of the meal, particle counts 0, 100 and 300 (4 s of a bite each), one repeat (a smoke test)"},
-     {"only", "NAME", "measure only this figure: load, meal, scaling, contacts, fidelity or invariance", true},
+     {"only", "NAME", "measure only this figure: load, meal, scaling, contacts, fidelity, invariance or soak", true},
      {"counts", "N,N,...", "particle counts of the scaling sweep (default 0,100,300,1000,1857,3000)"},
      {"meal-time", "S", "end the meal after S simulated seconds (default: no limit)"},
      {"seeds", "N", "fidelity: the default meal at seeds 1..N (default 8)"},
      {"jobs", "J", "fidelity: runs at once, one process each (default: the cores)"},
      {"baseline", "FILE.json", "fidelity: an earlier bench JSON; prints and writes the paired differences per seed"},
      {"set", "FIELD=VALUE", "fidelity, invariance: set a scene field in every run (as feedsim run --set)", true},
-     {"scenarios", "NAME,...", "invariance: only these collision scenarios (tests/collisions/NAME.lua)"}},
+     {"scenarios", "NAME,...", "invariance: only these collision scenarios (tests/collisions/NAME.lua)"},
+     {"soak-minutes", "M", "soak: simulated minutes of feeding (default 120; the verdict needs the 120)"}},
     0, 0};
 
 Result<Options> options(const ParsedArgs& args) {
@@ -55,7 +58,7 @@ Result<Options> options(const ParsedArgs& args) {
   for (const std::string& f : args.all("only")) {
     bool known = false;
     for (const char* k : kFigures) known = known || f == k;
-    if (!known) return Error{"--only: unknown figure '" + f + "' (load, meal, scaling, contacts, fidelity, invariance)"};
+    if (!known) return Error{"--only: unknown figure '" + f + "' (load, meal, scaling, contacts, fidelity, invariance, soak)"};
     o.only.insert(f);
   }
   if (args.has("counts")) {
@@ -87,6 +90,12 @@ Result<Options> options(const ParsedArgs& args) {
     auto setting = parseSceneSetting(s);  // checked here, applied by each run
     if (!setting) return Error{"--set " + s + ": " + setting.error().message};
     o.settings.push_back(s);
+  }
+  if (args.has("soak-minutes")) {
+    auto m = parseNumberList("soak-minutes", args.get("soak-minutes"));
+    if (!m) return m.error();
+    if (m->size() != 1 || !(m->front() > 0 && m->front() <= 1440)) return Error{"--soak-minutes: expected one number of minutes in (0, 1440]"};
+    o.soak_minutes = m->front();
   }
   if (args.has("meal-time")) {
     auto t = parseNumberList("meal-time", args.get("meal-time"));
@@ -155,6 +164,7 @@ int cmdBench(int argc, const char* const* argv, int first) {
   if (o.wants("contacts") && (code = section("contacts", fig::contacts(o, out, contact_run)))) return code;
   if (o.wants("fidelity") && (code = section("fidelity", fig::fidelity(o, out)))) return code;
   if (o.wants("invariance") && !o.quick && (code = section("invariance", fig::invariance(o, control.physics_dt, out)))) return code;
+  if (o.only.count("soak") && (code = section("soak", fig::soak(o, out)))) return code;
   out.set("load_average_at_end", loadAverage());
   if (args.has("json")) {
     if (Status s = writeFileAtomically(args.get("json"), out.dump(2) + "\n", "the figures")) return reportError(s->message);

@@ -27,6 +27,7 @@ struct Options {
   std::string baseline;                // fidelity: a bench JSON to pair the seeds with
   std::vector<std::string> settings;   // fidelity, invariance: --set FIELD=VALUE for every run
   std::vector<std::string> scenarios;  // invariance: names in tests/collisions/; empty = all
+  double soak_minutes = 120.0;         // soak: simulated minutes of feeding
   bool wants(const std::string& f) const { return only.empty() || only.count(f) > 0; }
 };
 
@@ -50,5 +51,10 @@ Result<Json> fidelity(const Options& o, Json& out);
 // invariance: every collision regression at `step` and step / 2 (bench_invariance.cpp): the same
 // safety stops and peak forces of the pairs without food within max(10 %, 0.5 N).
 Result<Json> invariance(const Options& o, double step, Json& out);
+
+// soak: bench/scenarios/soak.lua's meal again and again for o.soak_minutes of simulated time in this
+// process (bench_soak.cpp, bench/kit/soak.hpp): resident memory growth after the first 10 minutes,
+// non-finite trace values, ticks outside the joint limits. Not part of a run without --only.
+Result<Json> soak(const Options& o, Json& out);
 
 }  // namespace feedsim::cli::bench_figures
