@@ -69,7 +69,7 @@ Result<SoakFigure> measureSoak(const SoakOptions& options) {
     fig.samples.emplace_back(t, kb);
     fig.peak_kb = std::max(fig.peak_kb, kb);
     if (fig.baseline_kb == 0 && t >= baseline) {
-      fig.baseline_kb = kb;
+      fig.baseline_kb = fig.max_after_kb = kb;  // a soak too short for a later sample: no growth
       fig.baseline_s = t;
     } else if (fig.baseline_kb > 0) {
       fig.max_after_kb = std::max(fig.max_after_kb, kb);

@@ -30,15 +30,15 @@ Result<Json> soak(const Options& o, Json& out) {
   const bool finite_ok = f.non_finite == 0, limits_ok = f.outside_limits == 0, ran_ok = f.errors.empty();
   const bool ok = memory_ok && finite_ok && limits_ok && ran_ok;
   out.at("targets").set("soak", Json(whole ? (ok ? "met" : "short") : (ok ? "no verdict" : "short")));
-  const char* mark = ok ? (whole ? "ok" : "(shortened)") : "SHORT";
-  row("soak: memory growth after baseline", fmt("%+.3f %%", 100 * f.growth()), "< 1 %", memory_ok ? mark : "SHORT");
+  auto mark = [&](bool met) { return met ? (whole ? "ok" : "(shortened)") : "SHORT"; };  // each row judged on its own
+  row("soak: memory growth after baseline", fmt("%+.3f %%", 100 * f.growth()), "< 1 %", mark(memory_ok));
   row("  resident at baseline, max after, end", fmt("%.1f", f.baseline_kb / 1024.0) + fmt(" / %.1f", f.max_after_kb / 1024.0) +
                                                    fmt(" / %.1f MiB", f.end_kb / 1024.0));
   row("  baseline at", fmt("%.0f s simulated", f.baseline_s));
   row("soak: non-finite trace values", fmt("%.0f", static_cast<double>(f.non_finite)) + fmt(" of %.0f", static_cast<double>(f.trace_values)),
-      "0", finite_ok ? mark : "SHORT");
+      "0", mark(finite_ok));
   row("soak: ticks outside joint limits", fmt("%.0f", static_cast<double>(f.outside_limits)) + fmt(" of %.0f", static_cast<double>(f.ticks)),
-      "0", limits_ok ? mark : "SHORT");
+      "0", mark(limits_ok));
   row("  closest to a limit", fmt("%.4f rad", f.min_margin));
   row("  simulated, wall", fmt("%.1f min", f.sim_s / 60) + fmt(" in %.1f min", f.wall_s / 60));
   row("  meals, cycles, steps", fmt("%.0f", f.meals) + fmt(", %.0f", f.cycles) + fmt(", %.0f", f.steps));
