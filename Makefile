@@ -43,10 +43,11 @@ deb: build
 	@cd $(BUILD) && cpack -G DEB
 	@ls $(BUILD)/feedsim_*.deb
 
-# The same tests under AddressSanitizer + UndefinedBehaviorSanitizer, in build-asan/.
+# The fast tiers (unit and scenario, as `make check`) under AddressSanitizer +
+# UndefinedBehaviorSanitizer, in build-asan/ (docs/reliability.md §5; the meal tier would take hours).
 asan: setup
 	@$(MAKE) --no-print-directory build BUILD=build-asan CMAKE_FLAGS="-DFEEDSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
-	@cd build-asan && ctest --output-on-failure -j $(JOBS)
+	@cd build-asan && LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan.supp ctest --output-on-failure -j $(JOBS) -L '^(unit|scenario)$$'
 
 # libFuzzer targets (clang, ASan + UBSan) in build-fuzz/, each run for FUZZ_TIME seconds from its
 # seed corpus (tests/fuzz/corpus/TARGET/ and the project's own URDFs, scenes and scripts; new

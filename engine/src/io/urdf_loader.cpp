@@ -317,9 +317,25 @@ Status Loader::convertGeometry(const urdf::Geometry& g, const urdf::Pose& origin
   return at(link.line, where + "unknown geometry type");
 }
 
+// urdfdom's links hold their children by shared_ptr, so links on a cycle of joints (which
+// parseURDF accepts and checkTree refuses) keep each other alive: their child lists are cleared
+// when the model is dropped (LeakSanitizer, UrdfLimits.LinksOnACycleOfJointsAreRefused).
+struct BreakLinkCycles {
+  urdf::ModelInterfaceSharedPtr& model;
+  ~BreakLinkCycles() {
+    if (!model) return;
+    for (auto& [name, link] : model->links_)
+      if (link) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+  }
+};
+
 Result<RobotModel> Loader::run(const std::string& xml) {
   if (Status s = indexXml(xml)) return *s;
   urdf::ModelInterfaceSharedPtr urdf;
+  const BreakLinkCycles unlink{urdf};
   {
     CaptureLog log;
     urdf = urdf::parseURDF(xml);
