@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <lua.hpp>
@@ -14,6 +15,7 @@ namespace feedsim::lua {
 struct Runtime {
   SandboxOptions options;
   std::vector<std::string> api_chunks;   // chunk names ("@path") of API preludes: errors of bindings blame their caller
+  std::vector<std::pair<std::string, std::string>> cut_chunk_names;  // files Lua names cut: {"...tail", whole} (chunk_names.hpp)
   std::vector<std::string> script_dirs;  // folders of the files run by runFile (require searches the newest first)
   long long limit = 0;                   // instruction budget of the running outermost call; 0 = none
   long long used = 0;                    // instructions counted so far in that call
@@ -24,6 +26,8 @@ struct Runtime {
   std::string stop_message;              // the budget's or the deadline's first error ("file:line: ...")
   std::size_t memory_used = 0;           // bytes the state holds (lua/memory.cpp)
   bool memory_refused = false;           // an allocation was refused at options.memory_limit
+  std::string memory_place;              // "file:line: " of the main thread's Lua frame at the last refusal, or ""
+  lua_State* main = nullptr;             // the state's main thread (LuaState), for memory_place
 };
 
 // Registry keys of the sandbox's own tables.

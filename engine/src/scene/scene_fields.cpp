@@ -29,7 +29,7 @@ std::vector<SceneField> declare() {
   return {
       {.name = "name", .at = ref<&S::name>, .doc = "the scene's name in reports; default: the file's stem"},
       {.name = "seed", .at = ref<&S::seed>, .lo = 0, .doc = "seeds everything random in a run (the food's jitter, the scenario's `math.random`); the scene file itself runs with `math.random` seeded with 0"},
-      {.name = "arm.urdf", .at = ref<&S::arm, &ArmDef::urdf>, .doc = "the arm's model, must exist (paths: below the table). The utensils are part of the model: our URDF carries the tool holder with the spoon and the pusher (links `spoon_tip`, `pusher_tip`, §5.4); the feeding mode needs those two tip frames"},
+      {.name = "arm.urdf", .at = ref<&S::arm, &ArmDef::urdf>, .doc = "the arm's model, must exist. Like every file a scene names (`arm.package_paths`, `plate.mesh`, `head.mesh`), without `--allow-io` a relative path without `..` that stays (symbolic links followed) in the scene's folder or the data folder, and so must the URDF's meshes (docs/reliability.md). The utensils are part of the model: our URDF carries the tool holder with the spoon and the pusher (links `spoon_tip`, `pusher_tip`, §5.4); the feeding mode needs those two tip frames"},
       {.name = "arm.package_paths", .at = ref<&S::arm, &ArmDef::package_paths>, .doc = "folders for `package://` mesh URIs, resolved like other paths"},
       {.name = "arm.mount", .at = ref<&S::arm, &ArmDef::mount>, .doc = "`T_world_root`: the arm base in the world"},
       {.name = "arm.home", .at = ref<&S::arm, &ArmDef::home>, .unit = "rad", .doc = "q at start (q order, §4), nq values each inside the joint limits (`compileScene`); {} = all zeros"},
