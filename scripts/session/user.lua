@@ -227,12 +227,18 @@ end
 -- what they see of the scene (scene()): each helper jogs the arm there, presses Record and
 -- returns the events the press caused.
 
--- The mouth: the spoon level, pointing to the user's left (+y) across the lips, its tip
--- `ahead` (default 5 cm) in front of the mouth.
-function user.record_mouth(ahead)
-  local m = scene().mouth.xyz
-  local front = { m[1] + (ahead or 0.05), m[2], m[3] }
-  user.move_along("spoon", { front[1] + 0.07, front[2], front[3] }, { 0, 1, 0 }, { 0, 0, 1 }, 0.002)
+-- The mouth: the spoon level, pointing to the user's left across the lips (turned `turn_deg`
+-- about the vertical, default 0), its tip `ahead` (default 5 cm) in front of the mouth (along
+-- the face's direction, the mouth frame's x).
+function user.record_mouth(ahead, turn_deg)
+  local mouth = scene().mouth
+  local m, f = mouth.xyz, cross(mouth.up, mouth.forward)  -- the mouth frame's x: out of the mouth
+  local a = ahead or 0.05
+  local front = { m[1] + a * f[1], m[2] + a * f[2], m[3] + a * f[3] }
+  local left = cross({ 0, 0, 1 }, f)
+  local t = math.rad(turn_deg or 0)
+  local dir = { left[1] * math.cos(t) - left[2] * math.sin(t), left[1] * math.sin(t) + left[2] * math.cos(t), 0 }
+  user.move_along("spoon", { front[1] + 0.07 * f[1], front[2] + 0.07 * f[2], front[3] + 0.07 * f[3] }, dir, { 0, 0, 1 }, 0.002)
   user.jog_to(front, "spoon", 0.0005)
   return select(2, user.record())
 end

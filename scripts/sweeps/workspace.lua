@@ -3,12 +3,13 @@
 -- turned, and the plate centre recorded off the true one.
 --   feedsim sweep scripts/sweeps/workspace.lua --out build/workspace        (108 runs)
 --   feedsim sweep scripts/sweeps/workspace.lua --sample 12 --out build/ws12 (a first look)
--- Plate centres: a 6 x 6 grid, x 0.48..0.73 m (the table's front edge is at 0.32 m, the largest
--- plate's rim reaches 0.16 m from its centre), y -0.30..0.20 m (the arm's base is at y = -0.50,
--- the user at y = 0); z on the table top plus the plate's 6 mm floor. Each grid point gets one
+-- Plate centres: a 6 x 6 grid, x 0.40..0.65 m (the table's front edge is at 0.32 m; beyond 0.65 the
+-- simulated user cannot initialize: the reach map of scripts/sweeps/reach.lua, docs/sweeps.md §7),
+-- y -0.30..0.20 m (the arm's base is at y = -0.50, the user at y = 0); z on the table top plus
+-- the plate's 6 mm floor. Each grid point gets one
 -- draw of the head's pose (±5 cm about (-0.10, 0, 1.20), yaw ±15°) and of the Record error of
 -- the plate centre (±1 cm on each axis).
-local xs = { 0.48, 0.53, 0.58, 0.63, 0.68, 0.73 }
+local xs = { 0.40, 0.45, 0.50, 0.55, 0.60, 0.65 }
 local ys = { -0.30, -0.20, -0.10, 0.00, 0.10, 0.20 }
 local centres = {}
 for _, x in ipairs(xs) do
