@@ -8,11 +8,7 @@
 -- and a full plate, until its simulated time is up.
 set_scene("user.profile", "bite.profile")
 set_scene("food.volume_ml", 350)
-set_scene("user.scoop_clearance", 0.0005)
-set_scene("user.regroup_blade_angle_deg", 45)
-set_scene("user.regroup_clearance", 0.0226)
-set_scene("user.regroup_passes", 2)
-set_scene("user.regroup_sweep_to", 0.02)
+require("session.meal_tuning")({ passes = 2 })  -- the scoop and regroup tuning (twice)
 
 local MAX_BITES = 120
 local SPOONFUL = 60   -- particles in the central third below which the user regroups (as the default meal)

@@ -9,11 +9,7 @@
 -- (the blade's outer end 45° ahead, its corner 3 mm off the wall), twice (the second pass 1.5 cm
 -- further in), and pushes the pile left past the plate's far end into the centre.
 set_scene("food.volume_ml", 350)
-set_scene("user.scoop_clearance", 0.0005)
-set_scene("user.regroup_blade_angle_deg", 45)
-set_scene("user.regroup_clearance", 0.0226)
-set_scene("user.regroup_passes", 2)
-set_scene("user.regroup_sweep_to", 0.02)
+require("session.meal_tuning")({ passes = 2 })  -- the scoop and regroup tuning (twice)
 local user = require("session.user")
 
 local MAX_BITES = 120

@@ -6,10 +6,7 @@
 -- the safety monitor never stops the arm, and neither utensil presses the plate harder than 20 N.
 -- The scoop and regroup settings are the default meal's (scripts/scenarios/default_meal.lua).
 set_scene("food.volume_ml", 100)
-set_scene("user.scoop_clearance", 0.0005)
-set_scene("user.regroup_blade_angle_deg", 45)
-set_scene("user.regroup_clearance", 0.0226)
-set_scene("user.regroup_sweep_to", 0.02)
+require("session.meal_tuning")()  -- the default meal's scoop and regroup tuning (one pass)
 local user = require("session.user")
 
 expect.no_safety_stop()

@@ -1,0 +1,15 @@
+-- The default meal's scoop and regroup tuning (docs/feeding-mode.md §6), set with set_scene by
+-- every scenario that eats as the default meal does (scripts/scenarios/default_meal.lua, the
+-- soak's bench/scenarios/soak.lua, the sweeps' scripts/sweeps/short_meal.lua):
+--   require("session.meal_tuning")({ passes = 2 })
+-- The scoop scrapes the floor (user.scoop_clearance 0.5 mm) to reach the food's bottom layer; the
+-- regroup ploughs the food inwards (the blade's outer end 45 degrees ahead, its corner 3 mm off the
+-- wall) and pushes the pile past the plate's far end into the centre; `passes` regroup passes
+-- (nil: the scene's).
+return function(opts)
+  set_scene("user.scoop_clearance", 0.0005)
+  set_scene("user.regroup_blade_angle_deg", 45)
+  set_scene("user.regroup_clearance", 0.0226)
+  if opts and opts.passes then set_scene("user.regroup_passes", opts.passes) end
+  set_scene("user.regroup_sweep_to", 0.02)
+end
