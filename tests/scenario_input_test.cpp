@@ -51,6 +51,26 @@ TEST_F(ScenarioInput, UseSceneStaysInsideTheAllowedFoldersWithoutAllowIo) {
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
+TEST_F(ScenarioInput, AKeyLogsSceneStaysInsideTheAllowedFoldersWithoutAllowIo) {
+  const std::string scene = test::writeFile(dir + "/s.lua", test::readFile(std::string(FEEDSIM_SOURCE_DIR) + "/assets/scenes/default.lua"));
+  auto replay = [&](const std::string& header, const std::string& options = "") {
+    return test::run("feedsim", "replay " + test::writeFile(dir + "/k.keys", "# feedsim keys\n" + header + "0.1 eat down\n0.2 eat up\n") +
+                                    " --quiet " + options);
+  };
+  const auto abs = replay("# scene: /etc/passwd\n");
+  EXPECT_EQ(abs.exit_code, 1);
+  EXPECT_NE(abs.err.find(dir + "/k.keys:2: # scene: '/etc/passwd': must be a relative path without '..'"), std::string::npos) << abs.err;
+  EXPECT_NE(abs.err.find("--scene"), std::string::npos) << abs.err;
+  const auto up = replay("# seed: 3\n# scene: ../" + fs::path(dir).filename().string() + "/s.lua\n");
+  EXPECT_EQ(up.exit_code, 1);
+  EXPECT_NE(up.err.find("k.keys:3: # scene: '../"), std::string::npos) << up.err;
+  // the log's own folder, the data folder, --allow-io and --scene are accepted
+  EXPECT_EQ(replay("# scene: s.lua\n").exit_code, 0);
+  EXPECT_EQ(replay("# scene: assets/scenes/default.lua\n").exit_code, 0);
+  EXPECT_EQ(replay("# scene: " + scene + "\n", "--allow-io").exit_code, 0);
+  EXPECT_EQ(replay("# scene: /etc/passwd\n", "--scene " + scene).exit_code, 0);
+}
+
 TEST_F(ScenarioInput, SymbolicLinksLeadingOutAreRefused) {
   const std::string elsewhere = test::tempDir();
   test::writeFile(elsewhere + "/s.lua", "return {}\n");

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 std::string tiny() { return fs::absolute("tests/sweeps/tiny.lua").string(); }
 
 std::string spec(const std::string& dir, const std::string& body, const std::string& name = "spec.lua") {
-  return test::writeFile(dir + "/" + name, "return {\n  scenario = '" + tiny() + "',\n" + body + "\n}\n");
+  return test::writeFile(dir + "/" + name, "return {\n  scenario = 'tests/sweeps/tiny.lua',\n" + body + "\n}\n");
 }
 
 size_t count(const std::string& text, const std::string& what) {
@@ -67,6 +67,36 @@ TEST(SweepSpec, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(plate.err.find("plate.inner_radius must be > 0"), std::string::npos) << plate.err;
   const auto jobs = test::run("feedsim", "sweep " + spec(dir, "") + " --jobs 0");
   EXPECT_NE(jobs.err.find("--jobs: expected a whole number 1..1024 (got '0')"), std::string::npos) << jobs.err;
+}
+
+TEST(SweepSpec, ItsFilesStayInsideTheAllowedFoldersWithoutAllowIo) {
+  const std::string dir = test::tempDir();
+  auto sweep = [&](const std::string& text, const std::string& options = "") {
+    return test::run("feedsim", "sweep " + test::writeFile(dir + "/spec.lua", text) + " --out " + dir + "/out --quiet --emit-jobs " + dir +
+                                    "/jobs.txt " + options);
+  };
+  const struct {
+    std::string text, error;
+  } cases[] = {
+      {"return { scenario = '" + tiny() + "' }\n", "spec.lua: scenario '" + tiny() + "': must be a relative path without '..'"},
+      {"return { scenario = 'tests/sweeps/tiny.lua', scene = '/etc/passwd' }\n", "spec.lua: scene '/etc/passwd': must be a relative path"},
+      {"return { scenario = 'tests/sweeps/tiny.lua', set = { ['user.profile'] = '/tmp/evil.profile' } }\n",
+       "spec.lua: set.user.profile '/tmp/evil.profile': must be a relative path"},
+      {"return { scenario = 'tests/sweeps/tiny.lua', grid = { ['arm.urdf'] = { 'assets/jaco/j2n6s300.urdf', '../x.urdf' } } }\n",
+       "spec.lua: grid.arm.urdf[2] '../x.urdf': must be a relative path"},
+      {"return { scenario = 'tests/sweeps/tiny.lua', random = { n = 1, fields = { ['head.mesh'] = { values = { '/etc/passwd' } } } } }\n",
+       "spec.lua: random.fields.head.mesh.values[1] '/etc/passwd': must be a relative path"},
+  };
+  for (const auto& c : cases) {
+    const auto r = sweep(c.text);
+    EXPECT_EQ(r.exit_code, 1) << c.text;
+    EXPECT_NE(r.err.find(c.error), std::string::npos) << c.text << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/jobs.txt"));
+  // trusted: the runs get --allow-io too
+  const auto ok = sweep("return { scenario = '" + tiny() + "' }\n", "--allow-io");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(test::readFile(dir + "/jobs.txt").find(" --allow-io "), std::string::npos);
 }
 
 TEST(SweepSpec, DataFilesAreSandboxedAndSorted) {

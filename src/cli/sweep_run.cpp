@@ -29,6 +29,7 @@ Status checkConfigurations(const SweepSpec& spec, const std::vector<SweepConfig>
     o.seed = spec.seeds.front();
     o.settings = runSettings(spec, configs[i]);
     o.write_profile = false;
+    o.allow_io = spec.allow_io;
     o.after_tick = [](const Session&) { return false; };
     const RunResult r = runScenario(spec.scenario, o);
     if (!r.errors.empty()) {
@@ -46,6 +47,7 @@ std::vector<PlannedRun> planRuns(const SweepSpec& spec, const std::vector<SweepC
       PlannedRun r{&c, seed, (runs / (c.id + "-s" + std::to_string(seed) + ".json")).string(), {}};
       r.job.argv = {selfExecutable(), "run", spec.scenario, "--seed", std::to_string(seed)};
       if (!spec.scene.empty()) r.job.argv.insert(r.job.argv.end(), {"--scene", spec.scene});
+      if (spec.allow_io) r.job.argv.push_back("--allow-io");
       for (const SceneSetting& s : runSettings(spec, c)) r.job.argv.insert(r.job.argv.end(), {"--set", formatSceneSetting(s)});
       r.job.argv.insert(r.job.argv.end(), {"--report", r.report, "--quiet"});
       r.job.log = (runs / (c.id + "-s" + std::to_string(seed) + ".log")).string();

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "feedsim/data_dir.hpp"
 #include "feedsim/data_file.hpp"
 #include "feedsim/number_text.hpp"
 
@@ -17,6 +18,7 @@ using Kind = DataValue::Kind;
 // Reads the spec's table; every error goes through bad() so it names the file and the key.
 struct SpecReader {
   const std::string& file;
+  bool allow_io = false;
 
   Error bad(const std::string& key, const std::string& what) const { return fail(file, key + ": " + what); }
 
@@ -74,6 +76,21 @@ struct SpecReader {
     return static_cast<int>(v.number);
   }
 
+  // A file the spec names (its scenario or scene): below the spec's folder or the data folder.
+  Status confined(const std::string& key, const std::string& text, const std::string& resolved, const fs::path& dir) const {
+    if (allow_io) return std::nullopt;
+    if (Status e = checkConfinedPath(text, key, resolved, {dir.empty() ? "." : dir.string(), dataDir()})) return fail(file, e->message);
+    return std::nullopt;
+  }
+  // A setting's value that names a file (a scene's file or the profile): relative, without '..'.
+  Status confinedValue(const std::string& field, const std::string& key, const SceneSetting::Value& v) const {
+    const auto* text = std::get_if<std::string>(&v);
+    if (allow_io || !text || (!isScenePathField(field) && field != "user.profile")) return std::nullopt;
+    if (text->empty() && field == "user.profile") return std::nullopt;  // no profile
+    if (Status e = checkConfinedPath(*text, key)) return fail(file, e->message);
+    return std::nullopt;
+  }
+
   Status read(const DataValue& t, SweepSpec& s) const {
     if (Status e = known(t, "", {"scenario", "scene", "seeds", "set", "grid", "random"})) return e;
     const fs::path dir = fs::path(file).parent_path();
@@ -81,11 +98,13 @@ struct SpecReader {
     if (!scenario || scenario->kind != Kind::String || scenario->text.empty())
       return bad("scenario", "expected the scenario file's path (relative to the spec's folder or the project)");
     s.scenario = fs::absolute(resolvePath(dir.string(), scenario->text)).lexically_normal().string();
+    if (Status e = confined("scenario", scenario->text, s.scenario, dir)) return e;
     std::error_code ec;
     if (!fs::is_regular_file(s.scenario, ec)) return bad("scenario", "no such file '" + scenario->text + "'");
     if (const DataValue* scene = t.find("scene")) {
       if (scene->kind != Kind::String || scene->text.empty()) return bad("scene", "expected a scene file's path");
       s.scene = fs::absolute(resolvePath(dir.string(), scene->text)).lexically_normal().string();
+      if (Status e = confined("scene", scene->text, s.scene, dir)) return e;
       if (!fs::is_regular_file(s.scene, ec)) return bad("scene", "no such file '" + scene->text + "'");
     }
     if (Status e = seeds(t.find("seeds"), s)) return e;
@@ -95,6 +114,7 @@ struct SpecReader {
         if (Status e = fieldName(field, "set." + field)) return e;
         auto x = value(v, "set." + field);
         if (!x) return x.error();
+        if (Status e = confinedValue(field, "set." + field, x.value())) return e;
         s.fixed.push_back({field, x.value()});
       }
     }
@@ -110,6 +130,7 @@ struct SpecReader {
         for (size_t i = 0; i < list.items.size(); ++i) {
           auto x = value(list.items[i], key + "[" + std::to_string(i + 1) + "]");
           if (!x) return x.error();
+          if (Status e = confinedValue(field, key + "[" + std::to_string(i + 1) + "]", x.value())) return e;
           values.push_back(x.value());
         }
         varying.insert(field);
@@ -178,6 +199,7 @@ struct SpecReader {
         for (size_t i = 0; i < values->items.size(); ++i) {
           auto x = value(values->items[i], key + ".values[" + std::to_string(i + 1) + "]");
           if (!x) return x.error();
+          if (Status e = confinedValue(field, key + ".values[" + std::to_string(i + 1) + "]", x.value())) return e;
           f.values.push_back(x.value());
         }
       } else {
@@ -205,12 +227,13 @@ struct SpecReader {
 
 }  // namespace
 
-Result<SweepSpec> loadSweepSpec(const std::string& path) {
+Result<SweepSpec> loadSweepSpec(const std::string& path, bool allow_io) {
   auto data = loadDataFile(path);
   if (!data) return data.error();
   SweepSpec s;
   s.file = path;
-  if (Status e = SpecReader{path}.read(data.value(), s)) return *e;
+  s.allow_io = allow_io;
+  if (Status e = SpecReader{path, allow_io}.read(data.value(), s)) return *e;
   return s;
 }
 

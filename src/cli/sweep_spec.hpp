@@ -30,6 +30,7 @@ struct SweepSpec {
   int random_n = 0;                          // random draws per grid point (0 = none)
   std::uint64_t random_seed = 1;
   std::vector<RandomField> random;           // sorted by field
+  bool allow_io = false;                     // --allow-io: its files anywhere, its runs trusted
 };
 
 // One configuration: the fields that vary (grid fields, then random ones, each sorted by name).
@@ -39,8 +40,11 @@ struct SweepConfig {
 };
 
 // Reads and checks a spec; errors name the file and the key: "s.lua: grid.plate.x: expected a
-// non-empty list of values", "s.lua: unknown key 'gird'".
-Result<SweepSpec> loadSweepSpec(const std::string& path);
+// non-empty list of values", "s.lua: unknown key 'gird'". Without allow_io (a spec we did not
+// write) its scenario and scene stay in the spec's folder or the data folder, and the files its
+// settings name (arm.urdf, plate.mesh, head.mesh, arm.package_paths, user.profile) are relative
+// paths without '..': "s.lua: scenario '/x.lua': must be a relative path without '..' (...)".
+Result<SweepSpec> loadSweepSpec(const std::string& path, bool allow_io = false);
 
 // The configurations: the grid's Cartesian product (the last field, by name, varying fastest);
 // with a random sample, random.n configurations per grid point, each with a fresh draw of every

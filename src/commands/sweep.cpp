@@ -39,6 +39,7 @@ const CommandSpec kSpec{
      {"emit-jobs", "FILE", "write one `feedsim run` command a line (absolute paths, shell-quoted) instead of running"},
      {"sample", "N", "only N of the configurations, picked by a shuffle seeded with the spec's random.seed (a first look; the full sweep reuses their runs)"},
      {"no-check", "", "do not check each configuration's scene before running"},
+     {"allow-io", "", "trusted spec: its scenario, scene and the files its settings name from anywhere, its runs with --allow-io"},
      {"progress", "", "show runs done, failed and the time left (default on a terminal)"},
      {"no-progress", "", "do not show progress"},
      {"quiet", "", "print only errors"}},
@@ -90,7 +91,7 @@ int cmdSweep(int argc, const char* const* argv, int first) {
     if (!n) return reportError(n.error().message);
     jobs = static_cast<int>(n.value());
   }
-  auto spec = loadSweepSpec(spec_path);
+  auto spec = loadSweepSpec(spec_path, args.has("allow-io"));
   if (!spec) return reportError(spec.error().message);
   std::vector<SweepConfig> configs = expandSweep(spec.value());
   std::map<std::string, size_t> ids;

@@ -12,6 +12,9 @@ namespace feedsim {
 const std::string& dataDir();
 // dataDir() joined with `relative` (e.g. "scripts/feeding/mode.lua").
 std::string dataPath(const std::string& relative);
+// A file's path as reports and key logs write it: relative to the data folder when inside it
+// (symbolic links resolved), else absolute.
+std::string displayPath(const std::string& path);
 // The rule: `env` when it is set and not empty; else EXE_DIR/../share/feedsim beside the
 // executable `exe` (an installed PREFIX/bin/feedsim finds PREFIX/share/feedsim; a build tree's
 // build/bin/* find build/share/feedsim, which CMake links to the source tree). When neither

@@ -21,6 +21,14 @@ struct DataValue {
   std::string text;
   std::vector<DataValue> items;
   std::vector<std::pair<std::string, DataValue>> fields;
+  // Declared here, defined where DataValue is complete (clang with libstdc++ instantiates the
+  // members of std::pair<std::string, DataValue> otherwise while DataValue is still incomplete).
+  DataValue();
+  DataValue(const DataValue&);
+  DataValue(DataValue&&) noexcept;
+  DataValue& operator=(const DataValue&);
+  DataValue& operator=(DataValue&&) noexcept;
+  ~DataValue();
   // The value of string key `key`, or nullptr.
   const DataValue* find(const std::string& key) const;
   // "nil", "boolean", "number", "string" or "table", for messages.

@@ -71,6 +71,7 @@ struct KeyEvent {
 struct KeyLog {
   std::vector<KeyEvent> events;       // non-decreasing t
   std::optional<std::string> scene;   // "# scene: " header: scene file as written (one line, trimmed)
+  int scene_line = 0;                 // its 1-based line (0 if not read); not compared by ==
   std::optional<std::uint64_t> seed;  // "# seed: " header
   std::vector<std::string> settings;  // "# set: " headers, as written ("FIELD = VALUE", trimmed)
   std::vector<int> setting_lines;     // their 1-based lines (0 if not read); not compared by ==

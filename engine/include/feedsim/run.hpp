@@ -101,5 +101,9 @@ RunResult runScenario(const std::string& path, const RunOptions& options = {});
 // Replays a key log: events at their times, then until the log's duration (its "# duration:"
 // header) or, without one, until the arm rests after the last event. `source` names the log.
 RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOptions& options = {});
+// The scene file a key log's "# scene:" header names, resolved from the log's folder (then the
+// data folder); "" without the header. Without allow_io it must be a relative path without '..'
+// that stays in one of those folders: "k.keys:2: # scene: '/x.lua': must be a relative path ...".
+Result<std::string> keyLogScene(const KeyLog& log, const std::string& source, bool allow_io);
 
 }  // namespace feedsim

@@ -31,4 +31,12 @@ const std::string& dataDir() {
 
 std::string dataPath(const std::string& relative) { return (fs::path(dataDir()) / relative).string(); }
 
+std::string displayPath(const std::string& path) {
+  std::error_code ec;
+  const fs::path abs = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  const fs::path rel = abs.lexically_relative(fs::path(dataDir()));
+  if (!rel.empty() && *rel.begin() != "..") return rel.string();
+  return abs.string();
+}
+
 }  // namespace feedsim

@@ -80,6 +80,13 @@ struct Reader {
 
 }  // namespace
 
+DataValue::DataValue() = default;
+DataValue::DataValue(const DataValue&) = default;
+DataValue::DataValue(DataValue&&) noexcept = default;
+DataValue& DataValue::operator=(const DataValue&) = default;
+DataValue& DataValue::operator=(DataValue&&) noexcept = default;
+DataValue::~DataValue() = default;
+
 const DataValue* DataValue::find(const std::string& key) const {
   for (const auto& [k, v] : fields)
     if (k == key) return &v;

@@ -8,5 +8,8 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+// The deduction guide C++17 needs (clang 14 does not deduce an aggregate's arguments by itself).
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 }  // namespace feedsim

@@ -113,7 +113,7 @@ std::string readHeader(std::string_view comment, KeyLog& log, int line, int& sce
     if (scene_line) return "second '# scene:' header (first on line " + std::to_string(scene_line) + ")";
     if (scene->empty()) return "empty scene in the '# scene:' header";
     log.scene = std::string(*scene);
-    scene_line = line;
+    log.scene_line = scene_line = line;
   } else if (const auto seed = value("# seed:")) {
     if (seed_line) return "second '# seed:' header (first on line " + std::to_string(seed_line) + ")";
     std::uint64_t v = 0;

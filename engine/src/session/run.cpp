@@ -18,16 +18,6 @@ namespace {
 
 constexpr double kSettleTime = 5.0;  // s the arm gets to come to rest after an error
 
-// A scene path as written in reports and key logs: relative to the data folder when inside it.
-std::string displayPath(const std::string& path) {
-  std::error_code ec;
-  const fs::path abs = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  const fs::path root = fs::weakly_canonical(fs::path(dataDir()), ec);
-  const fs::path rel = abs.lexically_relative(root);
-  if (!rel.empty() && *rel.begin() != "..") return rel.string();
-  return abs.string();
-}
-
 // Everything one run holds; the scenario's ScenarioHost.
 struct Runner final : lua::ScenarioHost {
   RunOptions options;
@@ -374,12 +364,30 @@ RunResult runScenario(const std::string& path, const RunOptions& options) {
   return r.finish();
 }
 
+Result<std::string> keyLogScene(const KeyLog& log, const std::string& source, bool allow_io) {
+  if (!log.scene) return std::string();
+  const std::string dir = fs::path(source).parent_path().string();
+  const std::string path = resolvePath(dir, *log.scene);
+  if (allow_io) return path;
+  if (Status bad = checkConfinedPath(*log.scene, "# scene:", path, {dir.empty() ? "." : dir, dataDir()}))
+    return Error{source + (log.scene_line > 0 ? ":" + std::to_string(log.scene_line) : "") + ": " + bad->message +
+                 " (or name the scene with --scene)"};
+  return path;
+}
+
 RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOptions& options) {
   Runner r;
   r.options = options;
   r.result.source = source;
   r.base_dir = fs::path(source).parent_path().string();
-  if (log.scene) r.scene_path = resolvePath(r.base_dir, *log.scene);
+  if (options.scene.empty()) {  // --scene, the user's own choice, replaces the header unchecked
+    auto scene = keyLogScene(log, source, options.allow_io);
+    if (!scene) {
+      r.result.errors.push_back(scene.error().message);
+      return r.finish();
+    }
+    r.scene_path = scene.value();
+  }
   for (std::size_t i = 0; i < log.settings.size(); ++i) {
     auto s = parseSceneSetting(log.settings[i]);
     // without a "# profile:" header the replay reads the profile file: it must stay confined (so must

@@ -5,7 +5,9 @@
 #include <limits>
 #include <sstream>
 
+#include "feedsim/data_dir.hpp"
 #include "feedsim/profile.hpp"
+#include "feedsim/run.hpp"
 
 namespace fs = std::filesystem;
 
@@ -13,9 +15,12 @@ namespace feedsim::viewer {
 
 Result<std::unique_ptr<LiveSession>> LiveSession::start(const LiveOptions& o) {
   std::unique_ptr<LiveSession> live(new LiveSession());
-  const std::string base_dir = fs::path(o.playback_source).parent_path().string();
   std::string scene_path = o.scene;
-  if (scene_path.empty() && o.playback && o.playback->scene) scene_path = resolvePath(base_dir, *o.playback->scene);
+  if (scene_path.empty() && o.playback) {
+    auto scene = keyLogScene(*o.playback, o.playback_source, o.allow_io);
+    if (!scene) return scene.error();
+    scene_path = scene.value();
+  }
   if (scene_path.empty()) scene_path = defaultScenePath();
 
   std::vector<SceneSetting> settings;
@@ -62,8 +67,7 @@ Result<std::unique_ptr<LiveSession>> LiveSession::start(const LiveOptions& o) {
   live->session_ = std::move(session.value());
 
   KeyLog& h = live->header_;
-  std::error_code ec;
-  h.scene = fs::weakly_canonical(fs::absolute(scene_path, ec), ec).string();
+  h.scene = displayPath(scene_path);
   h.seed = so.seed;
   for (const SceneSetting& s : settings) h.settings.push_back(formatSceneSetting(s));
   if (const auto& profile = live->session_->initialProfile()) {
