@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include "feedsim/data_dir.hpp"
@@ -56,6 +57,8 @@ long residentKb() {
   return resident * (sysconf(_SC_PAGESIZE) / 1024);
 }
 
+long heapInUseKb() { return static_cast<long>(mallinfo2().uordblks / 1024); }
+
 Result<SoakFigure> measureSoak(const SoakOptions& options) {
   SoakFigure fig;
   const std::string scenario = options.scenario.empty() ? dataPath("bench/scenarios/soak.lua") : options.scenario;
@@ -76,7 +79,9 @@ Result<SoakFigure> measureSoak(const SoakOptions& options) {
     }
     fig.end_kb = kb;
   };
+  fig.samples.reserve(static_cast<std::size_t>(total / options.sample_s) + 16);
   while (done < total) {
+    fig.heap_between_kb.push_back(heapInUseKb());  // the previous meal's session and result are gone
     RunOptions o;
     o.seed = static_cast<std::uint64_t>(fig.meals + 1);
     o.write_profile = false;
@@ -120,6 +125,7 @@ Result<SoakFigure> measureSoak(const SoakOptions& options) {
   }
   std::error_code ec;
   fs::remove(trace, ec);
+  fig.heap_between_kb.push_back(heapInUseKb());
   sample(done);
   fig.sim_s = done;
   fig.wall_s = wallNow() - wall0;

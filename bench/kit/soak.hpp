@@ -26,6 +26,9 @@ struct SoakFigure {
   double baseline_s = 0.0;           // simulated time of the baseline sample
   long baseline_kb = 0, max_after_kb = 0, end_kb = 0, peak_kb = 0;  // resident memory (KiB)
   std::vector<std::pair<double, long>> samples;  // {simulated s, resident KiB}
+  // Heap in use (KiB, glibc's mallinfo2) before each meal's session is built and after the last
+  // one is gone: what the process keeps between sessions, whatever the allocator caches.
+  std::vector<long> heap_between_kb;
   // (largest resident memory after the baseline - the baseline) / the baseline
   double growth() const { return baseline_kb > 0 ? static_cast<double>(max_after_kb - baseline_kb) / baseline_kb : 0.0; }
   long long trace_rows = 0, trace_values = 0, non_finite = 0;  // over every meal's trace
@@ -39,5 +42,7 @@ Result<SoakFigure> measureSoak(const SoakOptions& options);
 
 // Resident memory of this process (KiB, /proc/self/statm); 0 when it cannot be read.
 long residentKb();
+// Heap in use by this process (KiB: glibc's mallinfo2().uordblks).
+long heapInUseKb();
 
 }  // namespace feedsim::bench

@@ -130,6 +130,8 @@ int cmdBench(int argc, const char* const* argv, int first) {
   auto opt = options(args);
   if (!opt) return reportError(opt.error().message);
   const Options& o = opt.value();
+  if (o.only.count("soak"))  // the soak measures memory kept, not glibc's caches (docs/reliability.md §4)
+    if (Status s = fig::restartWithSoakAllocator(argc, argv)) return reportError(s->message);
   std::string command = "feedsim bench";
   for (int i = first; i < argc; ++i) command += std::string(" ") + argv[i];
   std::vector<SceneSetting> settings;

@@ -56,5 +56,12 @@ Result<Json> invariance(const Options& o, double step, Json& out);
 // process (bench_soak.cpp, bench/kit/soak.hpp): resident memory growth after the first 10 minutes,
 // non-finite trace values, ticks outside the joint limits. Not part of a run without --only.
 Result<Json> soak(const Options& o, Json& out);
+// The allocator settings the soak's process runs with (GLIBC_TUNABLES): glibc's per-thread cache
+// and fast bins off, so that the chunks one meal's session frees merge and the next session reuses
+// them (docs/reliability.md §4).
+inline constexpr const char* kSoakTunables = "glibc.malloc.tcache_count=0:glibc.malloc.mxfast=0";
+// Restarts this command (argv) with kSoakTunables added to GLIBC_TUNABLES unless it is there
+// already; returns only then, or with the error of the restart.
+Status restartWithSoakAllocator(int argc, const char* const* argv);
 
 }  // namespace feedsim::cli::bench_figures

@@ -1,11 +1,20 @@
 // feedsim bench --only soak (docs/reliability.md §4): bench/scenarios/soak.lua's meal again and
 // again in this process for --soak-minutes of simulated time (default 120): the resident memory
 // after the first 10 minutes grows < 1 %, no number of the trace is NaN or infinite, and no
-// joint leaves its limits.
+// joint leaves its limits. The process runs with kSoakTunables (restartWithSoakAllocator).
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include "commands/bench_figures.hpp"
+#include "feedsim/data_dir.hpp"
 #include "kit/soak.hpp"
 
 namespace feedsim::cli::bench_figures {
@@ -18,6 +27,19 @@ std::string fmt(const char* f, double v) {
 }
 
 }  // namespace
+
+Status restartWithSoakAllocator(int argc, const char* const* argv) {
+  const char* now = std::getenv("GLIBC_TUNABLES");
+  if (now && std::strstr(now, kSoakTunables)) return std::nullopt;
+  const std::string tunables = now && *now ? std::string(now) + ":" + kSoakTunables : std::string(kSoakTunables);
+  if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return Error{std::string("soak: cannot set GLIBC_TUNABLES: ") + std::strerror(errno)};
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) args.push_back(const_cast<char*>(argv[i]));
+  args.push_back(nullptr);
+  const std::string self = executablePath();
+  execv(self.c_str(), args.data());
+  return Error{"soak: cannot restart " + self + " with GLIBC_TUNABLES=" + tunables + ": " + std::strerror(errno)};
+}
 
 Result<Json> soak(const Options& o, Json& out) {
   bench::SoakOptions so;
@@ -35,6 +57,9 @@ Result<Json> soak(const Options& o, Json& out) {
   row("  resident at baseline, max after, end", fmt("%.1f", f.baseline_kb / 1024.0) + fmt(" / %.1f", f.max_after_kb / 1024.0) +
                                                    fmt(" / %.1f MiB", f.end_kb / 1024.0));
   row("  baseline at", fmt("%.0f s simulated", f.baseline_s));
+  long heap_first = f.heap_between_kb.empty() ? 0 : f.heap_between_kb.front(), heap_max = 0;
+  for (long kb : f.heap_between_kb) heap_max = std::max(heap_max, kb);
+  row("  heap between meals, first / max", fmt("%.0f", heap_first) + fmt(" / %.0f KiB", heap_max));
   row("soak: non-finite trace values", fmt("%.0f", static_cast<double>(f.non_finite)) + fmt(" of %.0f", static_cast<double>(f.trace_values)),
       "0", mark(finite_ok));
   row("soak: ticks outside joint limits", fmt("%.0f", static_cast<double>(f.outside_limits)) + fmt(" of %.0f", static_cast<double>(f.ticks)),
@@ -51,6 +76,8 @@ Result<Json> soak(const Options& o, Json& out) {
   for (const auto& [t, kb] : f.samples) samples.push(Json::array().push(t).push(kb));
   Json errors = Json::array();
   for (const std::string& e : f.errors) errors.push(e);
+  Json heap = Json::array();
+  for (long kb : f.heap_between_kb) heap.push(static_cast<double>(kb));
   return Json::object()
       .set("minutes", o.soak_minutes)
       .set("sim_s", f.sim_s)
@@ -71,6 +98,8 @@ Result<Json> soak(const Options& o, Json& out) {
       .set("rss_peak_kb", f.peak_kb)
       .set("rss_growth", f.growth())
       .set("rss_samples", samples)
+      .set("heap_between_meals_kb", heap)
+      .set("allocator", std::string("GLIBC_TUNABLES=") + (std::getenv("GLIBC_TUNABLES") ? std::getenv("GLIBC_TUNABLES") : ""))
       .set("trace_rows", static_cast<double>(f.trace_rows))
       .set("trace_values", static_cast<double>(f.trace_values))
       .set("non_finite", static_cast<double>(f.non_finite))
