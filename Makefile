@@ -57,7 +57,7 @@ asan: setup
 FUZZ_TIME ?= 600
 FUZZ_TARGETS ?= urdf scene keys lua
 fuzz:
-	@command -v clang++ >/dev/null || { echo "make fuzz: needs clang and libclang-rt-14-dev (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
+	@tools/setup.sh --fuzz
 	@test -f build-fuzz/CMakeCache.txt || cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DFEEDSIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	@cmake --build build-fuzz -j $(JOBS)
 	@for t in $(FUZZ_TARGETS); do \
@@ -71,7 +71,7 @@ fuzz:
 	  grep -E "^(#[0-9]+|Done)" build-fuzz/fuzz_$$t.log | tail -1; \
 	done
 
-# Each fuzz target for 60 s.
+# Each fuzz target for 60 s (.ci/run runs it after `make test`).
 fuzz-smoke:
 	@$(MAKE) --no-print-directory fuzz FUZZ_TIME=60
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages feedsim needs, only those that are missing.
-# Idempotent and quiet when everything is present. Usage: tools/setup.sh [--no-viewer]
+# Idempotent and quiet when everything is present. Usage: tools/setup.sh [--no-viewer] [--fuzz]
 # The viewer's packages (GLFW, Dear ImGui, OpenGL, libpng, and Xvfb with Mesa's software OpenGL
-# for its tests and screenshots) are installed unless --no-viewer is given.
+# for its tests and screenshots) are installed unless --no-viewer is given; clang and its
+# libFuzzer and sanitizer runtimes (make fuzz) with --fuzz.
 set -euo pipefail
 
 packages=(
@@ -11,7 +12,15 @@ packages=(
   libassimp-dev liblua5.4-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
-if [[ "${1:-}" != "--no-viewer" ]]; then
+viewer=1
+for arg in "$@"; do
+  case "$arg" in
+    --no-viewer) viewer=0 ;;
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "setup: unknown option '$arg' (--no-viewer, --fuzz)" >&2; exit 2 ;;
+  esac
+done
+if [[ $viewer -eq 1 ]]; then
   packages+=(libglfw3-dev libimgui-dev libgl-dev libpng-dev xvfb xauth libgl1-mesa-dri)
 fi
 
