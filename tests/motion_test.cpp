@@ -416,6 +416,57 @@ TEST(Motion, TheForceLimitBoundsAPushOnTheTable) {
   std::printf("push on the table: off peak %.1f N (%s); on peak %.1f N (%s)\n", off.peak, off.stop.c_str(), on.peak, on.stop.c_str());
 }
 
+// A jog held back (here by the table) leaves its reference max_tracking_error ahead of the tip:
+// once the keys change the reference starts again from the tip, so that neither holding still
+// nor the next jog goes on pushing the way the blocked jog pushed.
+TEST(Motion, AJogHeldBackDoesNotPushOnOnceItsKeysChange) {
+  Bench b;
+  b.world.trackContacts(true);  // sensor-style forces
+  const double table_z = b.scene.def.table.top.xyz.z();
+  Eigen::Isometry3d above = b.arm.tipPose();
+  above.translation() = Eigen::Vector3d(0.50, -0.24, table_z + 0.02);  // beside the plate
+  ASSERT_FALSE(b.arm.run({b.arm.planMove("approach", above, 0.10).value()}));
+  while (b.arm.busy() && b.arm.time() < 20) b.arm.tick();
+  const Twist down{Eigen::Vector3d(0, 0, -0.05), Eigen::Vector3d::Zero()};
+  bool blocked = false;
+  for (int k = 0; k < 300; ++k) {
+    b.arm.commandTwist(down, TwistFrame::World);
+    b.arm.tick();
+    blocked = blocked || b.arm.lastLimit().find("jog blocked") != std::string::npos;
+  }
+  ASSERT_TRUE(blocked) << "the table holds the jog back: " << b.arm.lastLimit();
+  // the keys released: after a second the arm rests on the table without pressing on it
+  for (int k = 0; k < 100; ++k) {
+    b.arm.commandTwist(Twist{}, TwistFrame::World);
+    b.arm.tick();
+  }
+  double after = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    b.arm.commandTwist(Twist{}, TwistFrame::World);
+    b.arm.tick();
+    after = std::max(after, b.arm.traceRow().wrench.force.norm());
+  }
+  EXPECT_LT(after, 2.0) << "released, the arm no longer pushes on the table (largest wrist force, N)";
+  EXPECT_LT((b.arm.referencePose().translation() - b.arm.tipPose().translation()).norm(), 0.002) << "it holds where the tip is";
+  // pushed down again until blocked, then jogged sideways: the sideways jog runs at its speed
+  for (int k = 0; k < 300; ++k) {
+    b.arm.commandTwist(down, TwistFrame::World);
+    b.arm.tick();
+  }
+  ASSERT_NE(b.arm.lastLimit().find("jog blocked"), std::string::npos) << b.arm.lastLimit();
+  const Twist up{Eigen::Vector3d(0, 0, 0.05), Eigen::Vector3d::Zero()};
+  for (int k = 0; k < 100; ++k) {
+    b.arm.commandTwist(up, TwistFrame::World);
+    b.arm.tick();
+  }
+  const Eigen::Vector3d p0 = b.arm.tipPose().translation();
+  for (int k = 0; k < 50; ++k) {
+    b.arm.commandTwist(up, TwistFrame::World);
+    b.arm.tick();
+  }
+  EXPECT_NEAR((b.arm.tipPose().translation() - p0).z() / 0.5, 0.05, 0.005) << "the jog back up at its speed; " << b.arm.lastLimit();
+}
+
 TEST(Motion, JoggingIntoAJointLimitSlowsAndStopsThere) {
   // Joint 3 0.15 rad from its lower limit; jog the tip with the twist that turns joint 3 alone
   // towards that limit (J e3, in the world frame).

@@ -155,6 +155,7 @@ class ArmController {
   Twist jog_;
   TwistFrame jog_frame_ = TwistFrame::World;
   Twist jog_ff_;               // jog twist being executed (world), ramped within the acceleration limits
+  bool jog_held_back_ = false; // the last tick's jog reference was over half of max_tracking_error ahead of the tip
   Twist last_cmd_;             // last commanded world twist (for the acceleration limit)
   double t_ = 0.0;
   Eigen::Isometry3d hold_pose_ = Eigen::Isometry3d::Identity();  // held when nothing runs

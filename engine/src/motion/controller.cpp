@@ -198,6 +198,19 @@ Status ArmController::run(std::vector<motion::Motion> motions) {
 }
 
 void ArmController::commandTwist(const Twist& twist, TwistFrame frame) {
+  // A jog that was held back (a contact, a joint limit) left its reference ahead of the tip, in
+  // the direction it pushed: a new jog (other keys, or none) starts from where the tip is, backed
+  // off kBackOff against that direction (clear of what held it, rather than resting on it), so
+  // that neither a jog back out nor holding still goes on pushing that way.
+  if (jog_held_back_ && (twist.v != jog_.v || twist.w != jog_.w || frame != jog_frame_)) {
+    constexpr double kBackOff = 0.001;  // m
+    const Eigen::Isometry3d T = tipPose();
+    const Eigen::Vector3d lag = hold_pose_.translation() - T.translation();
+    hold_pose_ = T;
+    if (lag.norm() > 0.0) hold_pose_.translation() -= lag.normalized() * std::min(kBackOff, lag.norm());
+    jog_ff_ = Twist{};
+    jog_held_back_ = false;
+  }
   jog_ = twist;
   jog_frame_ = frame;
 }
@@ -320,6 +333,7 @@ void ArmController::tick() {
   bool jog_blocked = false;
   const bool jogging = !running && (jog_.v.squaredNorm() + jog_.w.squaredNorm() > 0.0 ||
                                     jog_ff_.v.squaredNorm() + jog_ff_.w.squaredNorm() > 0.0);
+  if (!jogging) jog_held_back_ = false;
   if (jogging) {
     // Jogging steers a reference pose that moves with the jog twist (ramped within the
     // acceleration limits), with the same feedback as motions: a linear jog does not turn the
@@ -338,6 +352,7 @@ void ArmController::tick() {
     // tip, so the push stays bounded instead of growing with the jog's duration.
     const Eigen::Vector3d lag = hold_pose_.translation() - T.translation();
     jog_blocked = lag.norm() > def_.max_tracking_error;
+    jog_held_back_ = lag.norm() > 0.5 * def_.max_tracking_error;
     if (jog_blocked) {
       hold_pose_.translation() = T.translation() + lag * (def_.max_tracking_error / lag.norm());
       jog_ff_ = Twist{};
