@@ -52,7 +52,10 @@ TEST(Pace, RegroupingTimeTakenOutRaisesTheMaximum) {
   // with the regroup's time cut out the bites after it come 9 s after the last before it.
   MealStats m = mealWithBites({20, 32, 44, 56, 130, 142, 154, 166});
   m.first_eat_t = 10.0;
-  m.regrouping = {{60, 125}};
+  m.regrouping.stepStarted(60, "go_back");
+  m.regrouping.stepStarted(70, "to_bottom");
+  m.regrouping.stepStarted(90, "regroup");
+  m.regrouping.stepStarted(125, "to_plate");
   m.t = 200.0;
   const Pace p = m.pace();
   EXPECT_EQ(p.max.count, 4);
@@ -68,7 +71,7 @@ TEST(Pace, RegroupingTimeTakenOutRaisesTheMaximum) {
 TEST(Pace, AnOpenRegroupingEndsNowAndTheStartFallsBackToTheFirstKey) {
   MealStats m = mealWithBites({30, 40});
   m.first_key_t = 5.0;  // no Eat press: a manual-control meal
-  m.regrouping_since = 50.0;
+  m.regrouping.stepStarted(50, "to_bottom");
   m.t = 80.0;
   m.finish_t = 45.0;
   const Pace p = m.pace();
@@ -83,6 +86,30 @@ TEST(Pace, AnOpenRegroupingEndsNowAndTheStartFallsBackToTheFirstKey) {
   EXPECT_EQ(none.mean_per_min, 0.0);
   EXPECT_LT(none.finish, 0.0);
   EXPECT_LT(none.max.start, 0.0);
+}
+
+TEST(Pace, AGoBackAloneIsNotRegrouping) {
+  // An empty scoop retried (Gather once: go_back, then Eat) is not regrouping; go_back, to_bottom
+  // and regroup with the waits between them are, up to the next other step; steps that start
+  // at one time leave no span.
+  RegroupingClock c;
+  c.stepStarted(10, "to_plate");
+  c.stepStarted(20, "go_back");
+  c.stepStarted(25, "to_plate");  // retried
+  c.stepStarted(40, "go_back");
+  c.stepStarted(44, "to_bottom");
+  c.stepStarted(52, "regroup");
+  c.stepStarted(80, "to_plate");
+  c.stepStarted(90, "go_back");
+  c.stepStarted(90, "to_plate");
+  c.stepStarted(100, "to_bottom");  // open at the end
+  const std::vector<TimeSpan> s = c.spans(130);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_DOUBLE_EQ(s[0].start, 40.0);
+  EXPECT_DOUBLE_EQ(s[0].end, 80.0);
+  EXPECT_DOUBLE_EQ(s[1].start, 100.0);
+  EXPECT_DOUBLE_EQ(s[1].end, 130.0);
+  EXPECT_TRUE(RegroupingClock{}.spans(10).empty());
 }
 
 }  // namespace

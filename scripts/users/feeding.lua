@@ -140,7 +140,9 @@ function feeding.run(opts)
 
   while true do
     local f = food()
-    if f.on_plate <= 0.10 * f.initial and state() ~= "scooped" then
+    -- done as the report counts it (report.md § Pace: at most 10 % of the food neither delivered
+    -- nor spilled), so that the meal the user ends has a time to finish
+    if f.initial - f.delivered - f.spilled <= 0.10 * f.initial and state() ~= "scooped" then
       log("user: the plate is done")
       break
     end

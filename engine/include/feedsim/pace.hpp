@@ -3,6 +3,7 @@
 // time to finish the plate. Pure functions over times in seconds of simulated time.
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace feedsim {
@@ -29,6 +30,23 @@ WindowMax maxInWindow(const std::vector<double>& times, double window_s);
 // start.
 std::vector<double> cutOut(const std::vector<double>& times, const std::vector<TimeSpan>& cut);
 
+// The regrouping time of a meal from its steps as they start: a span opens at the start of a
+// go_back, to_bottom or regroup step (the Gather steps) and closes at the start of the next
+// other step, the waits between the Gather presses included; a span with a go_back alone (an
+// empty scoop retried: no to_bottom or regroup in it) is not regrouping.
+class RegroupingClock {
+ public:
+  // Step `step` (a sequencer step's name) started at t (s, non-decreasing).
+  void stepStarted(double t, const std::string& step);
+  // The spans up to `now` (s), the one still open closed there.
+  std::vector<TimeSpan> spans(double now) const;
+
+ private:
+  std::vector<TimeSpan> closed_;
+  double since_ = -1.0;   // the open span's start (s); -1 = none
+  bool gathers_ = false;  // the open span has a to_bottom or regroup step
+};
+
 // The pace of one meal (docs/report.md, `pace`). Times in s of simulated time; -1 = none.
 struct Pace {
   double start = -1.0;                 // the meal's start: the first Eat press, else the first key press
@@ -36,7 +54,7 @@ struct Pace {
   std::vector<int> bite_particles;     // particles delivered by each bite
   double mean_per_min = 0.0;           // bites per minute from `start` to the last bite (0 without either)
   WindowMax max;                       // most bites in any 60 s window
-  std::vector<TimeSpan> regrouping;    // the Gather steps' time (go_back, to_bottom, regroup and the waits between them)
+  std::vector<TimeSpan> regrouping;    // the regrouping time (RegroupingClock)
   double regrouping_s = 0.0;           // their total (s)
   WindowMax max_excluding_regrouping;  // the same on the timeline with `regrouping` cut out; start in uncut time
   double mean_excluding_regrouping = 0.0;  // mean_per_min on that timeline

@@ -111,10 +111,7 @@ struct MealStats {
   std::vector<Bite> bites;            // one per scoop started
   std::vector<MouthBite> mouth_bites; // one per delivery at the mouth (the paper's bites)
   std::vector<RegroupShare> regroups; // one per regroup step that ended, stopped or was interrupted
-  // The Gather steps' time: from the start of a go_back, to_bottom or regroup step to the start of
-  // the next other step (or now), the waits between the Gather presses included.
-  std::vector<TimeSpan> regrouping;
-  double regrouping_since = -1.0;     // the start of a span still open (s); -1 = none
+  RegroupingClock regrouping;         // the regrouping time, from the steps' starts (pace.hpp)
   double first_eat_t = -1.0;          // first Eat press (s); -1 = none yet
   double first_key_t = -1.0;          // first press of any key (s); -1 = none yet
   double last_delivery_t = -1.0;      // last delivery (s); -1 = none yet

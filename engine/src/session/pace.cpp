@@ -33,4 +33,22 @@ std::vector<double> cutOut(const std::vector<double>& times, const std::vector<T
   return out;
 }
 
+void RegroupingClock::stepStarted(double t, const std::string& step) {
+  const bool regroups = step == "to_bottom" || step.rfind("regroup", 0) == 0;
+  if (regroups || step == "go_back") {
+    if (since_ < 0.0) since_ = t;
+    gathers_ = gathers_ || regroups;
+    return;
+  }
+  if (since_ >= 0.0 && gathers_ && t > since_) closed_.push_back({since_, t});
+  since_ = -1.0;
+  gathers_ = false;
+}
+
+std::vector<TimeSpan> RegroupingClock::spans(double now) const {
+  std::vector<TimeSpan> out = closed_;
+  if (since_ >= 0.0 && gathers_ && now > since_) out.push_back({since_, now});
+  return out;
+}
+
 }  // namespace feedsim

@@ -41,8 +41,7 @@ Pace MealStats::pace() const {
   if (p.start >= 0.0 && !p.bite_times.empty() && p.bite_times.back() > p.start)
     p.mean_per_min = static_cast<double>(p.bite_times.size()) / ((p.bite_times.back() - p.start) / 60.0);
   p.max = maxInWindow(p.bite_times, kPaceWindowS);
-  p.regrouping = regrouping;
-  if (regrouping_since >= 0.0 && t > regrouping_since) p.regrouping.push_back({regrouping_since, t});
+  p.regrouping = regrouping.spans(t);
   for (const TimeSpan& s : p.regrouping) p.regrouping_s += s.end - s.start;
   const std::vector<double> cut = cutOut(p.bite_times, p.regrouping);
   const double cut_start = p.start >= 0.0 ? cutOut({p.start}, p.regrouping).front() : -1.0;
@@ -169,14 +168,7 @@ struct Session::Impl final : lua::FeedingHost {
   void countMeal(const std::string& kind, const std::string& detail) {
     const double t = controller->time();
     if (kind == "start" && detail == "scoop") meal.bites.push_back({t, 0});
-    if (kind == "start") {
-      const bool gather = detail == "go_back" || detail == "to_bottom" || detail.rfind("regroup", 0) == 0;
-      if (gather && meal.regrouping_since < 0.0) meal.regrouping_since = t;
-      if (!gather && meal.regrouping_since >= 0.0) {
-        if (t > meal.regrouping_since) meal.regrouping.push_back({meal.regrouping_since, t});
-        meal.regrouping_since = -1.0;
-      }
-    }
+    if (kind == "start") meal.regrouping.stepStarted(t, detail);
     if (!food) return;
     if (kind == "start" && detail == "regroup") {
       regrouping = RegroupShare{t, t, food->centralShare(*world), 0.0};
