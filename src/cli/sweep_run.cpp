@@ -51,6 +51,7 @@ std::vector<PlannedRun> planRuns(const SweepSpec& spec, const std::vector<SweepC
       for (const SceneSetting& s : runSettings(spec, c)) r.job.argv.insert(r.job.argv.end(), {"--set", formatSceneSetting(s)});
       r.job.argv.insert(r.job.argv.end(), {"--report", r.report, "--quiet"});
       r.job.log = (runs / (c.id + "-s" + std::to_string(seed) + ".log")).string();
+      r.finished = finishedRun(r);
       out.push_back(std::move(r));
     }
   return out;
@@ -71,7 +72,7 @@ Result<SweepOutcome> runPlanned(const std::vector<PlannedRun>& planned, const fs
   std::vector<std::string> reports;
   for (const PlannedRun& r : planned) {
     reports.push_back(r.report);
-    if (!finishedRun(r)) todo.push_back(r.job);
+    if (!r.finished) todo.push_back(r.job);
   }
   out.todo = todo.size();
   const bool progress = options.progress;

@@ -21,12 +21,14 @@ struct PlannedRun {
   std::uint64_t seed;
   std::string report;
   Job job;
+  bool finished = false;  // its report is there, from a finished run of this seed (finishedRun)
 };
 
-// The runs of `configs` at each of the spec's seeds, their reports in `runs` (a folder).
+// The runs of `configs` at each of the spec's seeds, their reports in `runs` (a folder), each
+// marked finished when its report says so (read once here, not again by runPlanned).
 std::vector<PlannedRun> planRuns(const SweepSpec& spec, const std::vector<SweepConfig>& configs, const std::filesystem::path& runs);
 
-// A report that a finished run of this seed wrote (not interrupted, readable).
+// A report that a finished run of this seed wrote (not interrupted, readable) is at r.report.
 bool finishedRun(const PlannedRun& r);
 
 // "FIELD = VALUE, ..." of a configuration ("(no fields)" for none).

@@ -132,7 +132,7 @@ int cmdSweep(int argc, const char* const* argv, int first) {
   run_options.jobs = jobs;
   run_options.progress = progressWanted(args);
   size_t done_before = 0;
-  for (const PlannedRun& r : planned) done_before += finishedRun(r) ? 1 : 0;
+  for (const PlannedRun& r : planned) done_before += r.finished ? 1 : 0;
   if (!quiet)
     std::printf("feedsim sweep: %zu configurations x %zu seeds = %zu runs (%zu done before), %d at once, in %s\n", configs.size(),
                 spec->seeds.size(), planned.size(), done_before, jobs, dir.c_str());
