@@ -26,18 +26,23 @@ local function jog_axes(r, sc)
   return { cross(t.up, t.forward), t.up, t.forward }
 end
 
--- Sets the keys of one group ("x","y","z" or "rx","ry","rz"): want[i] in {-1, 0, 1}.
-local function set_keys(names, want)
+-- Sets the jog keys of one group (names "x","y","z" or "rx","ry","rz") to want[i] in {-1, 0, 1}:
+-- jog+NAME held for 1, jog-NAME for -1, both up for 0. `down(key)` says whether a key is down
+-- (default is_down, which sees a press at the next tick) and `press(key, down)` holds or releases
+-- it (default hold / release).
+function user.set_keys(names, want, down, press)
+  down = down or is_down
   for i, n in ipairs(names) do
     for _, sign in ipairs({ 1, -1 }) do
       local key = (sign > 0 and "jog+" or "jog-") .. n
       local should = want[i] == sign
-      if should ~= is_down(key) then
-        if should then hold(key) else release(key) end
+      if should ~= down(key) then
+        if press then press(key, should) elseif should then hold(key) else release(key) end
       end
     end
   end
 end
+local set_keys = user.set_keys
 
 local function release_all()
   set_keys(LINEAR, { 0, 0, 0 })

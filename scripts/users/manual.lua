@@ -81,13 +81,7 @@ function manual.run(opts)
   end
 
   local function set_keys(names, want)
-    for i, n in ipairs(names) do
-      for _, sign in ipairs({ 1, -1 }) do
-        local k = (sign > 0 and "jog+" or "jog-") .. n
-        local should = want[i] == sign
-        if should ~= (pressed[k] == true) then key(k, should) end
-      end
-    end
+    user.set_keys(names, want, function(k) return pressed[k] == true end, key)
   end
   local function release_all()
     set_keys(LINEAR, { 0, 0, 0 })
