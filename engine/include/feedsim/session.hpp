@@ -119,8 +119,6 @@ struct MealStats {
   double t = 0.0;                     // simulated time of the last tick (s)
   MealSeries series;
   int successfulBites() const;        // bites that delivered at least one particle
-  // Bites at the mouth per minute from the meal's start to the last of them (Pace::mean_per_min).
-  double bitesPerMinute() const;
   // The pace so far (feedsim/pace.hpp), an open regrouping span closed at `t`.
   Pace pace() const;
 };

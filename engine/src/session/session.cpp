@@ -29,8 +29,6 @@ int MealStats::successfulBites() const {
   return n;
 }
 
-double MealStats::bitesPerMinute() const { return pace().mean_per_min; }
-
 Pace MealStats::pace() const {
   Pace p;
   p.start = first_eat_t >= 0.0 ? first_eat_t : first_key_t;
