@@ -150,6 +150,18 @@ TEST(UrdfLimits, AMeshFaceOnAMissingVertexIsRefusedBeforeAssimpPostProcessing) {
             "r.urdf:2: <link name=\"a\">: mesh 'bad.ply': " + dir + "/bad.ply: face 0 uses vertex 7 of 3");
 }
 
+TEST(UrdfLimits, AMeshFaceOfNoVerticesIsRefusedNotAnAbortInAssimp) {
+  const std::string dir = test::tempDir();
+  // assimp's PLY reader made a face of no vertices of "0 1 0" and marked the mesh as polygons;
+  // its triangulation then aborted the process (found by fuzz_urdf in CI; tests/fuzz/regressions/urdf/)
+  test::writeFile(dir + "/empty.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+                  "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                  "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(errorOf(meshLink("empty.ply"), dir), "r.urdf:2: <link name=\"a\">: mesh 'empty.ply': " + dir +
+                                                      "/empty.ply: malformed mesh: Validation failed: aiMesh::mFaces[0].mNumIndices is 0");
+}
+
 TEST(UrdfLimits, AnOffFaceOnAMissingVertexIsRefusedNotClamped) {
   const std::string dir = test::tempDir();
   test::writeFile(dir + "/bad.off", "OFF\n# a comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n");

@@ -94,6 +94,22 @@ Status checkRaw(const aiScene& scene, const std::string& path) {
   return std::nullopt;
 }
 
+// assimp's triangulation asserts (aborts) when a mesh says it has polygons and has none, which
+// some readers leave behind (a PLY face of no vertices): each mesh's primitive types are set
+// from its faces, after assimp's own validation, before any post-processing step reads them.
+void markPrimitiveTypes(const aiScene& scene) {
+  for (unsigned k = 0; k < scene.mNumMeshes; ++k) {
+    aiMesh& m = *scene.mMeshes[k];  // the importer owns it; its meshes are writable through the scene
+    unsigned types = 0;
+    for (unsigned f = 0; f < m.mNumFaces; ++f) {
+      const unsigned n = m.mFaces[f].mNumIndices;
+      types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE
+                                                                                      : aiPrimitiveType_POLYGON;
+    }
+    m.mPrimitiveTypes = types;
+  }
+}
+
 // assimp's OFF reader clamps a face index past the last vertex to the last vertex: an OFF file's
 // faces are checked in its text first (header "OFF", counts, vertex lines, then "K i1 .. iK").
 Status checkOffIndices(const std::string& path) {
@@ -207,6 +223,10 @@ Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) 
   if (!scene || !scene->mRootNode)
     return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
   if (Status s = checkRaw(*scene, path)) return *s;
+  scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
+  if (!scene || !scene->mRootNode)
+    return fail(path, std::string("malformed mesh: ") + importer.GetErrorString());
+  markPrimitiveTypes(*scene);
   scene = importer.ApplyPostProcessing(flags);
   if (!scene || !scene->mRootNode)
     return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
