@@ -204,6 +204,24 @@ TEST(ViewerCore, SyntheticKeysRecordAndReplayToTheSameTrace) {
   EXPECT_FALSE(test::readFile(dir + "/view.csv").empty());
 }
 
+// A played key log's "# set:" lines are confined as `feedsim replay` confines them (keyLogSettings).
+TEST(ViewerCore, APlayedKeyLogsProfileStaysInItsFolderWithoutAllowIo) {
+  const std::string dir = test::tempDir();
+  auto log = parseKeys("# feedsim keys\n# set: user.profile = \"/etc/passwd\"\n0.1 eat down\n", dir + "/k.keys");
+  ASSERT_TRUE(log) << log.error().message;
+  viewer::LiveOptions o;
+  o.playback = log.value();
+  o.playback_source = dir + "/k.keys";
+  auto refused = viewer::LiveSession::start(o);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find(dir + "/k.keys:2: # set: user.profile '/etc/passwd': must be a relative path"),
+            std::string::npos) << refused.error().message;
+  o.allow_io = true;  // trusted: the file is read (and is no profile)
+  auto read = viewer::LiveSession::start(o);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message.find("must be a relative path"), std::string::npos) << read.error().message;
+}
+
 // `feedsim view` without a file: the default meal's scene and settings, its food on the plate.
 TEST(ViewerDefault, NoFileOpensTheDefaultMealWithItsFood) {
   auto meal = viewer::defaultMeal();

@@ -105,5 +105,9 @@ RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOpti
 // data folder); "" without the header. Without allow_io it must be a relative path without '..'
 // that stays in one of those folders: "k.keys:2: # scene: '/x.lua': must be a relative path ...".
 Result<std::string> keyLogScene(const KeyLog& log, const std::string& source, bool allow_io);
+// A key log's "# set:" headers, parsed. Without allow_io a file they name stays confined: a
+// scene's file field as in a scene, a user.profile (read unless the log has "# profile:") in the
+// log's folder. Errors name the line: "k.keys:3: # set: user.profile '/x': must be a relative path ...".
+Result<std::vector<SceneSetting>> keyLogSettings(const KeyLog& log, const std::string& source, bool allow_io);
 
 }  // namespace feedsim

@@ -375,6 +375,29 @@ Result<std::string> keyLogScene(const KeyLog& log, const std::string& source, bo
   return path;
 }
 
+Result<std::vector<SceneSetting>> keyLogSettings(const KeyLog& log, const std::string& source, bool allow_io) {
+  const std::string dir = fs::path(source).parent_path().string();
+  const std::string folder = dir.empty() ? "." : dir;
+  std::vector<SceneSetting> out;
+  for (std::size_t i = 0; i < log.settings.size(); ++i) {
+    auto s = parseSceneSetting(log.settings[i]);
+    Status bad = !s ? Status(s.error()) : std::nullopt;
+    const auto* path = s ? std::get_if<std::string>(&s->value) : nullptr;
+    if (!bad && !allow_io && path && !path->empty()) {
+      if (isScenePathField(s->field)) bad = checkConfinedPath(*path, "# set: " + s->field);
+      // without a "# profile:" header the profile file is read: it stays in the log's folder
+      else if (s->field == "user.profile" && !log.profile)
+        bad = checkConfinedPath(*path, "# set: user.profile", (fs::path(folder) / *path).string(), {folder});
+    }
+    if (bad) {
+      const int line = i < log.setting_lines.size() ? log.setting_lines[i] : 0;
+      return Error{source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + bad->message};
+    }
+    out.push_back(s.value());
+  }
+  return out;
+}
+
 RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOptions& options) {
   Runner r;
   r.options = options;
@@ -388,20 +411,12 @@ RunResult replayKeys(const KeyLog& log, const std::string& source, const RunOpti
     }
     r.scene_path = scene.value();
   }
-  for (std::size_t i = 0; i < log.settings.size(); ++i) {
-    auto s = parseSceneSetting(log.settings[i]);
-    // without a "# profile:" header the replay reads the profile file: it must stay confined (so must
-    // the scene's files it names)
-    const bool read = !(log.profile && s && s->field == "user.profile");
-    Status bad = !s ? Status(s.error()) : read ? r.confinedSetting(s.value(), "# set:") : std::nullopt;
-    if (bad) {
-      const int line = i < log.setting_lines.size() ? log.setting_lines[i] : 0;
-      r.result.errors.push_back(line > 0 ? source + ":" + std::to_string(line) + ": " + bad->message
-                                         : source + ": " + bad->message);
-      return r.finish();
-    }
-    r.settings.push_back(s.value());
+  auto settings = keyLogSettings(log, source, options.allow_io);
+  if (!settings) {
+    r.result.errors.push_back(settings.error().message);
+    return r.finish();
   }
+  r.settings = std::move(settings.value());
   RunOptions opts = options;
   if (!opts.seed && log.seed) opts.seed = log.seed;
   opts.write_profile = false;  // a replay never changes the user's files

@@ -29,12 +29,9 @@ Result<std::unique_ptr<LiveSession>> LiveSession::start(const LiveOptions& o) {
   std::optional<std::uint64_t> seed = o.seed;
   if (o.playback) {
     const KeyLog& log = *o.playback;
-    for (std::size_t i = 0; i < log.settings.size(); ++i) {
-      auto s = parseSceneSetting(log.settings[i]);
-      const int line = i < log.setting_lines.size() ? log.setting_lines[i] : 0;
-      if (!s) return Error{o.playback_source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + s.error().message};
-      settings.push_back(s.value());
-    }
+    auto from_log = keyLogSettings(log, o.playback_source, o.allow_io);
+    if (!from_log) return from_log.error();
+    settings = std::move(from_log.value());
     if (!seed) seed = log.seed;
     if (log.profile) {
       std::string text;
