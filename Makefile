@@ -56,29 +56,29 @@ asan: setup
 # where fuzz_regressions_test replays it (docs/reliability.md).
 FUZZ_TIME ?= 600
 FUZZ_TARGETS ?= urdf scene keys lua
-# FUZZ_FIXED=1 (fuzz-smoke): each target tries a fixed number of inputs (~60 s' worth) from the
-# fixed seed 1 and the seed corpus alone (new inputs in build-fuzz/smoke/TARGET/, emptied first):
-# the same inputs on every machine, so that CI does not fail at random (FUZZ_TIME stays a cap).
+# Each target first runs every input of its seed corpus and regressions, then explores.
+# FUZZ_SMOKE=1 (fuzz-smoke): from seed 1 and the repository's inputs alone (new ones go to
+# build-fuzz/smoke/TARGET/, emptied first), as on a fresh clone.
 fuzz:
 	@tools/setup.sh --fuzz
 	@test -f build-fuzz/CMakeCache.txt || cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DFEEDSIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	@cmake --build build-fuzz -j $(JOBS)
 	@for t in $(FUZZ_TARGETS); do \
 	  out=build-fuzz/corpus/$$t; \
-	  case $$t in urdf) seeds=assets/jaco runs=20000;; scene) seeds=assets/scenes runs=50000;; \
-	    lua) seeds="scripts/scenarios scripts/feeding" runs=100000;; *) seeds= runs=300000;; esac; \
-	  $(if $(FUZZ_FIXED),out=build-fuzz/smoke/$$t; rm -rf $$out; echo "fuzz_$$t: $$runs inputs from seed 1";,echo "fuzz_$$t: $(FUZZ_TIME) s";) \
+	  case $$t in urdf) seeds=assets/jaco;; scene) seeds=assets/scenes;; lua) seeds="scripts/scenarios scripts/feeding";; *) seeds=;; esac; \
+	  $(if $(FUZZ_SMOKE),out=build-fuzz/smoke/$$t; rm -rf $$out;) \
+	  echo "fuzz_$$t: $(FUZZ_TIME) s"; \
 	  mkdir -p $$out; \
-	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan.supp build-fuzz/bin/fuzz_$$t -max_total_time=$(FUZZ_TIME) $(if $(FUZZ_FIXED),-seed=1 -runs=$$runs) -timeout=10 -max_len=65536 -rss_limit_mb=2048 \
-	    -artifact_prefix=build-fuzz/crash-$$t- $$out tests/fuzz/corpus/$$t $$seeds \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan.supp build-fuzz/bin/fuzz_$$t -max_total_time=$(FUZZ_TIME) $(if $(FUZZ_SMOKE),-seed=1) -timeout=10 -max_len=65536 -rss_limit_mb=2048 \
+	    -artifact_prefix=build-fuzz/crash-$$t- $$out tests/fuzz/corpus/$$t tests/fuzz/regressions/$$t $$seeds \
 	    2>build-fuzz/fuzz_$$t.log || \
 	    { tail -40 build-fuzz/fuzz_$$t.log; exit 1; }; \
 	  grep -E "^(#[0-9]+|Done)" build-fuzz/fuzz_$$t.log | tail -1; \
 	done
 
-# Each fuzz target for a fixed ~60 s of inputs from seed 1 (.ci/run runs it after `make test`).
+# Each fuzz target's corpus and regressions replayed, then 60 s of fuzzing (.ci/run runs it after `make test`).
 fuzz-smoke:
-	@$(MAKE) --no-print-directory fuzz FUZZ_TIME=300 FUZZ_FIXED=1
+	@$(MAKE) --no-print-directory fuzz FUZZ_TIME=60 FUZZ_SMOKE=1
 
 # Regenerate the generated assets (URDF, meshes, plates) into assets/.
 assets: build
