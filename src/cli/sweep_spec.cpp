@@ -82,12 +82,11 @@ struct SpecReader {
     if (Status e = checkConfinedPath(text, key, resolved, {dir.empty() ? "." : dir.string(), dataDir()})) return fail(file, e->message);
     return std::nullopt;
   }
-  // A setting's value that names a file (a scene's file or the profile): relative, without '..'.
+  // A setting's value that names a file (a scene's file or the profile): relative, without '..'
+  // (a profile also below the spec's folder).
   Status confinedValue(const std::string& field, const std::string& key, const SceneSetting::Value& v) const {
-    const auto* text = std::get_if<std::string>(&v);
-    if (allow_io || !text || (!isScenePathField(field) && field != "user.profile")) return std::nullopt;
-    if (text->empty() && field == "user.profile") return std::nullopt;  // no profile
-    if (Status e = checkConfinedPath(*text, key)) return fail(file, e->message);
+    if (allow_io) return std::nullopt;
+    if (Status e = checkConfinedSetting(field, v, key, fs::path(file).parent_path().string())) return fail(file, e->message);
     return std::nullopt;
   }
 

@@ -185,6 +185,11 @@ Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneS
 // The fields of a scene that name files (arm.urdf, arm.package_paths and its elements, plate.mesh,
 // head.mesh): what a scene setting from a scenario or a key log may only set to a confined path.
 bool isScenePathField(const std::string& field);
+// A setting from a file we did not write (a scenario's set_scene, a key log's "# set:", a sweep
+// spec's values), usable without --allow-io: a scene file field as checkConfinedPath(PATH, what),
+// a user.profile also below `folder` (the one it is read from; "" = "."). Other fields: no check.
+Status checkConfinedSetting(const std::string& field, const SceneSetting::Value& value, const std::string& what,
+                            const std::string& folder);
 
 // The project's default scene, assets/scenes/default.lua.
 std::string defaultScenePath();

@@ -132,6 +132,16 @@ bool isScenePathField(const std::string& field) {
   return field == "arm.urdf" || field == "plate.mesh" || field == "head.mesh" || field.rfind("arm.package_paths", 0) == 0;
 }
 
+Status checkConfinedSetting(const std::string& field, const SceneSetting::Value& value, const std::string& what,
+                            const std::string& folder) {
+  const auto* path = std::get_if<std::string>(&value);
+  if (!path || path->empty()) return std::nullopt;
+  if (isScenePathField(field)) return checkConfinedPath(*path, what);
+  if (field != "user.profile") return std::nullopt;
+  const std::string dir = folder.empty() ? "." : folder;
+  return checkConfinedPath(*path, what, (fs::path(dir) / *path).string(), {dir});
+}
+
 namespace {
 
 // The files the scene names, confined to def.confine_to unless a trusted setting named them.

@@ -53,11 +53,8 @@ struct Runner final : lua::ScenarioHost {
   // A user.profile or a file of the scene (arm.urdf, head.mesh, ...) set by a file we did not
   // write: confined unless --allow-io (the scene's files stay in its or the data folder: loadScene).
   Status confinedSetting(const SceneSetting& s, const std::string& what) const {
-    const auto* path = std::get_if<std::string>(&s.value);
-    if (options.allow_io || !path || path->empty()) return std::nullopt;
-    if (isScenePathField(s.field)) return checkConfinedPath(*path, what + " " + s.field);
-    if (s.field != "user.profile") return std::nullopt;
-    return checkConfinedPath(*path, what + " user.profile", (fs::path(folder()) / *path).string(), {folder()});
+    if (options.allow_io) return std::nullopt;
+    return checkConfinedSetting(s.field, s.value, what + " " + s.field, folder());
   }
   // The scene file with `with` applied, its files confined unless --allow-io (the --set ones are the user's own).
   Result<SceneDef> loadScene(const std::vector<SceneSetting>& with) const {
@@ -376,19 +373,14 @@ Result<std::string> keyLogScene(const KeyLog& log, const std::string& source, bo
 }
 
 Result<std::vector<SceneSetting>> keyLogSettings(const KeyLog& log, const std::string& source, bool allow_io) {
-  const std::string dir = fs::path(source).parent_path().string();
-  const std::string folder = dir.empty() ? "." : dir;
+  const std::string folder = fs::path(source).parent_path().string();
   std::vector<SceneSetting> out;
   for (std::size_t i = 0; i < log.settings.size(); ++i) {
     auto s = parseSceneSetting(log.settings[i]);
     Status bad = !s ? Status(s.error()) : std::nullopt;
-    const auto* path = s ? std::get_if<std::string>(&s->value) : nullptr;
-    if (!bad && !allow_io && path && !path->empty()) {
-      if (isScenePathField(s->field)) bad = checkConfinedPath(*path, "# set: " + s->field);
-      // without a "# profile:" header the profile file is read: it stays in the log's folder
-      else if (s->field == "user.profile" && !log.profile)
-        bad = checkConfinedPath(*path, "# set: user.profile", (fs::path(folder) / *path).string(), {folder});
-    }
+    // with a "# profile:" header the profile file is not read
+    if (!bad && !allow_io && !(log.profile && s->field == "user.profile"))
+      bad = checkConfinedSetting(s->field, s->value, "# set: " + s->field, folder);
     if (bad) {
       const int line = i < log.setting_lines.size() ? log.setting_lines[i] : 0;
       return Error{source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + bad->message};
