@@ -86,7 +86,10 @@ TEST(SweepSpec, ItsFilesStayInsideTheAllowedFoldersWithoutAllowIo) {
        "spec.lua: grid.arm.urdf[2] '../x.urdf': must be a relative path"},
       {"return { scenario = 'tests/sweeps/tiny.lua', random = { n = 1, fields = { ['head.mesh'] = { values = { '/etc/passwd' } } } } }\n",
        "spec.lua: random.fields.head.mesh.values[1] '/etc/passwd': must be a relative path"},
+      {"return { scenario = 'tests/sweeps/tiny.lua', set = { ['user.profile'] = 'elsewhere/p.profile' } }\n",
+       "spec.lua: set.user.profile 'elsewhere/p.profile': leads outside its folder"},
   };
+  fs::create_directory_symlink(test::tempDir(), dir + "/elsewhere");
   for (const auto& c : cases) {
     const auto r = sweep(c.text);
     EXPECT_EQ(r.exit_code, 1) << c.text;
