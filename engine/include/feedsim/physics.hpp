@@ -26,6 +26,7 @@ struct PhysicsDef {
   int max_hull_vertices = 64;                // convex hulls of meshes are simplified to this
   int solver_iterations = 10;                // constraint solver iterations per step
   bool gravity_compensation = true;          // robots' joints get gravity-cancelling torques, as on the real arm
+  int contact_pool_size = 4096;              // contact manifolds (and pair algorithms) Bullet keeps in one block; more are allocated one by one
   double sensor_period_s = 0.01;             // s: contact forces and wrenches are impulses over this period / the period (contacts.hpp); a step longer than it is its own period
 };
 

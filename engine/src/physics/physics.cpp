@@ -59,11 +59,22 @@ ComFrame comFrame(const Inertial& in) {
   return f;
 }
 
+// Bullet's pools of contact manifolds and collision algorithms, each one block per world: sized
+// for the contacts expected, so that a meal's thousands of particle contacts are not each a heap
+// allocation (beyond a pool, Bullet allocates them one by one, and fragments the heap: the soak,
+// docs/reliability.md §4).
+btDefaultCollisionConstructionInfo poolInfo(const PhysicsDef& d) {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = std::max(d.contact_pool_size, 1);
+  info.m_defaultMaxCollisionAlgorithmPoolSize = std::max(d.contact_pool_size, 1);
+  return info;
+}
+
 }  // namespace
 
 struct PhysicsWorld::Impl {
   PhysicsDef def;
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config{poolInfo(def)};
   btCollisionDispatcher dispatcher{&config};
   // Sweep and prune over ±5 m: btDbvtBroadphase pads its leaves with a fixed 5 cm margin, so
   // millimetre food particles would pair with every particle within ~10 cm (docs/conventions.md §7).

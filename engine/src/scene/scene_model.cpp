@@ -1,5 +1,6 @@
 #include "feedsim/scene_model.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "feedsim/mesh_io.hpp"
@@ -49,9 +50,11 @@ Result<SceneModel> compileScene(const SceneDef& def) {
   return s;
 }
 
-PhysicsDef physicsDef(const SceneDef&) {
+PhysicsDef physicsDef(const SceneDef& def) {
   PhysicsDef p;
   p.sensor_period_s = kControlTick;
+  // a heap of particles touches ~4 neighbours each (the default meal's 1,857: up to ~7,600 pairs)
+  if (def.food.volume_ml > 0.0) p.contact_pool_size = std::max(p.contact_pool_size, 4 * foodParticleCount(def.food) + 1024);
   return p;
 }
 
