@@ -37,6 +37,19 @@ TEST(Scene, DefaultSceneLoadsCompilesAndPopulatesAWorld) {
   EXPECT_TRUE(world.jointPositions(b->robot).isApprox(s->home));
 }
 
+// Bullet pools the contacts the food will make, so that they are not each a heap allocation (the soak).
+TEST(Scene, ContactPoolsAreSizedForTheFood) {
+  auto def = loadSceneFile(defaultScenePath());
+  ASSERT_TRUE(def) << def.error().message;
+  EXPECT_EQ(physicsDef(def.value()).contact_pool_size, 4096) << "no food: Bullet's default";
+  def->food.volume_ml = 350.0;
+  const int n = foodParticleCount(def->food);
+  EXPECT_EQ(n, 1857);
+  EXPECT_EQ(physicsDef(def.value()).contact_pool_size, 4 * n + 1024);
+  def->food.volume_ml = 20.0;  // a little food: still the default
+  EXPECT_EQ(physicsDef(def.value()).contact_pool_size, 4096);
+}
+
 TEST(Scene, DefaultSceneIsSensible) {
   const SceneDef d = loadSceneFile(defaultScenePath()).value();
   // The plate sits on the table: its floor top is the table top plus the plate's thickness.

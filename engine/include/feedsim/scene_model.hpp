@@ -27,7 +27,8 @@ struct SceneModel {
 // arm.home has one value per actuated joint inside the joint limits.
 Result<SceneModel> compileScene(const SceneDef& def);
 
-// The world settings a scene asks for: defaults, with the force sensor's period = the control tick.
+// The world settings a scene asks for: defaults, with the force sensor's period = the control tick
+// and Bullet's contact pools sized for the food (4 per particle + 1024, at least the default 4096).
 PhysicsDef physicsDef(const SceneDef& def);
 // The controller settings a scene asks for: its limits, its physics step, the 10 ms control tick.
 ControllerDef controllerDef(const SceneDef& def);
