@@ -12,8 +12,6 @@
 namespace feedsim {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // The field reached from a SceneDef through the members M...: ref<&SceneDef::user, &UserDef::mode>.
 template <auto... M>
 SceneFieldRef ref(SceneDef& s) {
