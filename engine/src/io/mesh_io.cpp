@@ -94,9 +94,10 @@ Status checkRaw(const aiScene& scene, const std::string& path) {
   return std::nullopt;
 }
 
-// assimp's triangulation asserts (aborts) when a mesh says it has polygons and has none, which
-// some readers leave behind (a PLY face of no vertices): each mesh's primitive types are set
-// from its faces, after assimp's own validation, before any post-processing step reads them.
+// assimp's triangulation asserts (aborts) when a mesh says it has polygons and has none. The
+// case found (a PLY face of no vertices, flagged as a polygon) is refused by assimp's validation
+// before this; validation does not check the converse (a type flagged with no face of it), so
+// each mesh's primitive types are set from its faces before any post-processing step reads them.
 void markPrimitiveTypes(const aiScene& scene) {
   for (unsigned k = 0; k < scene.mNumMeshes; ++k) {
     aiMesh& m = *scene.mMeshes[k];  // the importer owns it; its meshes are writable through the scene
