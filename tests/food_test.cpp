@@ -103,7 +103,7 @@ void run(PhysicsWorld& w, double seconds) {
 
 TEST(FoodPhysics, AFrozenBodyHoldsStillAndThawsToFall) {
   PhysicsWorld w;
-  const int b = w.addDynamicSphere("food/0", particle(), Eigen::Vector3d(0, 0, 1));
+  const BodyId b = w.addDynamicSphere("food/0", particle(), Eigen::Vector3d(0, 0, 1));
   w.freezeBody(b);
   EXPECT_TRUE(w.bodyFrozen(b));
   run(w, 0.2);
@@ -117,9 +117,9 @@ TEST(FoodPhysics, AFrozenBodyHoldsStillAndThawsToFall) {
 TEST(FoodPhysics, CohesionHoldsAParticleUnderAnotherAndWeakCohesionDoesNot) {
   for (const double weights : {6.0, 0.5}) {
     PhysicsWorld w;
-    const int top = w.addDynamicSphere("food/0", particle(weights), Eigen::Vector3d(0, 0, 1));
+    const BodyId top = w.addDynamicSphere("food/0", particle(weights), Eigen::Vector3d(0, 0, 1));
     // Bullet reports sphere-sphere contacts only while they overlap: start 0.05 mm into it
-    const int hanging = w.addDynamicSphere("food/1", particle(weights), Eigen::Vector3d(0, 0, 1 - 0.00595));
+    const BodyId hanging = w.addDynamicSphere("food/1", particle(weights), Eigen::Vector3d(0, 0, 1 - 0.00595));
     w.freezeBody(top);  // a fixed lump of food; the other one touches it from below
     run(w, 0.5);
     const double drop = 1 - 0.00595 - w.bodyPose(hanging).translation().z();

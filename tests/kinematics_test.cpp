@@ -36,7 +36,8 @@ double angleBetween(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
 struct OurArm {
   RobotModel model;
   PhysicsWorld world;
-  int robot = -1, base = -1, ee = -1;
+  RobotId robot;
+  int base = -1, ee = -1;
   OurArm() {
     auto m = loadUrdfFile(test::kOurUrdf);
     if (!m) throw std::runtime_error(m.error().message);
@@ -130,7 +131,7 @@ void expectEigenFkMatchesBullet(const RobotModel& model, int nq_random, std::mt1
   Eigen::Isometry3d T_world_root = Eigen::Isometry3d::Identity();
   T_world_root.translate(Eigen::Vector3d(0.3, -0.2, 0.7));
   T_world_root.rotate(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
-  const int robot = world.addRobot(model, T_world_root).value();
+  const RobotId robot = world.addRobot(model, T_world_root).value();
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   KinematicsData data;
   double worst_p = 0, worst_r = 0;

@@ -1,6 +1,8 @@
 // The Bullet world built from our model: the arm holds its pose (gravity compensation and
 // velocity motors, as on the real arm), and the spoon's concave bowl really holds food-sized
 // spheres (while a sphere dropped beside it falls).
+#include <type_traits>
+
 #include <gtest/gtest.h>
 
 #include "feedsim/kinematics.hpp"
@@ -17,7 +19,7 @@ struct SpoonWorld : ::testing::Test {
   RobotModel model = loadUrdfFile(test::kOurUrdf).value();
   PhysicsDef def;
   PhysicsWorld world{def};
-  int robot = world.addRobot(model, Eigen::Isometry3d::Identity()).value();
+  RobotId robot = world.addRobot(model, Eigen::Isometry3d::Identity()).value();
   int spoon = model.linkIndex("spoon"), tip = model.linkIndex("spoon_tip");
 
   // Spoon level, bowl opening straight up, tip at p.
@@ -68,7 +70,7 @@ TEST_F(SpoonWorld, ArmHoldsItsPoseAgainstGravity) {
   PhysicsDef weak;
   weak.gravity_compensation = false;
   PhysicsWorld sagging(weak);
-  const int r2 = sagging.addRobot(model, Eigen::Isometry3d::Identity()).value();
+  const RobotId r2 = sagging.addRobot(model, Eigen::Isometry3d::Identity()).value();
   sagging.setJointPositions(r2, q);
   run(sagging, 1.0);
   EXPECT_GT((sagging.linkPose(r2, tip).translation() - before).norm(), 5e-4);
@@ -94,14 +96,14 @@ TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
   const double rim_y = 0.012, centre_z = -0.01745;
   const Eigen::Isometry3d T_tip = world.linkPose(robot, tip);
   const double r = 0.00275, mass = 1000.0 * 4.0 / 3.0 * M_PI * r * r * r;  // 5.5 mm, density of water
-  std::vector<int> in_bowl;
+  std::vector<BodyId> in_bowl;
   const double offsets[][2] = {{0, 0}, {0.006, 0.008}, {-0.006, -0.008}, {0.006, -0.01}, {-0.006, 0.01}};
   for (const auto& o : offsets)  // dropped from 15 mm above the rim
     in_bowl.push_back(world.addDynamicSphere("food", r, mass, T_tip * Eigen::Vector3d(o[0], rim_y + 0.015, centre_z + o[1])));
-  const int beside = world.addDynamicSphere("food", r, mass, T_tip * Eigen::Vector3d(0.05, rim_y + 0.015, centre_z));
+  const BodyId beside = world.addDynamicSphere("food", r, mass, T_tip * Eigen::Vector3d(0.05, rim_y + 0.015, centre_z));
   run(1.5);
   const Eigen::Isometry3d T_now = world.linkPose(robot, tip);
-  for (int b : in_bowl) {
+  for (BodyId b : in_bowl) {
     const Eigen::Vector3d p = T_now.inverse() * world.bodyPose(b).translation();  // in the spoon_tip frame
     EXPECT_LT(std::abs(p.x()), 0.016) << "sphere " << b;
     EXPECT_LT(std::abs(p.z() - centre_z), 0.0235) << "sphere " << b;
@@ -126,12 +128,12 @@ TEST_F(SpoonWorld, FoodTouchesTheSpoonThroughItsProxy) {
   s.contact_group = "food";
   s.proxy_links = {"spoon", "pusher"};
   const int bodies = world.bodyCount();
-  std::vector<int> food;
+  std::vector<BodyId> food;
   const double offsets[][2] = {{0, 0}, {0.006, 0.008}, {-0.006, -0.008}};
   for (const auto& o : offsets) food.push_back(world.addDynamicSphere("food", s, T_tip * Eigen::Vector3d(o[0], 0.012, -0.01745 + o[1])));
   EXPECT_EQ(world.bodyCount(), bodies + 2 + 3) << "a proxy for the spoon and one for the pusher, then the food";
-  EXPECT_EQ(food.front(), bodies + 2);
-  EXPECT_EQ(world.bodyName(bodies), "spoon");
+  EXPECT_EQ(food.front(), world.bodyAt(bodies + 2));
+  EXPECT_EQ(world.bodyName(world.bodyAt(bodies)), "spoon");
   run(0.5);
   bool named = false;
   for (const Contact& c : world.contacts()) named = named || (c.a == "food" && c.b == "spoon");
@@ -139,21 +141,21 @@ TEST_F(SpoonWorld, FoodTouchesTheSpoonThroughItsProxy) {
   const Eigen::Vector3d up = world.linkPose(robot, model.linkIndex("j2n6s300_end_effector")).linear() * world.sensedWrench(robot).force;
   EXPECT_NEAR(up.z(), -3 * s.mass * 9.81, 0.3 * 3 * s.mass * 9.81) << "the food's weight presses the tool down";
   // Carry it: 3 cm/s sideways for half a second.
-  const Eigen::Vector3d proxy0 = world.bodyPosition(bodies), link0 = world.linkPose(robot, spoon).translation();
+  const Eigen::Vector3d proxy0 = world.bodyPosition(world.bodyAt(bodies)), link0 = world.linkPose(robot, spoon).translation();
   driveTip({0, 0.03, 0});
   run(0.5);
   world.setJointVelocityTargets(robot, Eigen::VectorXd::Zero(model.nq));
   run(0.2);
   const Eigen::Isometry3d T_now = world.linkPose(robot, tip);
   EXPECT_GT((T_now.translation() - T_tip.translation()).norm(), 0.01) << "the spoon moved";
-  for (int b : food) {
+  for (BodyId b : food) {
     const Eigen::Vector3d p = T_now.inverse() * world.bodyPose(b).translation();
     EXPECT_LT(std::abs(p.x()), 0.016) << "sphere " << b << " in the bowl";
     EXPECT_LT(std::abs(p.z() + 0.01745), 0.0235) << "sphere " << b;
     EXPECT_GT(p.y(), 0.0) << "sphere " << b;
     EXPECT_LT(p.y(), 0.012 + 2 * s.radius) << "sphere " << b;
   }
-  EXPECT_LT(((world.bodyPosition(bodies) - proxy0) - (world.linkPose(robot, spoon).translation() - link0)).norm(), 0.0005)
+  EXPECT_LT(((world.bodyPosition(world.bodyAt(bodies)) - proxy0) - (world.linkPose(robot, spoon).translation() - link0)).norm(), 0.0005)
       << "the proxy moved with its link";
 }
 
@@ -169,15 +171,15 @@ TEST_F(SpoonWorld, FoodSpinsFreelyInTheBowlButNotOnASlab) {
   s.mass = 9e-5;
   s.rolling_friction = 1e-5;   // m: Bullet adds the spinning row only with rolling resistance
   s.spinning_friction = 1e-3;  // m: stops a 30 rad/s spin in ~10 ms where it applies
-  const int in_bowl = world.addDynamicSphere("in_bowl", s, T_tip * Eigen::Vector3d(0, 0.004, -0.01745));
-  const int on_slab = world.addDynamicSphere("on_slab", s, {0.0, 0.6, 0.01 + s.radius + 0.001});
+  const BodyId in_bowl = world.addDynamicSphere("in_bowl", s, T_tip * Eigen::Vector3d(0, 0.004, -0.01745));
+  const BodyId on_slab = world.addDynamicSphere("on_slab", s, {0.0, 0.6, 0.01 + s.radius + 0.001});
   run(0.3);
   world.freezeBody(in_bowl);
   world.thawBody(in_bowl);
   ASSERT_FALSE(world.contacts().empty());
   run(0.05);
   const Eigen::Vector3d up = T_tip.linear().col(1);  // the bowl's opening: its contact normal
-  for (int b : {in_bowl, on_slab}) world.setBodyVelocity(b, Eigen::Vector3d::Zero(), 30.0 * up);
+  for (BodyId b : {in_bowl, on_slab}) world.setBodyVelocity(b, Eigen::Vector3d::Zero(), 30.0 * up);
   run(0.1);
   EXPECT_GT(world.bodyAngularVelocity(in_bowl).dot(up), 20.0) << "spinning resistance against the spoon";
   EXPECT_LT(std::abs(world.bodyAngularVelocity(on_slab).dot(up)), 1.0) << "no spinning resistance on the slab";
@@ -191,7 +193,7 @@ TEST_F(SpoonWorld, ContactsNameTheTouchingBodiesAndLinks) {
   // A sphere resting in the bowl touches the spoon; a box under the floor of the world touches nothing.
   const Eigen::Isometry3d T_tip = world.linkPose(robot, tip);
   world.addStaticBox("slab", {0.2, 0.2, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.6, -0.5)));
-  const int food = world.addDynamicSphere("food", 0.00275, 9e-5, T_tip * Eigen::Vector3d(0, 0.015, -0.01745));
+  const BodyId food = world.addDynamicSphere("food", 0.00275, 9e-5, T_tip * Eigen::Vector3d(0, 0.015, -0.01745));
   run(0.5);
   const std::vector<Contact> c = world.contacts();
   ASSERT_EQ(c.size(), 1u);
@@ -204,7 +206,7 @@ TEST_F(SpoonWorld, ContactsNameTheTouchingBodiesAndLinks) {
 TEST(Contacts, BeginEndForceAndRegionNames) {
   PhysicsWorld world;
   world.trackContacts(true);
-  const int plate = world.addStaticMesh("plate", makePlate(PlateDef{}), Eigen::Isometry3d::Identity());
+  const BodyId plate = world.addStaticMesh("plate", makePlate(PlateDef{}), Eigen::Isometry3d::Identity());
   EXPECT_EQ(world.bodyName(plate), "plate");
   const double r = 0.003, mass = 1000.0 * 4.0 / 3.0 * M_PI * r * r * r;
   world.addDynamicSphere("food/0", r, mass, {0.0, 0.0, 0.02});     // falls onto the floor
@@ -301,7 +303,7 @@ TEST(Contacts, ASpikeInAMiddleStepOfATickIsJudged) {
   world.trackContacts(true);
   world.addStaticBox("head", {0.1, 0.1, 0.1}, Eigen::Isometry3d(Eigen::Translation3d(0.05, 0, 0)));
   const double r = 0.01, mass = 0.3, v = 2.0;
-  const int spoon = world.addDynamicSphere("spoon", r, mass, {-r - 0.009, 0, 0});  // 9 mm away at 2 m/s: 2 mm a step
+  const BodyId spoon = world.addDynamicSphere("spoon", r, mass, {-r - 0.009, 0, 0});  // 9 mm away at 2 m/s: 2 mm a step
   world.setBodyVelocity(spoon, {v, 0, 0}, Eigen::Vector3d::Zero());
   world.takeContactPeaks();
   int struck = -1;
@@ -363,6 +365,39 @@ TEST_F(SpoonWorld, TheWristSensorReadsTheToolsContacts) {
   const Eigen::Vector3d lever = T_world_ee.linear().transpose() * (point - T_world_ee.translation());
   const Eigen::Vector3d tau = lever.cross(w.force);
   EXPECT_NEAR(w.torque.dot(tau.normalized()), tau.norm(), 0.25 * tau.norm()) << "the push's torque about the sensor";
+}
+
+
+// world_id.hpp: a body id is not a robot id and neither is an int (it does not compile), and an
+// id used with a world that did not make it is refused with what it is, not read out of range.
+static_assert(!std::is_convertible_v<int, BodyId> && !std::is_constructible_v<BodyId, int>);
+static_assert(!std::is_convertible_v<BodyId, int> && !std::is_convertible_v<BodyId, RobotId>);
+static_assert(!std::is_invocable_v<Eigen::Isometry3d (PhysicsWorld::*)(BodyId) const, const PhysicsWorld&, RobotId>);
+static_assert(!std::is_invocable_v<Eigen::Isometry3d (PhysicsWorld::*)(RobotId, int) const, const PhysicsWorld&, BodyId, int>);
+
+TEST(WorldIds, AnIdOfAnotherWorldOrNoneIsAnErrorNotARead) {
+  PhysicsWorld a, b;
+  const BodyId box = a.addStaticBox("box", {0.1, 0.1, 0.1}, Eigen::Isometry3d::Identity());
+  b.addStaticBox("other", {0.1, 0.1, 0.1}, Eigen::Isometry3d::Identity());
+  EXPECT_EQ(box.index(), 0);
+  EXPECT_EQ(a.bodyAt(0), box);
+  EXPECT_NE(b.bodyAt(0), box) << "the same index in another world is another id";
+  EXPECT_EQ(a.bodyName(box), "box");
+  auto message = [](auto&& call) -> std::string {
+    try {
+      call();
+    } catch (const StaleIdError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  EXPECT_EQ(message([&] { b.bodyName(box); }), "PhysicsWorld::bodyName: body 0 is of another world");
+  EXPECT_EQ(message([&] { a.bodyPose(BodyId()); }), "PhysicsWorld::bodyPose: no body (a default id)");
+  EXPECT_EQ(message([&] { a.bodyAt(1); }), "PhysicsWorld::bodyAt: body 1 does not exist (the world has 1)");
+  EXPECT_EQ(message([&] { a.robotAt(0); }), "PhysicsWorld::robotAt: robot 0 does not exist (the world has 0)");
+  EXPECT_EQ(message([&] { a.jointPositions(RobotId()); }), "PhysicsWorld::jointPositions: no robot (a default id)");
+  EXPECT_EQ(message([&] { b.removeBody(box); }), "PhysicsWorld::removeBody: body 0 is of another world");
+  EXPECT_TRUE(b.bodyInWorld(b.bodyAt(0))) << "a refused call changes nothing";
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ Loaded loadAndMeasure(const std::string& urdf_path, const UrdfOptions& opt = {})
   PhysicsDef def;
   def.collision_margin = 1e-6;
   PhysicsWorld world(def);
-  const int r = world.addRobot(out.model, Eigen::Isometry3d::Identity()).value();
+  const RobotId r = world.addRobot(out.model, Eigen::Isometry3d::Identity()).value();
   EXPECT_TRUE(world.linkAabb(r, out.model.linkIndex("body"), out.min, out.max));
   return out;
 }
@@ -127,7 +127,7 @@ TEST(Urdf, PrismaticJointsMoveAlongTheirAxisInBulletAndInOurFk) {
   ASSERT_EQ(m->nq, 1);
   EXPECT_EQ(m->joints[0].type, JointType::Prismatic);
   PhysicsWorld world;
-  const int r = world.addRobot(m.value(), Eigen::Isometry3d::Identity()).value();
+  const RobotId r = world.addRobot(m.value(), Eigen::Isometry3d::Identity()).value();
   world.setJointPositions(r, Eigen::VectorXd::Constant(1, 0.25));
   // The axis is x of the joint frame, which is turned 90 deg about z: the carriage moves along world y.
   EXPECT_TRUE(world.linkPose(r, 1).translation().isApprox(Eigen::Vector3d(0.0, 0.25, 0.5), 1e-12))

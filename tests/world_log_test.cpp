@@ -16,7 +16,7 @@ namespace {
 struct Built {
   SceneModel scene = compileScene(loadSceneFile(defaultScenePath()).value()).value();
   PhysicsWorld world;
-  std::vector<int> spheres;
+  std::vector<BodyId> spheres;
   explicit Built(int n = 12) {
     EXPECT_TRUE(populateWorld(scene, world).ok());
     const Eigen::Vector3d plate = scene.def.plate.pose.transform().translation();
@@ -31,12 +31,12 @@ struct Built {
 void drive(Built& b) {
   const int nq = b.scene.arm.nq;
   for (int k = 0; k < 30; ++k) {
-    b.world.setJointVelocityTargets(0, Eigen::VectorXd::Constant(nq, 0.2 * std::sin(0.3 * k)));
+    b.world.setJointVelocityTargets(b.world.robotAt(0), Eigen::VectorXd::Constant(nq, 0.2 * std::sin(0.3 * k)));
     if (k == 5) b.world.thawBody(b.spheres[0]);
     if (k == 9) b.world.freezeBody(b.spheres[1]);
     if (k == 11) b.world.setBodyVelocity(b.spheres[4], {0.05, 0.0, 0.1}, {0.0, 0.0, 20.0});
     if (k == 14) b.world.removeBody(b.spheres[2]);
-    if (k == 20) b.world.setJointPositions(0, b.scene.home);
+    if (k == 20) b.world.setJointPositions(b.world.robotAt(0), b.scene.home);
     for (int s = 0; s < 3; ++s) b.world.step(0.001);
   }
 }

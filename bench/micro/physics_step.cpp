@@ -42,7 +42,7 @@ void BM_StepAwake(benchmark::State& state) {
   auto w = heap(state, static_cast<int>(state.range(0)));
   if (!w) return;
   if (w->food)
-    for (int b : w->food->bodies()) w->world->thawBody(b);
+    for (BodyId b : w->food->bodies()) w->world->thawBody(b);
   for (int i = 0; i < 100; ++i) w->world->step(kDt);  // the stacking settles within a few ms
   for (auto _ : state) w->world->step(kDt);
   perStep(state, 1);

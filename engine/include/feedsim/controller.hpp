@@ -56,7 +56,7 @@ class ArmController {
  public:
   // Controls robot `robot` of `world` (built from `model` at T_world_root). Both must outlive it.
   // An invalid `def` (validate()) makes every run() fail with its message; the arm holds still.
-  ArmController(PhysicsWorld& world, int robot, const RobotModel& model, const Eigen::Isometry3d& T_world_root,
+  ArmController(PhysicsWorld& world, RobotId robot, const RobotModel& model, const Eigen::Isometry3d& T_world_root,
                 const ControllerDef& def = {});
 
   // Tool whose tip is tracked: "spoon" (link spoon_tip) or "pusher" (pusher_tip).
@@ -113,6 +113,7 @@ class ArmController {
   const Eigen::Isometry3d& referencePose() const { return hold_pose_; }
   TraceRow traceRow() const;
   const ControllerDef& def() const { return def_; }
+  RobotId robot() const { return robot_; }  // the robot of the world it controls
   const Eigen::Isometry3d& rootPose() const { return T_world_root_; }  // T_world_root of the arm
   // How much the last tick's command was scaled down (1 = not at all) and by what.
   double lastScale() const { return last_scale_; }
@@ -137,7 +138,7 @@ class ArmController {
                                bool leaving = false) const;
 
   PhysicsWorld& world_;
-  int robot_;
+  RobotId robot_;
   const RobotModel& model_;
   Eigen::Isometry3d T_world_root_;
   ControllerDef def_;

@@ -39,4 +39,5 @@
 #include "feedsim/trace.hpp"
 #include "feedsim/trajectory.hpp"
 #include "feedsim/urdf.hpp"
+#include "feedsim/world_id.hpp"
 #include "feedsim/world_log.hpp"

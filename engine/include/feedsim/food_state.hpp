@@ -56,7 +56,7 @@ class FoodState {
   double centralShare(const PhysicsWorld& world) const;
   // Particles awake (simulated) now, and frozen by the food's sleeping.
   int awake(const PhysicsWorld& world) const;
-  const std::vector<int>& bodies() const { return bodies_; }
+  const std::vector<BodyId>& bodies() const { return bodies_; }
   FoodFate fate(size_t i) const { return fates_[i]; }
   const FoodDef& def() const { return def_; }
 
@@ -64,7 +64,7 @@ class FoodState {
   FoodDef def_;
   PlateDef plate_;
   Eigen::Isometry3d T_world_plate_;
-  std::vector<int> bodies_;      // body ids, by particle index
+  std::vector<BodyId> bodies_;   // by particle index (their indices are consecutive)
   std::vector<FoodFate> fates_;  // by particle index
   std::vector<double> still_s_;  // time each particle has been still (s)
 };

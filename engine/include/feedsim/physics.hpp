@@ -15,6 +15,7 @@
 #include "feedsim/error.hpp"
 #include "feedsim/geom.hpp"
 #include "feedsim/model.hpp"
+#include "feedsim/world_id.hpp"
 
 namespace feedsim {
 
@@ -70,6 +71,8 @@ struct RobotBuildInfo {
 
 class WorldLog;
 
+// Every call taking a RobotId or a BodyId throws StaleIdError (world_id.hpp) for an id this
+// world did not make: a programming error, never bad input.
 class PhysicsWorld {
  public:
   explicit PhysicsWorld(const PhysicsDef& def = {});
@@ -79,86 +82,89 @@ class PhysicsWorld {
 
   // Adds `model` as a fixed-base articulation with its root link at T_world_root; returns the
   // robot id. Meshes become simplified convex hulls. `model` must outlive this world.
-  Result<int> addRobot(const RobotModel& model, const Eigen::Isometry3d& T_world_root);
-  const RobotBuildInfo& robotInfo(int robot) const;
+  Result<RobotId> addRobot(const RobotModel& model, const Eigen::Isometry3d& T_world_root);
+  const RobotBuildInfo& robotInfo(RobotId robot) const;
 
   // Sets joint positions (size nq, model q order) with zero velocities and updates link poses.
-  void setJointPositions(int robot, const Eigen::VectorXd& q);
+  void setJointPositions(RobotId robot, const Eigen::VectorXd& q);
   // Current joint positions (size nq).
-  Eigen::VectorXd jointPositions(int robot) const;
+  Eigen::VectorXd jointPositions(RobotId robot) const;
   // Pose of a URDF link frame in the world, read from the Bullet multibody.
-  Eigen::Isometry3d linkPose(int robot, int link) const;
+  Eigen::Isometry3d linkPose(RobotId robot, int link) const;
   // World-frame bounding box {min, max} (m) of a link's collision shapes, margins included;
   // false when the link has no collision shape.
-  bool linkAabb(int robot, int link, Eigen::Vector3d& min, Eigen::Vector3d& max) const;
+  bool linkAabb(RobotId robot, int link, Eigen::Vector3d& min, Eigen::Vector3d& max) const;
 
   // The link's collision shapes as world-frame oriented boxes: {T_world_box, half extents (m)},
   // each the local bounding box of one compound child, margins included.
-  std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> linkBoxes(int robot, int link) const;
+  std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> linkBoxes(RobotId robot, int link) const;
 
   // Sets the joint velocity motors' targets (size nq, rad/s or m/s), each clamped to its URDF
   // velocity limit (when the URDF gives one). Every actuated joint has a
   // velocity motor limited by its URDF effort (or 100 N m / N when none is given); targets start
   // at 0, so a robot holds its pose against gravity until told otherwise.
-  void setJointVelocityTargets(int robot, const Eigen::VectorXd& qd);
+  void setJointVelocityTargets(RobotId robot, const Eigen::VectorXd& qd);
   // Current joint velocities (size nq).
-  Eigen::VectorXd jointVelocities(int robot) const;
+  Eigen::VectorXd jointVelocities(RobotId robot) const;
 
   // Adds a dynamic sphere (radius m, mass kg) at p_world; returns its body id.
-  int addDynamicSphere(const std::string& name, double radius, double mass, const Eigen::Vector3d& p_world);
+  BodyId addDynamicSphere(const std::string& name, double radius, double mass, const Eigen::Vector3d& p_world);
   // The same with surface and sleeping properties (SphereDef).
-  int addDynamicSphere(const std::string& name, const SphereDef& def, const Eigen::Vector3d& p_world);
+  BodyId addDynamicSphere(const std::string& name, const SphereDef& def, const Eigen::Vector3d& p_world);
   // Takes a dynamic body out of the world (food eaten); its id stays valid for bodyPose() (last
   // pose) and bodyName(), and it no longer collides.
-  void removeBody(int body);
+  void removeBody(BodyId body);
   // False once removeBody() took it out.
-  bool bodyInWorld(int body) const;
+  bool bodyInWorld(BodyId body) const;
   // Linear velocity of a dynamic body (world, m/s); zero for static bodies.
-  Eigen::Vector3d bodyVelocity(int body) const;
+  Eigen::Vector3d bodyVelocity(BodyId body) const;
   // Angular velocity of a dynamic body (world, rad/s); zero for static bodies.
-  Eigen::Vector3d bodyAngularVelocity(int body) const;
+  Eigen::Vector3d bodyAngularVelocity(BodyId body) const;
   // Sets a dynamic body's linear (m/s) and angular (rad/s) velocity, world frame, and wakes it
   // from Bullet's sleep; does nothing to a static, frozen or removed body.
-  void setBodyVelocity(int body, const Eigen::Vector3d& v_world, const Eigen::Vector3d& w_world);
+  void setBodyVelocity(BodyId body, const Eigen::Vector3d& v_world, const Eigen::Vector3d& w_world);
   // Freezes a dynamic body where it is: it becomes a fixed obstacle (zero velocity, no gravity,
   // no contact with static or other frozen bodies) until thawBody(). The food's own sleeping
   // (food_state.hpp, docs/food.md §2): Bullet's island sleeping wakes a whole heap whenever
   // anything touches it.
-  void freezeBody(int body);
+  void freezeBody(BodyId body);
   // Makes a frozen body dynamic again, at rest.
-  void thawBody(int body);
-  bool bodyFrozen(int body) const;
+  void thawBody(BodyId body);
+  bool bodyFrozen(BodyId body) const;
   // Bodies of contact group `group` (SphereDef) touching a body outside the group after the last
   // step (closest points within 0.1 mm): {body id, the other side's contact name}, in manifold order.
-  std::vector<std::pair<int, std::string>> groupContacts(const std::string& group) const;
+  std::vector<std::pair<BodyId, std::string>> groupContacts(const std::string& group) const;
   // Pose of a static or dynamic body in the world.
-  Eigen::Isometry3d bodyPose(int body) const;
+  Eigen::Isometry3d bodyPose(BodyId body) const;
   // Position of a static or dynamic body's origin in the world (m): bodyPose(body).translation().
-  Eigen::Vector3d bodyPosition(int body) const;
+  Eigen::Vector3d bodyPosition(BodyId body) const;
   // Name given when the body was added.
-  const std::string& bodyName(int body) const;
+  const std::string& bodyName(BodyId body) const;
 
   // Adds a static triangle-mesh body (concave allowed) at T_world_body; returns its body id.
-  int addStaticMesh(const std::string& name, const geom::TriMesh& mesh, const Eigen::Isometry3d& T_world_body);
+  BodyId addStaticMesh(const std::string& name, const geom::TriMesh& mesh, const Eigen::Isometry3d& T_world_body);
   // Adds a static box (full extents, m) at T_world_body; returns its body id.
-  int addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& T_world_body);
+  BodyId addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& T_world_body);
   // Adds a static cylinder (radius, full height, m) about the z axis of T_world_body, centred on
   // its origin; returns its body id. (A flat floor as a cylinder: one cheap convex contact per
   // particle instead of a triangle-mesh query.)
-  int addStaticCylinder(const std::string& name, double radius, double height, const Eigen::Isometry3d& T_world_body);
+  BodyId addStaticCylinder(const std::string& name, double radius, double height, const Eigen::Isometry3d& T_world_body);
   // Contacts with static body `body` become springs with dampers (soft tissue, a mat), each contact
   // point pushing back stiffness * penetration + damping * approach speed (N/m, N s/m, > 0)
   // instead of a rigid constraint: the force then follows the bodies' motion, not the solver's
   // step (docs/report.md § Forces).
-  void setContactCompliance(int body, double stiffness, double damping);
+  void setContactCompliance(BodyId body, double stiffness, double damping);
   // Number of static bodies.
   int staticBodyCount() const;
-  // Number of bodies (static and dynamic); body ids are 0 .. bodyCount()-1.
+  // Number of bodies (static and dynamic); their ids' indices are 0 .. bodyCount()-1.
   int bodyCount() const;
+  // The id of the body added `index`-th (0 ..  bodyCount()-1): for a walk over every body, and
+  // for records kept by index (world_log.hpp). StaleIdError outside that range.
+  BodyId bodyAt(int index) const;
 
   // Adds a static triangle-mesh body made of named regions (each mesh's `name`): contacts with
   // it are named "NAME/REGION" (contacts.hpp).
-  int addStaticMesh(const std::string& name, const std::vector<geom::TriMesh>& regions, const Eigen::Isometry3d& T_world_body);
+  BodyId addStaticMesh(const std::string& name, const std::vector<geom::TriMesh>& regions, const Eigen::Isometry3d& T_world_body);
 
   // The pairs touching after the last step (closest points within 0.1 mm, or overlapping), one
   // entry per pair in ascending name order; links of one robot never collide with each other.
@@ -184,17 +190,19 @@ class PhysicsWorld {
   // A wrist force-torque sensor on `robot`: the contact impulses (normal and friction) on the
   // links `links` (URDF link indices), as a wrench about the origin of link `frame`. Replaces the
   // robot's earlier sensor.
-  void addWrenchSensor(int robot, int frame, const std::vector<int>& links);
+  void addWrenchSensor(RobotId robot, int frame, const std::vector<int>& links);
   // The sensor's reading after the last step: the wrench impulse over the last sensor period /
   // the period, in the frame of its `frame` link (zero without a sensor).
-  Wrench sensedWrench(int robot) const;
+  Wrench sensedWrench(RobotId robot) const;
   // Every pair that touched in any step since the last call (with trackContacts), each at the step
   // of its largest sensor-style force: force = that force (N), impulse = the pair's largest
   // one-step impulse since the last call (N s). What a monitor judging every step needs.
   std::vector<Contact> takeContactPeaks();
 
-  // Number of robots; robot ids are 0 .. robotCount()-1.
+  // Number of robots; their ids' indices are 0 .. robotCount()-1.
   int robotCount() const;
+  // The id of the robot added `index`-th (0 .. robotCount()-1); StaleIdError outside that range.
+  RobotId robotAt(int index) const;
 
  private:
   struct Impl;

@@ -41,9 +41,9 @@ Status checkHomeClearance(const SceneModel& scene);
 
 // Ids of the bodies populateWorld() created.
 struct SceneBodies {
-  int robot = -1;                 // PhysicsWorld robot id
-  int table = -1, plate = -1, head = -1;  // static body ids
-  int plate_floor = -1;           // a generated plate's floor (cylinder "plate/floor"); -1 for a mesh plate
+  RobotId robot;
+  BodyId table, plate, head;      // static bodies
+  BodyId plate_floor;             // a generated plate's floor (cylinder "plate/floor"); invalid for a mesh plate
 };
 
 // Adds the arm at its mount in the home pose, the table, the plate and the head to `world`.

@@ -20,7 +20,8 @@ class PhysicsWorld;
 
 class WorldLog {
  public:
-  // PhysicsWorld's side: one call per change or step, in order.
+  // PhysicsWorld's side: one call per change or step, in order; robots and bodies by their ids'
+  // indices (world_id.hpp), replayed into the same indices of the world given to replay().
   void jointPositions(int robot, const Eigen::VectorXd& q);     // setJointPositions (rad or m)
   void velocityTargets(int robot, const Eigen::VectorXd& qd);   // setJointVelocityTargets (rad/s or m/s, before clamping)
   void bodyVelocity(int body, const Eigen::Vector3d& v, const Eigen::Vector3d& w);  // setBodyVelocity (m/s, rad/s, world)
@@ -29,7 +30,7 @@ class WorldLog {
   void remove(int body);
   void step(double dt);                                         // one physics step of dt (s)
   // When recording starts (open: clears what the log held) and stops (setLog(nullptr), or the
-  // world's end): the world's state (worldDigest) and body count.
+  // world's end): the world's state (worldDigest) and its body and robot counts.
   void open(const PhysicsWorld& world);
   void close(const PhysicsWorld& world);
 
@@ -43,7 +44,7 @@ class WorldLog {
   // Applies the recorded steps [from, to) (step indices from 0; to < 0: to the end), each with
   // the changes made before it, in order, to `world`; the changes after the last step too when
   // replaying to the end. `after_step(i)`, when given, is called after step i. Error, before
-  // anything is applied, when the world's body count differs from the recorded one, or (from =
+  // anything is applied, when the world's body or robot count differs from the recorded one, or (from =
   // 0) its state differs from the recorded world's at the start. Replaying [a, b) then [b, c)
   // is replaying [a, c).
   Status replay(PhysicsWorld& world, long long from = 0, long long to = -1,
@@ -66,7 +67,7 @@ class WorldLog {
   std::vector<double> values_;
   long long steps_ = 0;
   double sim_time_ = 0.0;
-  int bodies_ = 0;
+  int bodies_ = 0, robots_ = 0;
   std::string start_digest_, end_digest_;
 };
 

@@ -92,7 +92,7 @@ FoodState::FoodState(const FoodDef& def, const PlateDef& plate, const Eigen::Iso
   const std::vector<Eigen::Vector3d> at = foodLayout(def, plate, T_world_plate, seed);
   bodies_.reserve(at.size());
   for (size_t i = 0; i < at.size(); ++i) bodies_.push_back(world.addDynamicSphere("food/" + std::to_string(i), s, at[i]));
-  for (int b : bodies_) world.freezeBody(b);  // the layout is a resting heap: it sleeps until something comes near
+  for (BodyId b : bodies_) world.freezeBody(b);  // the layout is a resting heap: it sleeps until something comes near
   fates_.assign(at.size(), FoodFate::OnPlate);
   still_s_.assign(at.size(), 0.0);
 }
@@ -103,7 +103,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   const double r = def_.diameter / 2, outer = plateTopRadius(plate_) + plate_.rim_width;
   std::vector<char> on_head(n, 0), on_table(n, 0);
   for (const auto& [body, other] : world.groupContacts("food")) {
-    const size_t i = static_cast<size_t>(body - bodies_.front());
+    const size_t i = static_cast<size_t>(body.index() - bodies_.front().index());
     if (i >= n) continue;
     if (nameMatches("head", other)) on_head[i] = 1;
     else if (other == "table") on_table[i] = 1;
@@ -179,7 +179,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     return false;
   };
   for (size_t i = 0; i < n; ++i) {
-    const int b = bodies_[i];
+    const BodyId b = bodies_[i];
     if (!world.bodyInWorld(b)) continue;
     if (world.bodyFrozen(b)) {
       if (nearAnyLink(pos[i], near_frozen, kLinkMargin) || (!moving.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i]))) {
@@ -223,7 +223,7 @@ double FoodState::centralShare(const PhysicsWorld& world) const {
 
 int FoodState::awake(const PhysicsWorld& world) const {
   int a = 0;
-  for (int b : bodies_) a += world.bodyInWorld(b) && !world.bodyFrozen(b);
+  for (BodyId b : bodies_) a += world.bodyInWorld(b) && !world.bodyFrozen(b);
   return a;
 }
 

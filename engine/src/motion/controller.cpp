@@ -50,7 +50,7 @@ Status validate(const ControllerDef& d, const std::string& p) {
   return validate(d.limits, p + ".limits");
 }
 
-ArmController::ArmController(PhysicsWorld& world, int robot, const RobotModel& model, const Eigen::Isometry3d& T_world_root,
+ArmController::ArmController(PhysicsWorld& world, RobotId robot, const RobotModel& model, const Eigen::Isometry3d& T_world_root,
                              const ControllerDef& def)
     : world_(world), robot_(robot), model_(model), T_world_root_(T_world_root), def_(def) {
   def_error_ = validate(def_);

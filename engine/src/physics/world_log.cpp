@@ -46,6 +46,7 @@ void WorldLog::open(const PhysicsWorld& world) {
   *this = WorldLog{};
   start_digest_ = worldDigest(world);
   bodies_ = world.bodyCount();
+  robots_ = world.robotCount();
 }
 
 void WorldLog::close(const PhysicsWorld& world) { end_digest_ = worldDigest(world); }
@@ -56,6 +57,9 @@ Status WorldLog::replay(PhysicsWorld& world, long long from, long long to,
   if (world.bodyCount() != bodies_)
     return Error{"world log: the world has " + std::to_string(world.bodyCount()) + " bodies, the recorded one had " +
                  std::to_string(bodies_)};
+  if (world.robotCount() != robots_)
+    return Error{"world log: the world has " + std::to_string(world.robotCount()) + " robots, the recorded one had " +
+                 std::to_string(robots_)};
   if (from == 0 && worldDigest(world) != start_digest_)
     return Error{"world log: the world's state differs from the recorded world's at the start"};
   long long step = 0;  // index of the next recorded step
@@ -75,16 +79,16 @@ Status WorldLog::replay(PhysicsWorld& world, long long from, long long to,
       case Kind::JointPositions:
       case Kind::VelocityTargets: {
         const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(values_.data() + op.first, op.size);
-        if (op.kind == Kind::JointPositions) world.setJointPositions(op.id, v);
-        else world.setJointVelocityTargets(op.id, v);
+        if (op.kind == Kind::JointPositions) world.setJointPositions(world.robotAt(op.id), v);
+        else world.setJointVelocityTargets(world.robotAt(op.id), v);
         break;
       }
       case Kind::BodyVelocity:
-        world.setBodyVelocity(op.id, Eigen::Vector3d(values_.data() + op.first), Eigen::Vector3d(values_.data() + op.first + 3));
+        world.setBodyVelocity(world.bodyAt(op.id), Eigen::Vector3d(values_.data() + op.first), Eigen::Vector3d(values_.data() + op.first + 3));
         break;
-      case Kind::Freeze: world.freezeBody(op.id); break;
-      case Kind::Thaw: world.thawBody(op.id); break;
-      case Kind::Remove: world.removeBody(op.id); break;
+      case Kind::Freeze: world.freezeBody(world.bodyAt(op.id)); break;
+      case Kind::Thaw: world.thawBody(world.bodyAt(op.id)); break;
+      case Kind::Remove: world.removeBody(world.bodyAt(op.id)); break;
       case Kind::Steps: break;
     }
   }
@@ -96,7 +100,8 @@ std::string worldDigest(const PhysicsWorld& world) {
   auto add = [&h](const double* v, std::size_t n) { h.update(std::string_view(reinterpret_cast<const char*>(v), n * sizeof(double))); };
   const double t = world.time();
   add(&t, 1);
-  for (int b = 0; b < world.bodyCount(); ++b) {
+  for (int i = 0; i < world.bodyCount(); ++i) {
+    const BodyId b = world.bodyAt(i);
     const Eigen::Isometry3d T = world.bodyPose(b);
     const Eigen::Vector3d v = world.bodyVelocity(b), w = world.bodyAngularVelocity(b);
     const double flags[2] = {world.bodyInWorld(b) ? 1.0 : 0.0, world.bodyFrozen(b) ? 1.0 : 0.0};
@@ -105,7 +110,8 @@ std::string worldDigest(const PhysicsWorld& world) {
     add(w.data(), 3);
     add(flags, 2);
   }
-  for (int r = 0; r < world.robotCount(); ++r) {
+  for (int i = 0; i < world.robotCount(); ++i) {
+    const RobotId r = world.robotAt(i);
     const Eigen::VectorXd q = world.jointPositions(r), qd = world.jointVelocities(r);
     add(q.data(), static_cast<std::size_t>(q.size()));
     add(qd.data(), static_cast<std::size_t>(qd.size()));

@@ -151,9 +151,9 @@ void SceneRenderer::draw(const Session& session, const Camera& camera, int width
   lit_.set("uEye", Eigen::Vector3f(camera.eye().cast<float>()));
   lit_.set("uInstanced", 0);
   const PhysicsWorld& world = session.world();
-  constexpr int kArm = 0;  // populateWorld adds the arm first: robot 0 of the session's world
+  const RobotId arm = session.arm().robot();
   for (const Part& p : parts_) {
-    const Eigen::Isometry3d T = p.link >= 0 ? world.linkPose(kArm, p.link) : p.T;
+    const Eigen::Isometry3d T = p.link >= 0 ? world.linkPose(arm, p.link) : p.T;
     Eigen::Vector3f c = p.rgb;
     const bool head = p.name.rfind("head/", 0) == 0;
     if (head && stopped) {
@@ -170,7 +170,7 @@ void SceneRenderer::draw(const Session& session, const Camera& camera, int width
   if (const FoodState* food = session.food()) {
     instances_.clear();
     for (std::size_t i = 0; i < food->bodies().size(); ++i) {
-      const int b = food->bodies()[i];
+      const BodyId b = food->bodies()[i];
       if (!world.bodyInWorld(b)) continue;
       const Eigen::Vector3d x = world.bodyPose(b).translation();
       const Eigen::Vector3f c = foodColour(food->fate(i));
