@@ -10,6 +10,7 @@
 #include "feedsim/controller.hpp"
 #include "feedsim/feeding_motions.hpp"
 #include "feedsim/trace.hpp"
+#include "feedsim/trace_recorder.hpp"
 
 namespace feedsim::cli {
 namespace {
@@ -93,9 +94,9 @@ int cmdMotion(int argc, const char* const* argv, int first) {
   if (!motions) return reportError(motions.error().message);
 
   if (Status s = arm.run(motions.value())) return reportError(s->message);
-  std::unique_ptr<TraceWriter> trace;
+  std::unique_ptr<TraceRecorder> trace;
   if (args.has("trace")) {
-    auto t = TraceWriter::open(args.get("trace"), L.scene.arm.nq, {"ref_err_m", "ref_err_rad", "cmd_scale"});
+    auto t = TraceRecorder::open(args.get("trace"), L.scene.arm.nq, {"ref_err_m", "ref_err_rad", "cmd_scale"});
     if (!t) return reportError(t.error().message);
     trace = std::move(t.value());
   }
@@ -118,7 +119,7 @@ int cmdMotion(int argc, const char* const* argv, int first) {
   }
   if (trace) {
     trace->write(arm.traceRow(), extras());
-    if (Status s = trace->close()) return reportError(s->message);
+    if (Status s = trace->finish()) return reportError(s->message);
   }
   if (arm.stopReason()) return reportError("motion stopped early: " + *arm.stopReason());
   const Eigen::Vector3d p = arm.tipPose().translation();

@@ -37,6 +37,7 @@
 #include "feedsim/session.hpp"
 #include "feedsim/sha256.hpp"
 #include "feedsim/trace.hpp"
+#include "feedsim/trace_recorder.hpp"
 #include "feedsim/trajectory.hpp"
 #include "feedsim/urdf.hpp"
 #include "feedsim/world_log.hpp"

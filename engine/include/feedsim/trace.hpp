@@ -4,16 +4,14 @@
 // tip_* is the active utensil tip pose in the world (m, unit quaternion with w >= 0, world z up);
 // f* and t* the wrist sensor's wrench over the tick (N, N m; TraceRow::wrench).
 // Numbers are written as the shortest text that reads back to the same double, so traces are
-// bit-for-bit reproducible and hashable.
+// bit-for-bit reproducible and hashable. A run records its trace with TraceRecorder
+// (trace_recorder.hpp).
 #pragma once
 
-#include <fstream>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "feedsim/controller.hpp"
-#include "feedsim/error.hpp"
 #include "feedsim/number_text.hpp"
 
 namespace feedsim {
@@ -22,20 +20,5 @@ namespace feedsim {
 std::string traceHeader(int nq, const std::vector<std::string>& extra = {});
 // One row as a CSV line with its newline; `extra` values follow the standard columns.
 std::string traceLine(const TraceRow& row, const std::vector<std::string>& extra = {});
-
-class TraceWriter {
- public:
-  // Opens `path` and writes the header for `nq` joints plus `extra` column names.
-  static Result<std::unique_ptr<TraceWriter>> open(const std::string& path, int nq,
-                                                   const std::vector<std::string>& extra = {});
-  // Writes one row; `extra` values are appended in the order of the extra columns.
-  void write(const TraceRow& row, const std::vector<std::string>& extra = {});
-  // Flushes and closes; error when anything failed to write.
-  Status close();
-
- private:
-  std::ofstream out_;
-  std::string path_;
-};
 
 }  // namespace feedsim

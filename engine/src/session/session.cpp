@@ -5,14 +5,12 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "feedsim/arm_interface.hpp"
 #include "feedsim/number_text.hpp"
 #include "feedsim/profile.hpp"
 #include "feedsim/safety_monitor.hpp"
-#include "feedsim/sha256.hpp"
-#include "feedsim/trace.hpp"
+#include "feedsim/trace_recorder.hpp"
 #include "session/arm_bindings.hpp"
 #include "session/feeding_bindings.hpp"
 #include "lua/lua_state.hpp"
@@ -87,9 +85,7 @@ struct Session::Impl final : lua::FeedingHost {
   std::array<bool, kKeyCount> down{};     // as delivered to the sequencer
   std::array<bool, kKeyCount> queued{};   // as it will be after the pending events
   std::vector<KeyEvent> pending, delivered;
-  Sha256 hash;
-  std::ofstream trace;
-  bool trace_failed = false;
+  std::unique_ptr<TraceRecorder> trace;
   Eigen::Vector3d last_tip = Eigen::Vector3d::Zero();
   double speed = 0.0;
   std::optional<SafetyMonitor> monitor;
@@ -269,12 +265,7 @@ struct Session::Impl final : lua::FeedingHost {
   void writeRow() {
     std::vector<std::string> buttons;
     for (Key k : {Key::Eat, Key::Gather, Key::Record}) buttons.push_back(down[static_cast<std::size_t>(k)] ? "1" : "0");
-    const std::string line = traceLine(controller->traceRow(), buttons);
-    hash.update(line);
-    if (trace.is_open()) {
-      trace << line;
-      trace_failed = trace_failed || !trace;
-    }
+    trace->write(controller->traceRow(), buttons);
   }
 };
 
@@ -350,13 +341,9 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   s.mode_ref = luaL_ref(L, LUA_REGISTRYINDEX);
   if (s.mode_ref == LUA_REFNIL || s.mode_ref == LUA_NOREF) return fail(options.entry, "cannot keep the returned table");
 
-  if (!options.trace_path.empty()) {
-    s.trace.open(options.trace_path, std::ios::binary | std::ios::trunc);
-    if (!s.trace) return fail(options.trace_path, "cannot write trace file");
-  }
-  const std::string header = traceHeader(s.scene.arm.nq, {"button_eat", "button_gather", "button_record"});
-  s.hash.update(header);
-  if (s.trace.is_open()) s.trace << header;
+  auto trace = TraceRecorder::open(options.trace_path, s.scene.arm.nq, {"button_eat", "button_gather", "button_record"});
+  if (!trace) return trace.error();
+  s.trace = std::move(trace).value();
   if (s.visited.empty()) s.setState(s.state);
   return std::unique_ptr<Session>(new Session(std::move(impl)));
 }
@@ -417,21 +404,10 @@ const std::set<std::tuple<std::string, std::string, std::string>>& Session::cont
 }
 const std::vector<SafetyStop>& Session::safetyStops() const { return impl_->safety_stops; }
 
-std::string Session::traceSha256() const {
-  Sha256 copy = impl_->hash;
-  return copy.hexDigest();
-}
+std::string Session::traceSha256() const { return impl_->trace->sha256(); }
 
 void Session::abort(const std::string& message) { impl_->fail(message); }
 
-Status Session::finish() {
-  Impl& s = *impl_;
-  if (!s.trace.is_open()) return std::nullopt;
-  s.trace.flush();
-  const bool ok = static_cast<bool>(s.trace) && !s.trace_failed;
-  s.trace.close();
-  if (!ok) return fail(s.options.trace_path, "error while writing the trace");
-  return std::nullopt;
-}
+Status Session::finish() { return impl_->trace->finish(); }
 
 }  // namespace feedsim

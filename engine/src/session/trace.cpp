@@ -25,24 +25,4 @@ std::string traceLine(const TraceRow& row, const std::vector<std::string>& extra
   return line + "\n";
 }
 
-Result<std::unique_ptr<TraceWriter>> TraceWriter::open(const std::string& path, int nq,
-                                                        const std::vector<std::string>& extra) {
-  auto w = std::unique_ptr<TraceWriter>(new TraceWriter());
-  w->path_ = path;
-  w->out_.open(path, std::ios::binary | std::ios::trunc);
-  if (!w->out_) return fail(path, "cannot write trace file");
-  w->out_ << traceHeader(nq, extra);
-  return w;
-}
-
-void TraceWriter::write(const TraceRow& row, const std::vector<std::string>& extra) { out_ << traceLine(row, extra); }
-
-Status TraceWriter::close() {
-  out_.flush();
-  const bool ok = static_cast<bool>(out_);
-  out_.close();
-  if (!ok) return fail(path_, "error while writing the trace");
-  return std::nullopt;
-}
-
 }  // namespace feedsim
