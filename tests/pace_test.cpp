@@ -2,8 +2,8 @@
 // times, the regrouping cut out of the timeline, the meal's start and finish.
 #include <gtest/gtest.h>
 
+#include "feedsim/meal_recorder.hpp"
 #include "feedsim/pace.hpp"
-#include "feedsim/session.hpp"
 
 namespace feedsim {
 namespace {

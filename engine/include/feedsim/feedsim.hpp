@@ -20,6 +20,7 @@
 #include "feedsim/keys.hpp"
 #include "feedsim/kinematics.hpp"
 #include "feedsim/limits.hpp"
+#include "feedsim/meal_recorder.hpp"
 #include "feedsim/mesh_io.hpp"
 #include "feedsim/model.hpp"
 #include "feedsim/motion.hpp"

@@ -23,7 +23,7 @@
 #include "feedsim/error.hpp"
 #include "feedsim/food_state.hpp"
 #include "feedsim/keys.hpp"
-#include "feedsim/pace.hpp"
+#include "feedsim/meal_recorder.hpp"
 #include "feedsim/profile.hpp"
 #include "feedsim/scene_model.hpp"
 #include "feedsim/world_log.hpp"
@@ -72,55 +72,6 @@ struct SafetyStop {
   std::string a, b;     // the pair (contacts.hpp names)
   double force_n = 0.0; // normal force then (N)
   std::string rule;     // "arm touches the head", "utensil presses the head", "utensil presses the mouth"
-};
-
-// One eating attempt: a scoop ("start scoop"), and the food delivered until the next scoop.
-struct Bite {
-  double t = 0.0;      // the scoop's start (s)
-  int delivered = 0;   // particles delivered
-};
-
-// A regrouping's effect (paper Section III.C): the share of the food on the plate within a third
-// of the plate's inner radius of its centre, when the regroup step started and when it ended.
-struct RegroupShare {
-  double t_start = 0.0, t_end = 0.0;          // s
-  double central_before = 0.0, central_after = 0.0;  // 0..1
-};
-
-// A bite as the paper counts it (Section VI): food delivered at the mouth (>= 1 particle) during
-// one visit of the spoon, however the spoon got there (feeding mode or jog keys). A visit ends
-// when the spoon's tip is farther than FoodDef::mouth_reach + 2 cm from the mouth.
-struct MouthBite {
-  double t = 0.0;     // the first particle delivered (s)
-  int particles = 0;  // particles delivered in the visit
-};
-
-// The meal sampled once per `period_s` of simulated time (docs/report.md, `series`).
-struct MealSeries {
-  double period_s = 1.0;             // s
-  std::vector<double> t;             // each sample's time: the end of its period (s)
-  std::vector<FoodCounts> food;      // particles per fate at t (empty without food)
-  // The largest sensor-style force in the period (N; 0 when nothing touched) of a utensil on the
-  // plate, of any robot link on the head (face and mouth included), of any robot link on the table.
-  std::vector<double> utensil_plate_n, arm_head_n, arm_table_n;
-};
-
-// The meal so far (FoodState, bites, regroupings).
-struct MealStats {
-  FoodCounts food;                    // particles per fate now (all zero without food)
-  std::vector<Bite> bites;            // one per scoop started
-  std::vector<MouthBite> mouth_bites; // one per delivery at the mouth (the paper's bites)
-  std::vector<RegroupShare> regroups; // one per regroup step that ended, stopped or was interrupted
-  RegroupingClock regrouping;         // the regrouping time, from the steps' starts (pace.hpp)
-  double first_eat_t = -1.0;          // first Eat press (s); -1 = none yet
-  double first_key_t = -1.0;          // first press of any key (s); -1 = none yet
-  double last_delivery_t = -1.0;      // last delivery (s); -1 = none yet
-  double finish_t = -1.0;             // when at most 10 % of the food was first left (s); -1 = not yet
-  double t = 0.0;                     // simulated time of the last tick (s)
-  MealSeries series;
-  int successfulBites() const;        // bites that delivered at least one particle
-  // The pace so far (feedsim/pace.hpp), an open regrouping span closed at `t`.
-  Pace pace() const;
 };
 
 class Session {

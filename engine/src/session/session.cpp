@@ -1,12 +1,11 @@
 // The Session: world + controller + the Lua sequencer, one control tick at a time.
 #include "feedsim/session.hpp"
 
-#include <algorithm>
 #include <array>
-#include <cmath>
 #include <filesystem>
 
 #include "feedsim/arm_interface.hpp"
+#include "feedsim/meal_recorder.hpp"
 #include "feedsim/number_text.hpp"
 #include "feedsim/profile.hpp"
 #include "feedsim/safety_monitor.hpp"
@@ -20,39 +19,6 @@ namespace fs = std::filesystem;
 namespace feedsim {
 
 constexpr std::size_t kKeyCount = std::size(kAllKeys);
-
-int MealStats::successfulBites() const {
-  int n = 0;
-  for (const Bite& b : bites) n += b.delivered > 0;
-  return n;
-}
-
-Pace MealStats::pace() const {
-  Pace p;
-  p.start = first_eat_t >= 0.0 ? first_eat_t : first_key_t;
-  for (const MouthBite& b : mouth_bites) {
-    p.bite_times.push_back(b.t);
-    p.bite_particles.push_back(b.particles);
-  }
-  if (p.start >= 0.0 && !p.bite_times.empty() && p.bite_times.back() > p.start)
-    p.mean_per_min = static_cast<double>(p.bite_times.size()) / ((p.bite_times.back() - p.start) / 60.0);
-  p.max = maxInWindow(p.bite_times, kPaceWindowS);
-  p.regrouping = regrouping.spans(t);
-  for (const TimeSpan& s : p.regrouping) p.regrouping_s += s.end - s.start;
-  const std::vector<double> cut = cutOut(p.bite_times, p.regrouping);
-  const double cut_start = p.start >= 0.0 ? cutOut({p.start}, p.regrouping).front() : -1.0;
-  if (cut_start >= 0.0 && !cut.empty() && cut.back() > cut_start)
-    p.mean_excluding_regrouping = static_cast<double>(cut.size()) / ((cut.back() - cut_start) / 60.0);
-  const WindowMax m = maxInWindow(cut, kPaceWindowS);
-  p.max_excluding_regrouping.count = m.count;
-  for (std::size_t i = 0; i < cut.size() && m.count > 0; ++i)
-    if (cut[i] == m.start) {  // the window's first bite, in uncut time
-      p.max_excluding_regrouping.start = p.bite_times[i];
-      break;
-    }
-  if (p.start >= 0.0 && finish_t >= 0.0) p.finish = finish_t - p.start;
-  return p;
-}
 
 StepCounts countSteps(const std::vector<SessionEvent>& events) {
   StepCounts n;
@@ -92,15 +58,10 @@ struct Session::Impl final : lua::FeedingHost {
   std::set<std::tuple<std::string, std::string, std::string>> contact_states;
   std::vector<SafetyStop> safety_stops;
   std::optional<FoodState> food;
-  MealStats meal;
-  int spoon_tip = -1;                          // link index of the spoon_tip frame
-  bool at_mouth = false;                       // the spoon is on a visit that delivered food
-  std::set<std::string> robot_links;           // the arm's link names (contacts.hpp)
-  int ticks_in_sample = 0;                     // ticks of the series' period so far
-  double window_plate = 0.0, window_head = 0.0, window_table = 0.0;  // the period's largest forces (N)
-  std::optional<RegroupShare> regrouping;      // the regroup step running
+  int spoon_tip = -1;  // link index of the spoon_tip frame
+  std::optional<MealRecorder> meal;
 
-  // After a tick: the food's fates, deliveries and sleeping.
+  // After a tick: the food's fates, deliveries and sleeping, and what the meal makes of them.
   void watchFood() {
     if (!food) return;
     FoodView view;
@@ -112,67 +73,8 @@ struct Session::Impl final : lua::FeedingHost {
       link.boxes = world->linkBoxes(bodies.robot, l);
       view.links.push_back(std::move(link));
     }
-    const int delivered = food->update(*world, view, controller->def().control_dt);
-    const double t = controller->time();
-    if (delivered > 0) {
-      if (meal.bites.empty()) meal.bites.push_back({t, 0});
-      meal.bites.back().delivered += delivered;
-      meal.last_delivery_t = t;
-      if (!at_mouth) meal.mouth_bites.push_back({t, 0});
-      meal.mouth_bites.back().particles += delivered;
-      at_mouth = true;
-    } else if (at_mouth) {
-      constexpr double kLeave = 0.02;  // m beyond mouth_reach: the spoon has left the mouth
-      at_mouth = (view.T_world_spoon_tip.translation() - view.mouth).norm() <= scene.def.food.mouth_reach + kLeave;
-    }
-    meal.food = food->counts();
-    const FoodCounts& f = meal.food;
-    constexpr double kFinishedShare = 0.10;  // the plate is finished with at most this share left
-    if (meal.finish_t < 0.0 && f.initial > 0 && f.initial - f.delivered - f.spilled <= kFinishedShare * f.initial)
-      meal.finish_t = t;
-  }
-
-  // After a tick: the meal's series, one sample per period (whole ticks).
-  void sampleSeries(const std::vector<Contact>& peaks) {
-    auto category = [&](const Contact& c) -> double* {
-      const bool ra = robot_links.count(c.a) > 0, rb = robot_links.count(c.b) > 0;
-      if (ra == rb) return nullptr;
-      const std::string& link = ra ? c.a : c.b;
-      const std::string& other = ra ? c.b : c.a;
-      if (nameMatches("head", other)) return &window_head;
-      if (nameMatches("table", other)) return &window_table;
-      if (nameMatches("plate", other) && (link == "spoon" || link == "pusher")) return &window_plate;
-      return nullptr;
-    };
-    for (const Contact& c : peaks)
-      if (double* w = category(c)) *w = std::max(*w, c.force);
-    MealSeries& s = meal.series;
-    const int ticks_per_sample = std::max(1, static_cast<int>(std::lround(s.period_s / controller->def().control_dt)));
-    if (++ticks_in_sample < ticks_per_sample) return;
-    ticks_in_sample = 0;
-    s.t.push_back(controller->time());
-    if (food) s.food.push_back(meal.food);
-    s.utensil_plate_n.push_back(window_plate);
-    s.arm_head_n.push_back(window_head);
-    s.arm_table_n.push_back(window_table);
-    window_plate = window_head = window_table = 0.0;
-  }
-
-  // Bites and regroupings from the sequencer's events.
-  void countMeal(const std::string& kind, const std::string& detail) {
-    const double t = controller->time();
-    if (kind == "start" && detail == "scoop") meal.bites.push_back({t, 0});
-    if (kind == "start") meal.regrouping.stepStarted(t, detail);
-    if (!food) return;
-    if (kind == "start" && detail == "regroup") {
-      regrouping = RegroupShare{t, t, food->centralShare(*world), 0.0};
-    } else if (regrouping && (kind == "end" || kind == "stopped" || kind == "interrupted") &&
-               detail.rfind("regroup", 0) == 0) {
-      regrouping->t_end = t;
-      regrouping->central_after = food->centralShare(*world);
-      meal.regroups.push_back(*regrouping);
-      regrouping.reset();
-    }
+    const int delivered_now = food->update(*world, view, controller->def().control_dt);
+    meal->food(controller->time(), delivered_now, view.T_world_spoon_tip.translation(), food->counts());
   }
 
   static bool headIsA(const Contact& c) { return nameMatches("head", c.a); }
@@ -214,7 +116,7 @@ struct Session::Impl final : lua::FeedingHost {
   // FeedingHost
   void emit(const std::string& kind, const std::string& detail) override {
     events.push_back({controller->time(), kind, detail});
-    countMeal(kind, detail);
+    meal->event(events.back().t, kind, detail);
   }
   double now() const override { return controller->time(); }
   void setState(const std::string& s) override {
@@ -285,7 +187,12 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   s.controller = std::make_unique<ArmController>(*s.world, s.bodies.robot, s.scene.arm, s.scene.def.arm.mount.transform(),
                                                  controllerDef(s.scene.def));
   s.arm = std::make_unique<SimArm>(*s.controller);
-  for (const Link& l : s.scene.arm.links) s.robot_links.insert(l.name);
+  MealRecorderDef meal;
+  for (const Link& l : s.scene.arm.links) meal.robot_links.insert(l.name);
+  meal.mouth = s.scene.def.mouthPose().translation();
+  meal.mouth_reach = s.scene.def.food.mouth_reach;
+  meal.control_dt = s.controller->def().control_dt;
+  s.meal.emplace(std::move(meal));
   std::set<std::string> arm_links;  // the robot's links that are not utensils
   for (const Link& l : s.scene.arm.links)
     if (l.name != "spoon" && l.name != "pusher") arm_links.insert(l.name);
@@ -300,7 +207,7 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   if (foodParticleCount(s.scene.def.food) > 0) {
     if (s.spoon_tip < 0) return fail(s.scene.def.source, "food needs the arm's spoon_tip link (the arm has none)");
     s.food.emplace(s.scene.def.food, s.scene.def.plate.shape, s.scene.def.plate.pose.transform(), s.scene.def.seed, *s.world);
-    s.meal.food = s.food->counts();
+    s.meal->setFood(s.food->counts(), [&s] { return s.food->centralShare(*s.world); });
   }
   if (options.world_log) s.world->setLog(options.world_log);  // from the built world on
 
@@ -360,8 +267,7 @@ void Session::tick() {
   Impl& s = *impl_;
   for (const KeyEvent& e : s.pending) {
     s.down[static_cast<std::size_t>(e.key)] = e.down;
-    if (e.key == Key::Eat && e.down && s.meal.first_eat_t < 0.0) s.meal.first_eat_t = e.t;
-    if (e.down && s.meal.first_key_t < 0.0) s.meal.first_key_t = e.t;
+    s.meal->key(e);
     s.delivered.push_back(e);
     s.callMode("key", 2, [&](lua_State* L) {
       lua_pushstring(L, keyName(e.key));
@@ -373,8 +279,7 @@ void Session::tick() {
   s.controller->tick();
   const std::vector<Contact> peaks = s.watchContacts();
   s.watchFood();
-  s.meal.t = s.controller->time();
-  s.sampleSeries(peaks);
+  s.meal->tick(s.controller->time(), peaks);
   const Eigen::Vector3d tip = s.controller->tipPose().translation();
   s.speed = (tip - s.last_tip).norm() / s.controller->def().control_dt;
   s.last_tip = tip;
@@ -395,7 +300,7 @@ const SceneModel& Session::scene() const { return impl_->scene; }
 const ArmController& Session::arm() const { return *impl_->controller; }
 const PhysicsWorld& Session::world() const { return *impl_->world; }
 const FoodState* Session::food() const { return impl_->food ? &*impl_->food : nullptr; }
-const MealStats& Session::meal() const { return impl_->meal; }
+const MealStats& Session::meal() const { return impl_->meal->stats(); }
 const std::optional<UserProfile>& Session::initialProfile() const { return impl_->initial_profile; }
 const std::vector<ContactEvent>& Session::contactEvents() const { return impl_->world->contactEvents(); }
 std::vector<ContactPairSummary> Session::contactSummaries() const { return impl_->world->contactSummaries(); }
