@@ -67,6 +67,8 @@ target_link_libraries(arm_bindings_test PRIVATE PkgConfig::LUA)
 feedsim_add_test(pace_test LABEL unit SOURCES pace_test.cpp)
 feedsim_add_test(trace_recorder_test LABEL unit SOURCES trace_recorder_test.cpp)
 feedsim_add_test(meal_recorder_test LABEL unit SOURCES meal_recorder_test.cpp)
+feedsim_add_test(sequencer_host_test LABEL unit SOURCES sequencer_host_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
+target_link_libraries(sequencer_host_test PRIVATE PkgConfig::LUA)
 feedsim_add_test(session_test LABEL unit SOURCES session_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src
                  LONG Collisions.BrokenVariantsFail)
 target_link_libraries(session_test PRIVATE PkgConfig::LUA)
