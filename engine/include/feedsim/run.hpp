@@ -59,7 +59,7 @@ struct RunResult {
   std::vector<ContactEvent> contact_events;  // every begin and end
   std::vector<SafetyStop> safety_stops;
   bool has_food = false;               // the scene had food (food.volume_ml > 0)
-  MealStats meal;                      // food fates, bites, regroupings (session.hpp)
+  MealStats meal;                      // food fates, bites, regroupings (meal_recorder.hpp)
   struct Expectation {
     std::string name;                  // e.g. "no_contact(j2n6s300_link_*, head)"
     bool ok = false;
