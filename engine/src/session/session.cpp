@@ -1,60 +1,20 @@
-// The Session: world + controller + the Lua sequencer, one control tick at a time.
+// The Session: world + controller + the Lua sequencer, one control tick at a time. Its parts:
+// the sequencer's host (sequencer_host.hpp), the meal's statistics (meal_recorder.hpp), the
+// trace (trace_recorder.hpp) and the safety monitor (safety_monitor.hpp); tick() is their order.
 #include "feedsim/session.hpp"
 
-#include <algorithm>
 #include <array>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
 
 #include "feedsim/arm_interface.hpp"
+#include "feedsim/meal_recorder.hpp"
 #include "feedsim/number_text.hpp"
-#include "feedsim/profile.hpp"
 #include "feedsim/safety_monitor.hpp"
-#include "feedsim/sha256.hpp"
-#include "feedsim/trace.hpp"
-#include "session/arm_bindings.hpp"
-#include "session/feeding_bindings.hpp"
-#include "lua/lua_state.hpp"
-
-namespace fs = std::filesystem;
+#include "feedsim/trace_recorder.hpp"
+#include "session/sequencer_host.hpp"
 
 namespace feedsim {
 
 constexpr std::size_t kKeyCount = std::size(kAllKeys);
-
-int MealStats::successfulBites() const {
-  int n = 0;
-  for (const Bite& b : bites) n += b.delivered > 0;
-  return n;
-}
-
-Pace MealStats::pace() const {
-  Pace p;
-  p.start = first_eat_t >= 0.0 ? first_eat_t : first_key_t;
-  for (const MouthBite& b : mouth_bites) {
-    p.bite_times.push_back(b.t);
-    p.bite_particles.push_back(b.particles);
-  }
-  if (p.start >= 0.0 && !p.bite_times.empty() && p.bite_times.back() > p.start)
-    p.mean_per_min = static_cast<double>(p.bite_times.size()) / ((p.bite_times.back() - p.start) / 60.0);
-  p.max = maxInWindow(p.bite_times, kPaceWindowS);
-  p.regrouping = regrouping.spans(t);
-  for (const TimeSpan& s : p.regrouping) p.regrouping_s += s.end - s.start;
-  const std::vector<double> cut = cutOut(p.bite_times, p.regrouping);
-  const double cut_start = p.start >= 0.0 ? cutOut({p.start}, p.regrouping).front() : -1.0;
-  if (cut_start >= 0.0 && !cut.empty() && cut.back() > cut_start)
-    p.mean_excluding_regrouping = static_cast<double>(cut.size()) / ((cut.back() - cut_start) / 60.0);
-  const WindowMax m = maxInWindow(cut, kPaceWindowS);
-  p.max_excluding_regrouping.count = m.count;
-  for (std::size_t i = 0; i < cut.size() && m.count > 0; ++i)
-    if (cut[i] == m.start) {  // the window's first bite, in uncut time
-      p.max_excluding_regrouping.start = p.bite_times[i];
-      break;
-    }
-  if (p.start >= 0.0 && finish_t >= 0.0) p.finish = finish_t - p.start;
-  return p;
-}
 
 StepCounts countSteps(const std::vector<SessionEvent>& events) {
   StepCounts n;
@@ -66,117 +26,35 @@ StepCounts countSteps(const std::vector<SessionEvent>& events) {
   return n;
 }
 
-struct Session::Impl final : lua::FeedingHost {
+struct Session::Impl {
   SceneModel scene;
-  SessionOptions options;
   std::unique_ptr<PhysicsWorld> world;
   SceneBodies bodies;
   std::unique_ptr<ArmController> controller;
   std::unique_ptr<SimArm> arm;
-  std::unique_ptr<lua::LuaState> lua;
-  int mode_ref = LUA_NOREF;  // registry reference of the table mode.lua returned
-  bool dead = false;         // the sequencer failed: it is not called again
-  std::string profile_path;  // resolved; empty = none
-  UserProfile user_profile;
-  std::optional<UserProfile> initial_profile;  // as the session started (when the scene names a profile)
-  SessionRecord recorded;
-  std::vector<SessionEvent> events;
-  std::vector<std::string> visited;
-  std::string state = "idle";
-  std::vector<std::string> errors;
+  std::optional<FoodState> food;
+  int spoon_tip = -1;  // link index of the spoon_tip frame
+  std::optional<MealRecorder> meal;
+  std::unique_ptr<SequencerHost> sequencer;
+  std::unique_ptr<TraceRecorder> trace;
   std::array<bool, kKeyCount> down{};     // as delivered to the sequencer
   std::array<bool, kKeyCount> queued{};   // as it will be after the pending events
   std::vector<KeyEvent> pending, delivered;
-  Sha256 hash;
-  std::ofstream trace;
-  bool trace_failed = false;
   Eigen::Vector3d last_tip = Eigen::Vector3d::Zero();
   double speed = 0.0;
   std::optional<SafetyMonitor> monitor;
   std::set<std::tuple<std::string, std::string, std::string>> contact_states;
   std::vector<SafetyStop> safety_stops;
-  std::optional<FoodState> food;
-  MealStats meal;
-  int spoon_tip = -1;                          // link index of the spoon_tip frame
-  bool at_mouth = false;                       // the spoon is on a visit that delivered food
-  std::set<std::string> robot_links;           // the arm's link names (contacts.hpp)
-  int ticks_in_sample = 0;                     // ticks of the series' period so far
-  double window_plate = 0.0, window_head = 0.0, window_table = 0.0;  // the period's largest forces (N)
-  std::optional<RegroupShare> regrouping;      // the regroup step running
 
-  // After a tick: the food's fates, deliveries and sleeping.
-  void watchFood() {
-    if (!food) return;
-    FoodView view;
-    view.T_world_spoon_tip = world->linkPose(bodies.robot, spoon_tip);
-    view.mouth = scene.def.mouthPose().translation();
-    for (int l = 0; l < static_cast<int>(scene.arm.links.size()); ++l) {
-      FoodView::Link link;
-      if (!world->linkAabb(bodies.robot, l, link.min, link.max)) continue;
-      link.boxes = world->linkBoxes(bodies.robot, l);
-      view.links.push_back(std::move(link));
+  // Before the tick: the key events queued since the last one, to the sequencer.
+  void deliverKeys() {
+    for (const KeyEvent& e : pending) {
+      down[static_cast<std::size_t>(e.key)] = e.down;
+      meal->key(e);
+      delivered.push_back(e);
+      sequencer->key(e.key, e.down);
     }
-    const int delivered = food->update(*world, view, controller->def().control_dt);
-    const double t = controller->time();
-    if (delivered > 0) {
-      if (meal.bites.empty()) meal.bites.push_back({t, 0});
-      meal.bites.back().delivered += delivered;
-      meal.last_delivery_t = t;
-      if (!at_mouth) meal.mouth_bites.push_back({t, 0});
-      meal.mouth_bites.back().particles += delivered;
-      at_mouth = true;
-    } else if (at_mouth) {
-      constexpr double kLeave = 0.02;  // m beyond mouth_reach: the spoon has left the mouth
-      at_mouth = (view.T_world_spoon_tip.translation() - view.mouth).norm() <= scene.def.food.mouth_reach + kLeave;
-    }
-    meal.food = food->counts();
-    const FoodCounts& f = meal.food;
-    constexpr double kFinishedShare = 0.10;  // the plate is finished with at most this share left
-    if (meal.finish_t < 0.0 && f.initial > 0 && f.initial - f.delivered - f.spilled <= kFinishedShare * f.initial)
-      meal.finish_t = t;
-  }
-
-  // After a tick: the meal's series, one sample per period (whole ticks).
-  void sampleSeries(const std::vector<Contact>& peaks) {
-    auto category = [&](const Contact& c) -> double* {
-      const bool ra = robot_links.count(c.a) > 0, rb = robot_links.count(c.b) > 0;
-      if (ra == rb) return nullptr;
-      const std::string& link = ra ? c.a : c.b;
-      const std::string& other = ra ? c.b : c.a;
-      if (nameMatches("head", other)) return &window_head;
-      if (nameMatches("table", other)) return &window_table;
-      if (nameMatches("plate", other) && (link == "spoon" || link == "pusher")) return &window_plate;
-      return nullptr;
-    };
-    for (const Contact& c : peaks)
-      if (double* w = category(c)) *w = std::max(*w, c.force);
-    MealSeries& s = meal.series;
-    const int ticks_per_sample = std::max(1, static_cast<int>(std::lround(s.period_s / controller->def().control_dt)));
-    if (++ticks_in_sample < ticks_per_sample) return;
-    ticks_in_sample = 0;
-    s.t.push_back(controller->time());
-    if (food) s.food.push_back(meal.food);
-    s.utensil_plate_n.push_back(window_plate);
-    s.arm_head_n.push_back(window_head);
-    s.arm_table_n.push_back(window_table);
-    window_plate = window_head = window_table = 0.0;
-  }
-
-  // Bites and regroupings from the sequencer's events.
-  void countMeal(const std::string& kind, const std::string& detail) {
-    const double t = controller->time();
-    if (kind == "start" && detail == "scoop") meal.bites.push_back({t, 0});
-    if (kind == "start") meal.regrouping.stepStarted(t, detail);
-    if (!food) return;
-    if (kind == "start" && detail == "regroup") {
-      regrouping = RegroupShare{t, t, food->centralShare(*world), 0.0};
-    } else if (regrouping && (kind == "end" || kind == "stopped" || kind == "interrupted") &&
-               detail.rfind("regroup", 0) == 0) {
-      regrouping->t_end = t;
-      regrouping->central_after = food->centralShare(*world);
-      meal.regroups.push_back(*regrouping);
-      regrouping.reset();
-    }
+    pending.clear();
   }
 
   static bool headIsA(const Contact& c) { return nameMatches("head", c.a); }
@@ -190,7 +68,7 @@ struct Session::Impl final : lua::FeedingHost {
     goal.translation() += away.normalized() * kRetreat;
     auto m = controller->planMove("retreat", goal, kRetreatSpeed);
     controller->resume();
-    if (m && !controller->run({m.value()})) emit("retreat", "1 cm away from the user");
+    if (m && !controller->run({m.value()})) sequencer->emit("retreat", "1 cm away from the user");
   }
 
   // After a tick: which pairs touched in which state, and the safety monitor's judgement of
@@ -199,82 +77,50 @@ struct Session::Impl final : lua::FeedingHost {
   // tick's pairs at their peaks.
   std::vector<Contact> watchContacts() {
     std::vector<Contact> peaks = world->takeContactPeaks();
-    for (const Contact& c : peaks) contact_states.insert({c.a, c.b, state});
+    for (const Contact& c : peaks) contact_states.insert({c.a, c.b, sequencer->state()});
     for (const SafetyViolation& v : monitor->judge(peaks)) {
       const Contact& c = v.contact;
       safety_stops.push_back({controller->time(), c.a, c.b, c.force, v.rule});
       const std::string detail = v.rule + ": " + c.a + " / " + c.b + " (" + shortestNumber(c.force) + " N)";
-      emit("safety_stop", detail);
+      sequencer->emit("safety_stop", detail);
       controller->stop("safety stop: " + detail);
       controller->commandTwist({}, TwistFrame::World);
       // the sequencer ends the running step as stopped and drops its jog keys (they must be
       // pressed again)
-      callMode("safety_stop", 1, [&](lua_State* L) { lua_pushstring(L, detail.c_str()); }, true);
+      sequencer->safetyStop(detail);
       retreat(headIsA(c) ? Eigen::Vector3d(-c.normal) : c.normal);
     }
     return peaks;
   }
 
-  // FeedingHost
-  void emit(const std::string& kind, const std::string& detail) override {
-    events.push_back({controller->time(), kind, detail});
-    countMeal(kind, detail);
-  }
-  double now() const override { return controller->time(); }
-  void setState(const std::string& s) override {
-    state = s;
-    for (const auto& v : visited)
-      if (v == s) return;
-    visited.push_back(s);
-  }
-  const SceneDef& sceneDef() const override { return scene.def; }
-  Eigen::Vector3d armBase() const override { return scene.def.arm.mount.xyz; }
-  const UserProfile& profile() const override { return user_profile; }
-  Status setRecord(const SessionRecord& r, const UserProfile& p) override {
-    recorded = r;
-    if (profile_path.empty() || p == user_profile) return std::nullopt;
-    user_profile = p;
-    if (!options.write_profile) return std::nullopt;
-    return saveProfile(profile_path, p);
-  }
-
-  // An error: kept, reported as an event, and the arm decelerates along its path (as a paused
-  // step does) and holds; the sequencer is not called again.
-  void fail(const std::string& message) {
-    errors.push_back(message);
-    emit("error", message.substr(0, message.find('\n')));
-    controller->pause();
-    controller->commandTwist({}, TwistFrame::World);
-    dead = true;
-  }
-
-  // Calls mode[fn](args pushed by `push`) with the budget; a Lua error stops the arm.
-  // `optional`: a function the entry table may leave out (then nothing is called).
-  template <typename Push>
-  void callMode(const char* fn, int nargs, Push push, bool optional = false) {
-    if (dead) return;
-    lua_State* L = lua->L();
-    lua_rawgeti(L, LUA_REGISTRYINDEX, mode_ref);
-    lua_pushstring(L, fn);
-    const bool present = lua_rawget(L, -2) == LUA_TFUNCTION;
-    lua_remove(L, -2);
-    if (optional && !present) {
-      lua_pop(L, 1);
-      return;
+  // After a tick: the food's fates, deliveries and sleeping, and what the meal makes of them.
+  void watchFood() {
+    if (!food) return;
+    FoodView view;
+    view.T_world_spoon_tip = world->linkPose(bodies.robot, spoon_tip);
+    view.mouth = scene.def.mouthPose().translation();
+    for (int l = 0; l < static_cast<int>(scene.arm.links.size()); ++l) {
+      FoodView::Link link;
+      if (!world->linkAabb(bodies.robot, l, link.min, link.max)) continue;
+      link.boxes = world->linkBoxes(bodies.robot, l);
+      view.links.push_back(std::move(link));
     }
-    push(L);
-    if (Status s = lua->call(nargs, 0)) fail(s->message);
+    const int delivered_now = food->update(*world, view, controller->def().control_dt);
+    meal->food(controller->time(), delivered_now, view.T_world_spoon_tip.translation(), food->counts());
   }
 
+  // After a tick: the active tip's speed over it.
+  void measureSpeed() {
+    const Eigen::Vector3d tip = controller->tipPose().translation();
+    speed = (tip - last_tip).norm() / controller->def().control_dt;
+    last_tip = tip;
+  }
+
+  // The tick's trace row: the controller's row plus the three buttons as the sequencer saw them.
   void writeRow() {
     std::vector<std::string> buttons;
     for (Key k : {Key::Eat, Key::Gather, Key::Record}) buttons.push_back(down[static_cast<std::size_t>(k)] ? "1" : "0");
-    const std::string line = traceLine(controller->traceRow(), buttons);
-    hash.update(line);
-    if (trace.is_open()) {
-      trace << line;
-      trace_failed = trace_failed || !trace;
-    }
+    trace->write(controller->traceRow(), buttons);
   }
 };
 
@@ -285,7 +131,6 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   auto impl = std::make_unique<Impl>();
   Impl& s = *impl;
   s.scene = scene;
-  s.options = options;
   s.world = std::make_unique<PhysicsWorld>(physicsDef(s.scene.def));
   s.world->trackContacts(true);
   auto bodies = populateWorld(s.scene, *s.world);
@@ -294,7 +139,12 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   s.controller = std::make_unique<ArmController>(*s.world, s.bodies.robot, s.scene.arm, s.scene.def.arm.mount.transform(),
                                                  controllerDef(s.scene.def));
   s.arm = std::make_unique<SimArm>(*s.controller);
-  for (const Link& l : s.scene.arm.links) s.robot_links.insert(l.name);
+  MealRecorderDef meal;
+  for (const Link& l : s.scene.arm.links) meal.robot_links.insert(l.name);
+  meal.mouth = s.scene.def.mouthPose().translation();
+  meal.mouth_reach = s.scene.def.food.mouth_reach;
+  meal.control_dt = s.controller->def().control_dt;
+  s.meal.emplace(std::move(meal));
   std::set<std::string> arm_links;  // the robot's links that are not utensils
   for (const Link& l : s.scene.arm.links)
     if (l.name != "spoon" && l.name != "pusher") arm_links.insert(l.name);
@@ -309,55 +159,20 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   if (foodParticleCount(s.scene.def.food) > 0) {
     if (s.spoon_tip < 0) return fail(s.scene.def.source, "food needs the arm's spoon_tip link (the arm has none)");
     s.food.emplace(s.scene.def.food, s.scene.def.plate.shape, s.scene.def.plate.pose.transform(), s.scene.def.seed, *s.world);
-    s.meal.food = s.food->counts();
+    s.meal->setFood(s.food->counts(), [&s] { return s.food->centralShare(*s.world); });
   }
   if (options.world_log) s.world->setLog(options.world_log);  // from the built world on
 
-  const std::string& file = s.scene.def.user.profile;
-  if (!file.empty()) {
-    s.profile_path = fs::path(file).is_absolute() ? file : (fs::path(s.scene.def.dir) / file).lexically_normal().string();
-    if (options.initial_profile) {
-      s.user_profile = *options.initial_profile;
-    } else {
-      auto p = loadProfile(s.profile_path);
-      if (!p) return p.error();
-      s.user_profile = p.value();
-    }
-    s.initial_profile = s.user_profile;
-  }
+  SequencerHost::Links links;
+  links.clock = [&s] { return s.controller->time(); };
+  links.on_event = [&s](const SessionEvent& e) { s.meal->event(e.t, e.kind, e.detail); };
+  auto sequencer = SequencerHost::create(s.scene.def, options, *s.arm, std::move(links));
+  if (!sequencer) return sequencer.error();
+  s.sequencer = std::move(sequencer).value();
 
-  lua::SandboxOptions sandbox;
-  sandbox.seed = options.seed;
-  sandbox.instruction_budget = options.instruction_budget;
-  s.lua = std::make_unique<lua::LuaState>(sandbox);
-  if (Status e = lua::bindArm(*s.lua, *s.arm)) return *e;
-  if (Status e = lua::bindFeeding(*s.lua, s)) return *e;
-  if (Status e = s.lua->runFile(options.entry, 1)) return *e;
-  lua_State* L = s.lua->L();
-  if (lua_type(L, -1) != LUA_TTABLE) {
-    lua_pop(L, 1);
-    return fail(options.entry, "must return a table with functions key(name, down) and tick()");
-  }
-  for (const char* fn : {"key", "tick"}) {
-    lua_pushstring(L, fn);
-    const bool ok = lua_rawget(L, -2) == LUA_TFUNCTION;
-    lua_pop(L, 1);
-    if (!ok) {
-      lua_pop(L, 1);
-      return fail(options.entry, std::string("the returned table has no function '") + fn + "'");
-    }
-  }
-  s.mode_ref = luaL_ref(L, LUA_REGISTRYINDEX);
-  if (s.mode_ref == LUA_REFNIL || s.mode_ref == LUA_NOREF) return fail(options.entry, "cannot keep the returned table");
-
-  if (!options.trace_path.empty()) {
-    s.trace.open(options.trace_path, std::ios::binary | std::ios::trunc);
-    if (!s.trace) return fail(options.trace_path, "cannot write trace file");
-  }
-  const std::string header = traceHeader(s.scene.arm.nq, {"button_eat", "button_gather", "button_record"});
-  s.hash.update(header);
-  if (s.trace.is_open()) s.trace << header;
-  if (s.visited.empty()) s.setState(s.state);
+  auto trace = TraceRecorder::open(options.trace_path, s.scene.arm.nq, {"button_eat", "button_gather", "button_record"});
+  if (!trace) return trace.error();
+  s.trace = std::move(trace).value();
   return std::unique_ptr<Session>(new Session(std::move(impl)));
 }
 
@@ -371,67 +186,40 @@ bool Session::key(Key key, bool down) {
 
 void Session::tick() {
   Impl& s = *impl_;
-  for (const KeyEvent& e : s.pending) {
-    s.down[static_cast<std::size_t>(e.key)] = e.down;
-    if (e.key == Key::Eat && e.down && s.meal.first_eat_t < 0.0) s.meal.first_eat_t = e.t;
-    if (e.down && s.meal.first_key_t < 0.0) s.meal.first_key_t = e.t;
-    s.delivered.push_back(e);
-    s.callMode("key", 2, [&](lua_State* L) {
-      lua_pushstring(L, keyName(e.key));
-      lua_pushboolean(L, e.down);
-    });
-  }
-  s.pending.clear();
-  s.callMode("tick", 0, [](lua_State*) {});
+  s.deliverKeys();
+  s.sequencer->tick();
   s.controller->tick();
   const std::vector<Contact> peaks = s.watchContacts();
   s.watchFood();
-  s.meal.t = s.controller->time();
-  s.sampleSeries(peaks);
-  const Eigen::Vector3d tip = s.controller->tipPose().translation();
-  s.speed = (tip - s.last_tip).norm() / s.controller->def().control_dt;
-  s.last_tip = tip;
+  s.meal->tick(s.controller->time(), peaks);
+  s.measureSpeed();
   s.writeRow();
 }
 
 double Session::time() const { return impl_->controller->time(); }
 bool Session::isDown(Key key) const { return impl_->down[static_cast<std::size_t>(key)]; }
 const std::vector<KeyEvent>& Session::keyEvents() const { return impl_->delivered; }
-const std::vector<SessionEvent>& Session::events() const { return impl_->events; }
-const std::vector<std::string>& Session::statesVisited() const { return impl_->visited; }
-const std::string& Session::state() const { return impl_->state; }
-const SessionRecord& Session::record() const { return impl_->recorded; }
-const std::vector<std::string>& Session::errors() const { return impl_->errors; }
+const std::vector<SessionEvent>& Session::events() const { return impl_->sequencer->events(); }
+const std::vector<std::string>& Session::statesVisited() const { return impl_->sequencer->visited(); }
+const std::string& Session::state() const { return impl_->sequencer->state(); }
+const SessionRecord& Session::record() const { return impl_->sequencer->record(); }
+const std::vector<std::string>& Session::errors() const { return impl_->sequencer->errors(); }
 double Session::tipSpeed() const { return impl_->speed; }
 bool Session::atRest() const { return impl_->controller->atRest() && impl_->speed < 1e-4; }
 const SceneModel& Session::scene() const { return impl_->scene; }
 const ArmController& Session::arm() const { return *impl_->controller; }
 const PhysicsWorld& Session::world() const { return *impl_->world; }
 const FoodState* Session::food() const { return impl_->food ? &*impl_->food : nullptr; }
-const MealStats& Session::meal() const { return impl_->meal; }
-const std::optional<UserProfile>& Session::initialProfile() const { return impl_->initial_profile; }
+const MealStats& Session::meal() const { return impl_->meal->stats(); }
+const std::optional<UserProfile>& Session::initialProfile() const { return impl_->sequencer->initialProfile(); }
 const std::vector<ContactEvent>& Session::contactEvents() const { return impl_->world->contactEvents(); }
 std::vector<ContactPairSummary> Session::contactSummaries() const { return impl_->world->contactSummaries(); }
 const std::set<std::tuple<std::string, std::string, std::string>>& Session::contactStates() const {
   return impl_->contact_states;
 }
 const std::vector<SafetyStop>& Session::safetyStops() const { return impl_->safety_stops; }
-
-std::string Session::traceSha256() const {
-  Sha256 copy = impl_->hash;
-  return copy.hexDigest();
-}
-
-void Session::abort(const std::string& message) { impl_->fail(message); }
-
-Status Session::finish() {
-  Impl& s = *impl_;
-  if (!s.trace.is_open()) return std::nullopt;
-  s.trace.flush();
-  const bool ok = static_cast<bool>(s.trace) && !s.trace_failed;
-  s.trace.close();
-  if (!ok) return fail(s.options.trace_path, "error while writing the trace");
-  return std::nullopt;
-}
+std::string Session::traceSha256() const { return impl_->trace->sha256(); }
+void Session::abort(const std::string& message) { impl_->sequencer->fail(message); }
+Status Session::finish() { return impl_->trace->finish(); }
 
 }  // namespace feedsim
