@@ -59,6 +59,19 @@ long residentKb() {
 
 long heapInUseKb() { return static_cast<long>(mallinfo2().uordblks / 1024); }
 
+SoakFigure::Parts residentParts() {
+  SoakFigure::Parts p;
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  long kb = 0;
+  while (in >> key) {
+    if (key == "RssAnon:" && in >> kb) p.anon_kb = kb;
+    else if (key == "RssFile:" && in >> kb) p.file_kb = kb;
+  }
+  p.heap_kb = static_cast<long>(mallinfo2().arena / 1024);
+  return p;
+}
+
 Result<SoakFigure> measureSoak(const SoakOptions& options) {
   SoakFigure fig;
   const std::string scenario = options.scenario.empty() ? dataPath("bench/scenarios/soak.lua") : options.scenario;
@@ -69,17 +82,25 @@ Result<SoakFigure> measureSoak(const SoakOptions& options) {
   const double wall0 = wallNow();
   auto sample = [&](double t) {
     const long kb = residentKb();
+    const SoakFigure::Parts parts = residentParts();
     fig.samples.emplace_back(t, kb);
+    fig.parts.push_back(parts);
     fig.peak_kb = std::max(fig.peak_kb, kb);
     if (fig.baseline_kb == 0 && t >= baseline) {
       fig.baseline_kb = fig.max_after_kb = kb;  // a soak too short for a later sample: no growth
+      fig.baseline_parts = fig.max_after_parts = parts;
       fig.baseline_s = t;
     } else if (fig.baseline_kb > 0) {
       fig.max_after_kb = std::max(fig.max_after_kb, kb);
+      SoakFigure::Parts& m = fig.max_after_parts;
+      m.anon_kb = std::max(m.anon_kb, parts.anon_kb);
+      m.file_kb = std::max(m.file_kb, parts.file_kb);
+      m.heap_kb = std::max(m.heap_kb, parts.heap_kb);
     }
     fig.end_kb = kb;
   };
   fig.samples.reserve(static_cast<std::size_t>(total / options.sample_s) + 16);
+  fig.parts.reserve(fig.samples.capacity());
   while (done < total) {
     fig.heap_between_kb.push_back(heapInUseKb());  // the previous meal's session and result are gone
     RunOptions o;

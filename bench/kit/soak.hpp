@@ -26,6 +26,12 @@ struct SoakFigure {
   double baseline_s = 0.0;           // simulated time of the baseline sample
   long baseline_kb = 0, max_after_kb = 0, end_kb = 0, peak_kb = 0;  // resident memory (KiB)
   std::vector<std::pair<double, long>> samples;  // {simulated s, resident KiB}
+  // Per sample, what the resident memory is made of (KiB): anonymous pages (the heap, the
+  // stacks, mmapped blocks), file-backed pages (code and data of the binary and its libraries,
+  // faulted in as first used), and the size of glibc's main heap (mallinfo2().arena).
+  struct Parts { long anon_kb = 0, file_kb = 0, heap_kb = 0; };
+  std::vector<Parts> parts;
+  Parts baseline_parts, max_after_parts;  // at the baseline, and each part's largest after it
   // Heap in use (KiB, glibc's mallinfo2) before each meal's session is built and after the last
   // one is gone: what the process keeps between sessions, whatever the allocator caches.
   std::vector<long> heap_between_kb;
@@ -44,5 +50,8 @@ Result<SoakFigure> measureSoak(const SoakOptions& options);
 long residentKb();
 // Heap in use by this process (KiB: glibc's mallinfo2().uordblks).
 long heapInUseKb();
+// The parts of this process's resident memory (KiB, /proc/self/status RssAnon and RssFile, and
+// glibc's main heap); zeros for a part that cannot be read.
+SoakFigure::Parts residentParts();
 
 }  // namespace feedsim::bench

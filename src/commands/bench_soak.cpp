@@ -56,6 +56,10 @@ Result<Json> soak(const Options& o, Json& out) {
   row("soak: memory growth after baseline", fmt("%+.3f %%", 100 * f.growth()), "< 1 %", mark(memory_ok));
   row("  resident at baseline, max after, end", fmt("%.1f", f.baseline_kb / 1024.0) + fmt(" / %.1f", f.max_after_kb / 1024.0) +
                                                    fmt(" / %.1f MiB", f.end_kb / 1024.0));
+  const auto part = [](long a, long b) { return fmt("%.1f", a / 1024.0) + fmt(" / %.1f MiB", b / 1024.0); };
+  row("  of it anonymous, at baseline / max after", part(f.baseline_parts.anon_kb, f.max_after_parts.anon_kb));
+  row("  of it file-backed, at baseline / max after", part(f.baseline_parts.file_kb, f.max_after_parts.file_kb));
+  row("  glibc's main heap, at baseline / max after", part(f.baseline_parts.heap_kb, f.max_after_parts.heap_kb));
   row("  baseline at", fmt("%.0f s simulated", f.baseline_s));
   long heap_first = f.heap_between_kb.empty() ? 0 : f.heap_between_kb.front(), heap_max = 0;
   for (long kb : f.heap_between_kb) heap_max = std::max(heap_max, kb);
@@ -73,7 +77,10 @@ Result<Json> soak(const Options& o, Json& out) {
   out.set("soak_rss_growth", f.growth()).set("soak_non_finite", static_cast<double>(f.non_finite));
   out.set("soak_outside_limits", static_cast<double>(f.outside_limits));
   Json samples = Json::array();
-  for (const auto& [t, kb] : f.samples) samples.push(Json::array().push(t).push(kb));
+  for (std::size_t i = 0; i < f.samples.size(); ++i) {
+    const bench::SoakFigure::Parts& p = f.parts[i];
+    samples.push(Json::array().push(f.samples[i].first).push(f.samples[i].second).push(p.anon_kb).push(p.file_kb).push(p.heap_kb));
+  }
   Json errors = Json::array();
   for (const std::string& e : f.errors) errors.push(e);
   Json heap = Json::array();
