@@ -2,6 +2,8 @@
 // motions run in the simulator, refusals come back as answers, bad arguments as errors with file:line.
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include "feedsim/arm_interface.hpp"
 #include "feedsim/scene_model.hpp"
 #include "session/arm_bindings.hpp"
@@ -17,7 +19,7 @@ struct LuaArm : ::testing::Test {
   ArmController controller{world, bodies.robot, scene.arm, scene.def.arm.mount.transform()};
   SimArm arm{controller};
   lua::LuaState lua;
-  void SetUp() override { ASSERT_FALSE(lua::bindArm(lua, arm)); }
+  void SetUp() override { ASSERT_TRUE(feedsim::test::ok(lua::bindArm(lua, arm))); }
   // Runs `code` as chunk "test.lua" with the arm table as local `arm`; returns the error, if any.
   Status run(const std::string& code, int nresults = 0) {
     return lua.runString("local arm = require('feeding.arm')\n" + code, "test.lua", nresults);
@@ -28,63 +30,63 @@ struct LuaArm : ::testing::Test {
 };
 
 TEST_F(LuaArm, ScoopFromLuaRunsInTheSimulator) {
-  ASSERT_FALSE(run("local ok, why = arm.scoop{at = {0.50, -0.05, 0.754}, heading_deg = 21}\n"
+  ASSERT_TRUE(feedsim::test::ok(run("local ok, why = arm.scoop{at = {0.50, -0.05, 0.754}, heading_deg = 21}\n"
                    "assert(ok, why)\n"
-                   "assert(arm.busy() and arm.state() == 'approach')"));
+                   "assert(arm.busy() and arm.state() == 'approach')")));
   std::vector<std::string> states;
   while (controller.busy()) {
     if (states.empty() || states.back() != controller.state()) states.push_back(controller.state());
     controller.tick();
   }
   EXPECT_EQ(states, (std::vector<std::string>{"approach", "scoop", "lift"}));
-  ASSERT_FALSE(run("local t = arm.tip('spoon')\n"
+  ASSERT_TRUE(feedsim::test::ok(run("local t = arm.tip('spoon')\n"
                    "assert(math.abs(t.xyz[3] - 0.799) < 0.002, 'lifted 5 cm: ' .. t.xyz[3])\n"
                    "assert(math.abs(t.forward[3]) < 0.02, 'level')\n"
-                   "assert(not arm.busy() and arm.state() == 'hold')"));
+                   "assert(not arm.busy() and arm.state() == 'hold')")));
 }
 
 TEST_F(LuaArm, RefusalsAreAnswersAndBadArgumentsAreErrors) {
-  ASSERT_FALSE(run("local ok, why = arm.scoop{at = {1.4, 0.3, 0.76}, heading_deg = 0}\n"
+  ASSERT_TRUE(feedsim::test::ok(run("local ok, why = arm.scoop{at = {1.4, 0.3, 0.76}, heading_deg = 0}\n"
                    "assert(ok == false)\n"
-                   "assert(why:find('refused: out of reach'), why)"));
+                   "assert(why:find('refused: out of reach'), why)")));
   EXPECT_FALSE(controller.busy());
   Status s = run("arm.scoop{at = {1, 2}, heading_deg = 0}");
-  ASSERT_TRUE(s);
-  EXPECT_EQ(s->message.rfind("test.lua:2: arm.scoop: field 'at' must be {x, y, z} (3 finite numbers)", 0), 0u) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_EQ(s.error().message.rfind("test.lua:2: arm.scoop: field 'at' must be {x, y, z} (3 finite numbers)", 0), 0u) << s.error().message;
   s = run("arm.regroup{centre = {0.5, 0, 0.75}, radius = 0.07, start_deg = 180, direction = 'left'}");
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->message.find("arm.regroup: field 'direction' must be \"ccw\" or \"cw\""), std::string::npos) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_NE(s.error().message.find("arm.regroup: field 'direction' must be \"ccw\" or \"cw\""), std::string::npos) << s.error().message;
   s = run("arm.move_to{tool = 'fork', xyz = {0.5, 0, 0.9}}");
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->message.find("unknown tool 'fork'"), std::string::npos) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_NE(s.error().message.find("unknown tool 'fork'"), std::string::npos) << s.error().message;
   s = run("arm.scoop('here')");
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->message.find("test.lua:2: arm.scoop: expected a table of fields"), std::string::npos) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_NE(s.error().message.find("test.lua:2: arm.scoop: expected a table of fields"), std::string::npos) << s.error().message;
 }
 
 TEST_F(LuaArm, MovePauseResumeAndJog) {
-  ASSERT_FALSE(run("local t = arm.tip('pusher')\n"
+  ASSERT_TRUE(feedsim::test::ok(run("local t = arm.tip('pusher')\n"
                    "local ok, why = arm.move_to{tool = 'pusher', xyz = {t.xyz[1], t.xyz[2] + 0.08, t.xyz[3]}, speed = 0.08}\n"
-                   "assert(ok, why)"));
+                   "assert(ok, why)")));
   for (int k = 0; k < 40; ++k) controller.tick();
-  ASSERT_FALSE(run("arm.pause()\nassert(arm.paused())"));
+  ASSERT_TRUE(feedsim::test::ok(run("arm.pause()\nassert(arm.paused())")));
   for (int k = 0; k < 60; ++k) controller.tick();
   const Eigen::Vector3d held = controller.tipPose().translation();
   controller.tick();
   EXPECT_LT((controller.tipPose().translation() - held).norm(), 1e-5) << "paused";
-  ASSERT_FALSE(run("arm.resume()"));
+  ASSERT_TRUE(feedsim::test::ok(run("arm.resume()")));
   runToIdle();
   EXPECT_EQ(controller.tool(), "pusher");
-  ASSERT_FALSE(run("arm.jog{v = {0, 0, 0.03}, frame = 'world'}"));
+  ASSERT_TRUE(feedsim::test::ok(run("arm.jog{v = {0, 0, 0.03}, frame = 'world'}")));
   const double z0 = controller.tipPose().translation().z();
   for (int k = 0; k < 100; ++k) controller.tick();
   EXPECT_GT(controller.tipPose().translation().z() - z0, 0.02) << "jogged up ~3 cm";
-  ASSERT_FALSE(run("arm.jog{}"));  // zero twist: hold
+  ASSERT_TRUE(feedsim::test::ok(run("arm.jog{}")));  // zero twist: hold
 }
 
 TEST_F(LuaArm, RecordClassifiesMouthPlateAndEdgeByConfiguration) {
   // Synthetic tips: a high spoon is the mouth; a pusher pointing down is the plate; else an edge.
-  ASSERT_FALSE(run(
+  ASSERT_TRUE(feedsim::test::ok(run(
       "local record = require('feeding.record')\n"
       "local user = {mouth_height = 0.25, vertical_tolerance_deg = 20}\n"
       "local level = {0, 0, 1}\n"
@@ -96,12 +98,12 @@ TEST_F(LuaArm, RecordClassifiesMouthPlateAndEdgeByConfiguration) {
       "assert(k == 'plate' and p[2] == -0.05, k)\n"
       "local steep = {math.sin(math.rad(25)), 0, -math.cos(math.rad(25))}\n"
       "k, p = record.classify(tip(0.6, 0, 0.75, level), tip(0.5, 0, 0.8, steep), user, 0.746)\n"
-      "assert(k == 'edge' and p[1] == 0.6, k)"));
+      "assert(k == 'edge' and p[1] == 0.6, k)")));
   // With the real arm at home: the tips classify (the home pose is over the plate, not at the mouth).
-  ASSERT_FALSE(run("local record = require('feeding.record')\n"
+  ASSERT_TRUE(feedsim::test::ok(run("local record = require('feeding.record')\n"
                    "local k = record.classify(arm.tip('spoon'), arm.tip('pusher'),\n"
                    "                          {mouth_height = 0.25, vertical_tolerance_deg = 20}, 0.746)\n"
-                   "assert(k ~= 'mouth', k)"));
+                   "assert(k ~= 'mouth', k)")));
 }
 
 }  // namespace

@@ -60,9 +60,9 @@ TEST(DocsExamples, LuaApiExamplesRun) {
       ArmController controller(world, bodies.robot, scene.arm, scene.def.arm.mount.transform());
       SimArm arm(controller);
       lua::LuaState lua;
-      ASSERT_FALSE(lua::bindArm(lua, arm));
+      ASSERT_TRUE(test::ok(lua::bindArm(lua, arm)));
       Status s = lua.runFile(file, 0);
-      EXPECT_FALSE(s) << where << ": " << (s ? s->message : "");
+      EXPECT_TRUE(test::ok(s)) << where;
     } else if (e.kind == "scenario") {
       const auto r = test::run("feedsim", "run " + file + " --quiet");
       EXPECT_EQ(r.exit_code, 0) << where << ":\n" << r.err;

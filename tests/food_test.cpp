@@ -2,6 +2,8 @@
 // mass, the starting heap, the scene's food checks, freezing, cohesion, fates and sleeping.
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include <cmath>
 
 #include "feedsim/food.hpp"
@@ -34,24 +36,24 @@ TEST(FoodModel, TheParticleCountIsLimited) {
   FoodDef d;
   d.volume_ml = 5000;
   d.diameter = 0.002;  // both in range, but 1.1 million particles
-  ASSERT_TRUE(validate(d));
-  EXPECT_EQ(validate(d)->message.rfind("food: ", 0), 0u) << validate(d)->message;
-  EXPECT_NE(validate(d)->message.find("particles (volume_ml 5000, diameter 0.002) are over the limit of 20000"), std::string::npos)
-      << validate(d)->message;
+  ASSERT_FALSE(feedsim::test::ok(validate(d)));
+  EXPECT_EQ(validate(d).error().message.rfind("food: ", 0), 0u) << validate(d).error().message;
+  EXPECT_NE(validate(d).error().message.find("particles (volume_ml 5000, diameter 0.002) are over the limit of 20000"), std::string::npos)
+      << validate(d).error().message;
 }
 
 TEST(FoodModel, ValidateNamesTheField) {
   FoodDef d;
   d.diameter = 0;
-  ASSERT_TRUE(validate(d));
-  EXPECT_EQ(validate(d)->message, "food.diameter must be in [0.002, 0.02] m (got 0)");
+  ASSERT_FALSE(feedsim::test::ok(validate(d)));
+  EXPECT_EQ(validate(d).error().message, "food.diameter must be in [0.002, 0.02] m (got 0)");
   d = FoodDef{};
   d.cohesion = -1;
-  EXPECT_NE(validate(d)->message.find("food.cohesion"), std::string::npos);
+  EXPECT_NE(validate(d).error().message.find("food.cohesion"), std::string::npos);
   d = FoodDef{};
   d.volume_ml = -5;
-  EXPECT_NE(validate(d)->message.find("food.volume_ml"), std::string::npos);
-  EXPECT_FALSE(validate(FoodDef{}));
+  EXPECT_NE(validate(d).error().message.find("food.volume_ml"), std::string::npos);
+  EXPECT_TRUE(feedsim::test::ok(validate(FoodDef{})));
 }
 
 TEST(FoodModel, LayoutIsADeterministicHeapWithoutOverlaps) {

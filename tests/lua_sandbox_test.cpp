@@ -33,8 +33,8 @@ struct Sandbox : ::testing::Test {
   void expectError(const std::string& text, const std::string& message, SandboxOptions o) {
     LuaState lua(o);
     const Status s = run(lua, text);
-    ASSERT_TRUE(s.has_value()) << "accepted: " << text;
-    EXPECT_NE(s->message.find(message), std::string::npos) << s->message;
+    ASSERT_FALSE(feedsim::test::ok(s)) << "accepted: " << text;
+    EXPECT_NE(s.error().message.find(message), std::string::npos) << s.error().message;
     EXPECT_EQ(lua_gettop(lua.L()), 0) << text;
   }
   void expectError(const std::string& text, const std::string& message) { expectError(text, message, options()); }
@@ -42,7 +42,7 @@ struct Sandbox : ::testing::Test {
   void expectTrue(const std::string& text, SandboxOptions o) {
     LuaState lua(o);
     const Status s = run(lua, text);
-    ASSERT_FALSE(s.has_value()) << s->message;
+    ASSERT_TRUE(feedsim::test::ok(s));
     EXPECT_TRUE(lua_toboolean(lua.L(), -1)) << text;
   }
   void expectTrue(const std::string& text) { expectTrue(text, options()); }
@@ -101,43 +101,43 @@ TEST_F(Sandbox, TheBudgetCountsPerCall) {
   const Status load = lua.runString("local function tick(n) local s = 0 for i = 1, n do s = s + i end return s end\n"
                                     "return tick",
                                     "scripts/tick.lua", 1);
-  ASSERT_FALSE(load.has_value()) << load->message;
+  ASSERT_TRUE(feedsim::test::ok(load));
   lua_setfield(lua.L(), LUA_REGISTRYINDEX, "tick");
   auto tick = [&](int n, long long budget) {
     lua_getfield(lua.L(), LUA_REGISTRYINDEX, "tick");
     lua_pushinteger(lua.L(), n);
     Status s = lua.call(1, 1, budget);
-    if (!s) lua_pop(lua.L(), 1);
+    if (s.ok()) lua_pop(lua.L(), 1);
     return s;
   };
   // Each call gets the whole budget: many small ticks pass, one big tick fails, then small ones pass again.
-  for (int i = 0; i < 100; ++i) ASSERT_FALSE(tick(1000, 20000).has_value());
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(feedsim::test::ok(tick(1000, 20000)));
   const Status big = tick(100000, 20000);
-  ASSERT_TRUE(big.has_value());
-  EXPECT_EQ(big->message.rfind("scripts/tick.lua:1: instruction budget of 20000 exceeded (runaway script?)\n", 0), 0u)
-      << big->message;
-  EXPECT_FALSE(tick(1000, 20000).has_value());
-  EXPECT_FALSE(tick(100000, 0).has_value());  // 0 = unlimited
+  ASSERT_FALSE(feedsim::test::ok(big));
+  EXPECT_EQ(big.error().message.rfind("scripts/tick.lua:1: instruction budget of 20000 exceeded (runaway script?)\n", 0), 0u)
+      << big.error().message;
+  EXPECT_TRUE(feedsim::test::ok(tick(1000, 20000)));
+  EXPECT_TRUE(feedsim::test::ok(tick(100000, 0)));  // 0 = unlimited
   EXPECT_EQ(lua_gettop(lua.L()), 0);
 }
 
 TEST_F(Sandbox, SyntaxAndRuntimeErrorsCarryFileAndLine) {
   LuaState lua(options());
   Status s = run(lua, "local t = {\n  a = 1,\n  b = = 2 }\nreturn t");
-  ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(s->message.rfind(at("x.lua:3: unexpected symbol near '='"), 0), 0u) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_EQ(s.error().message.rfind(at("x.lua:3: unexpected symbol near '='"), 0), 0u) << s.error().message;
   EXPECT_EQ(lua_gettop(lua.L()), 0);
   s = run(lua, "local function f()\n  error('boom')\nend\nf()\nreturn 1");
-  ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(s->message.rfind(at("x.lua:2: boom\nstack traceback:\n"), 0), 0u) << s->message;
-  EXPECT_NE(s->message.find(at("x.lua:4:")), std::string::npos) << s->message;  // the caller, in the traceback
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_EQ(s.error().message.rfind(at("x.lua:2: boom\nstack traceback:\n"), 0), 0u) << s.error().message;
+  EXPECT_NE(s.error().message.find(at("x.lua:4:")), std::string::npos) << s.error().message;  // the caller, in the traceback
   EXPECT_EQ(lua_gettop(lua.L()), 0);
   s = lua.runString("local x = nil\nreturn x.y", "scripts/y.lua", 1);
-  ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(s->message.rfind("scripts/y.lua:2: attempt to index a nil value (local 'x')\nstack traceback:", 0), 0u)
-      << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_EQ(s.error().message.rfind("scripts/y.lua:2: attempt to index a nil value (local 'x')\nstack traceback:", 0), 0u)
+      << s.error().message;
   expectError("error({})", "(error object is a table value)");
-  EXPECT_EQ(lua.runFile(at("missing.lua"), 1)->message, at("missing.lua") + ": cannot open file");
+  EXPECT_EQ(lua.runFile(at("missing.lua"), 1).error().message, at("missing.lua") + ": cannot open file");
 }
 
 TEST_F(Sandbox, UnknownGlobalsAreErrors) {
@@ -185,14 +185,14 @@ TEST_F(Sandbox, ErrorsInModulesCarryTheirOwnFileAndLine) {
   // A failed module is not cached: it fails again the same way.
   LuaState lua(options());
   const Status caught = run(lua, "return pcall(require, 'bad')");
-  ASSERT_FALSE(caught.has_value()) << caught->message;
+  ASSERT_TRUE(feedsim::test::ok(caught));
   EXPECT_FALSE(lua_toboolean(lua.L(), -1));
   lua_pop(lua.L(), 1);
   const Status again = run(lua, "return require 'bad'");
-  ASSERT_TRUE(again.has_value());
-  EXPECT_EQ(again->message.rfind(root + "/bad.lua:2: bad module\n", 0), 0u) << again->message;
+  ASSERT_FALSE(feedsim::test::ok(again));
+  EXPECT_EQ(again.error().message.rfind(root + "/bad.lua:2: bad module\n", 0), 0u) << again.error().message;
   // The traceback appears once.
-  EXPECT_EQ(again->message.find("stack traceback:"), again->message.rfind("stack traceback:")) << again->message;
+  EXPECT_EQ(again.error().message.find("stack traceback:"), again.error().message.rfind("stack traceback:")) << again.error().message;
 }
 
 TEST_F(Sandbox, MathRandomIsSeeded) {
@@ -201,7 +201,7 @@ TEST_F(Sandbox, MathRandomIsSeeded) {
     o.seed = seed;
     LuaState lua(o);
     const Status s = run(lua, "local t = {}\nfor i = 1, 8 do t[i] = math.random(1, 1000000) end\nreturn table.concat(t, ' ')");
-    EXPECT_FALSE(s.has_value()) << s->message;
+    EXPECT_TRUE(feedsim::test::ok(s));
     return std::string(lua_tostring(lua.L(), -1));
   };
   EXPECT_EQ(sequence(7), sequence(7));
@@ -240,26 +240,26 @@ Result<int> bindingAdds(lua_State* L) {
 TEST_F(Sandbox, ErrorsFromRegisteredFunctionsReachTheCaller) {
   LuaState lua(options());
   int offset = 100;
-  ASSERT_FALSE(lua.setFunction("plain", plainCError).has_value());
-  ASSERT_FALSE(lua.setFunction("refuse", guarded<&bindingError>).has_value());
-  ASSERT_FALSE(lua.setFunction("throws", guarded<&bindingThrows>).has_value());
-  ASSERT_FALSE(lua.setFunction("add", guarded<&bindingAdds>, &offset).has_value());
+  ASSERT_TRUE(feedsim::test::ok(lua.setFunction("plain", plainCError)));
+  ASSERT_TRUE(feedsim::test::ok(lua.setFunction("refuse", guarded<&bindingError>)));
+  ASSERT_TRUE(feedsim::test::ok(lua.setFunction("throws", guarded<&bindingThrows>)));
+  ASSERT_TRUE(feedsim::test::ok(lua.setFunction("add", guarded<&bindingAdds>, &offset)));
   Status s = run(lua, "local a = 1\nreturn plain()");
-  ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(s->message.rfind(at("x.lua:2: plain C error 42\nstack traceback:"), 0), 0u) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_EQ(s.error().message.rfind(at("x.lua:2: plain C error 42\nstack traceback:"), 0), 0u) << s.error().message;
   s = run(lua, "return refuse()");
-  ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(s->message.rfind(at("x.lua:1: the arm is not homed\n"), 0), 0u) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_EQ(s.error().message.rfind(at("x.lua:1: the arm is not homed\n"), 0), 0u) << s.error().message;
   s = run(lua, "\nreturn throws()");
-  ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(s->message.rfind(at("x.lua:2: a C++ exception\n"), 0), 0u) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_EQ(s.error().message.rfind(at("x.lua:2: a C++ exception\n"), 0), 0u) << s.error().message;
   s = run(lua, "return add(1, 'x')");
-  ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(s->message.rfind(at("x.lua:1: add(a, b) needs two numbers\n"), 0), 0u) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_EQ(s.error().message.rfind(at("x.lua:1: add(a, b) needs two numbers\n"), 0), 0u) << s.error().message;
   EXPECT_EQ(lua_gettop(lua.L()), 0);
   // Scripts can catch them, and a successful binding returns its values.
   s = run(lua, "local ok, err = pcall(refuse)\nreturn not ok and err:find('not homed') and add(1, 2) == 103");
-  ASSERT_FALSE(s.has_value()) << s->message;
+  ASSERT_TRUE(feedsim::test::ok(s));
   EXPECT_TRUE(lua_toboolean(lua.L(), -1));
   lua_pop(lua.L(), 1);
   EXPECT_EQ(lua_gettop(lua.L()), 0);
@@ -270,10 +270,10 @@ TEST_F(Sandbox, TheStackIsLeftAsItWas) {
   lua_pushinteger(lua.L(), 1);  // something of the caller's
   for (const char* text : {"error('x')", "return nope", "while true do end", "local = 1", "return require '../x'"}) {
     Status s = lua.runString(text, "s.lua", 1, 10000);
-    EXPECT_TRUE(s.has_value()) << text;
+    EXPECT_FALSE(feedsim::test::ok(s)) << text;
     EXPECT_EQ(lua_gettop(lua.L()), 1) << text;
   }
-  ASSERT_FALSE(lua.runString("return 1, 2, 3", "s.lua", LUA_MULTRET).has_value());
+  ASSERT_TRUE(feedsim::test::ok(lua.runString("return 1, 2, 3", "s.lua", LUA_MULTRET)));
   EXPECT_EQ(lua_gettop(lua.L()), 4);
 }
 
@@ -286,7 +286,7 @@ TEST_F(Sandbox, DefaultsSuitScenes) {
   test::writeFile(at("scene_part.lua"), "return { name = 'part' }");
   LuaState lua;
   const Status s = run(lua, "return require('scene_part')");
-  ASSERT_FALSE(s.has_value()) << s->message;
+  ASSERT_TRUE(feedsim::test::ok(s));
   lua_getfield(lua.L(), -1, "name");
   EXPECT_STREQ(lua_tostring(lua.L(), -1), "part");
 }
@@ -344,13 +344,13 @@ TEST_F(Sandbox, TheMemoryLimitStopsAScriptWithItsPlace) {
   o.memory_limit = std::size_t{16} << 20;
   LuaState lua(o);
   const Status s = run(lua, "local t = {}\nfor i = 1, 1e8 do t[i] = ('x'):rep(64) .. i end");
-  ASSERT_TRUE(s.has_value());
-  EXPECT_NE(s->message.find("Lua memory limit of 16 MB exceeded (not enough memory)"), std::string::npos) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_NE(s.error().message.find("Lua memory limit of 16 MB exceeded (not enough memory)"), std::string::npos) << s.error().message;
   // a coroutine's error has the traceback that gives the place
   LuaState lua2(o);
   const Status c = run(lua2, "local co = coroutine.create(function()\n  local t = {}\n  for i = 1, 1e8 do t[i] = {} end\nend)\n"
                              "local ok, e = coroutine.resume(co)\nreturn ok or e");
-  ASSERT_FALSE(c.has_value()) << c->message;
+  ASSERT_TRUE(feedsim::test::ok(c));
   EXPECT_STREQ(lua_tostring(lua2.L(), -1), "not enough memory");  // what the script sees is Lua's own
   EXPECT_LT(lua_gc(lua2.L(), LUA_GCCOUNT), 17 * 1024);
 }
@@ -365,7 +365,7 @@ TEST_F(Sandbox, ErrorsInADeepFolderNameTheWholePath) {
     LuaState lua(with);
     const Status st = run(lua, text, deep + "/x.lua");
     EXPECT_EQ(lua_gettop(lua.L()), 0);
-    return st ? st->message : std::string("(accepted)");
+    return !st.ok() ? st.error().message : std::string("(accepted)");
   };
   const std::string path = at(deep + "/x.lua");
   ASSERT_GT(path.size(), 60u);

@@ -89,7 +89,7 @@ TEST(Motion, ScoopIsConfigurationIndependent) {
     auto motions = planScoop(b.arm, plan);
     ASSERT_TRUE(motions) << motions.error().message;
     Status s = b.arm.run(motions.value());
-    ASSERT_FALSE(s) << "case (" << c.x << ", " << c.y << ", " << c.heading_offset_deg << "): " << s->message;
+    ASSERT_TRUE(test::ok(s)) << "case (" << c.x << ", " << c.y << ", " << c.heading_offset_deg << "): " << s.error().message;
     b.runToEnd();
     ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
     const std::string name = "scoop at (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
@@ -136,7 +136,7 @@ TEST(Motion, RegroupArcFollowsTheCircleAndLastsPiROverV) {
     auto motions = planRegroup(b.arm, plan);
     ASSERT_TRUE(motions) << motions.error().message;
     Status s = b.arm.run(motions.value());
-    ASSERT_FALSE(s) << s->message;
+    ASSERT_TRUE(test::ok(s)) << s.error().message;
     b.runToEnd();
     ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
     const auto arc = b.rows("regroup");
@@ -179,7 +179,7 @@ TEST(Motion, RegroupSweepPushesThePileAtTheArcsEndIntoTheCentre) {
     for (const auto& m : motions.value()) states.push_back(m.state);
     EXPECT_EQ(states, (std::vector<std::string>{"approach", "approach", "regroup", "lift", "over", "down", "sweep", "lift"}));
     Status s = b.arm.run(motions.value());
-    ASSERT_FALSE(s) << s->message;
+    ASSERT_TRUE(test::ok(s)) << s.error().message;
     b.runToEnd();
     ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
     const auto arc = b.rows("regroup"), sweep = b.rows("sweep");
@@ -234,7 +234,7 @@ TEST(Motion, RegroupApproachRisesFirstFromLowOverThePlate) {
   scoop.approach_only = true;
   auto to_target = planScoop(b.arm, scoop);
   ASSERT_TRUE(to_target) << to_target.error().message;
-  ASSERT_FALSE(b.arm.run(to_target.value()));
+  ASSERT_TRUE(test::ok(b.arm.run(to_target.value())));
   b.runToEnd();
   RegroupPlan plan;
   plan.regroup.radius = 0.07;
@@ -263,8 +263,8 @@ TEST(Motion, OutOfReachIsRefusedBeforeAnythingMoves) {
   auto motions = planScoop(b.arm, plan);
   ASSERT_TRUE(motions);
   const Status s = b.arm.run(motions.value());
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->message.find("motion 'approach' refused: out of reach at"), std::string::npos) << s->message;
+  ASSERT_FALSE(test::ok(s));
+  EXPECT_NE(s.error().message.find("motion 'approach' refused: out of reach at"), std::string::npos) << s.error().message;
   EXPECT_FALSE(b.arm.busy());
   for (int k = 0; k < 100; ++k) b.arm.tick();
   EXPECT_LT((b.arm.tipPose().translation() - before.translation()).norm(), 1e-4) << "no motion";
@@ -282,9 +282,9 @@ TEST(Motion, SingularConfigurationIsRefusedWithNoMotion) {
   auto move = arm.planMove("approach", goal, 0.1);
   ASSERT_TRUE(move);
   const Status s = arm.run({move.value()});
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->message.find("the arm is at a singular configuration (smallest singular value"), std::string::npos)
-      << s->message;
+  ASSERT_FALSE(test::ok(s));
+  EXPECT_NE(s.error().message.find("the arm is at a singular configuration (smallest singular value"), std::string::npos)
+      << s.error().message;
   const Eigen::Vector3d before = arm.tipPose().translation();
   for (int k = 0; k < 100; ++k) arm.tick();
   EXPECT_LT((arm.tipPose().translation() - before).norm(), 1e-4);
@@ -298,7 +298,7 @@ struct PausedMove {
     goal = b.arm.tipPose();
     goal.translation() += Eigen::Vector3d(0.0, 0.12, 0.0);
     const Status s = b.arm.run({b.arm.planMove("approach", goal, 0.10).value()});
-    EXPECT_FALSE(s) << (s ? s->message : "");
+    EXPECT_TRUE(test::ok(s));
     while (b.arm.busy() && b.arm.time() < 20.0) {
       if (pause_at > 0.0 && b.arm.time() >= pause_at && b.arm.time() < pause_at + pause_for) b.arm.pause();
       else b.arm.resume();
@@ -339,7 +339,7 @@ TEST(Motion, AStepWatchBrakesTheArmInTheStepItFires) {
   auto moving = [](Bench& b) {
     Eigen::Isometry3d goal = b.arm.tipPose();
     goal.translation() += Eigen::Vector3d(0.0, 0.12, 0.0);
-    ASSERT_FALSE(b.arm.run({b.arm.planMove("approach", goal, 0.10).value()}));
+    ASSERT_TRUE(test::ok(b.arm.run({b.arm.planMove("approach", goal, 0.10).value()})));
     while (b.arm.time() < 0.8) b.arm.tick();  // at its 0.1 m/s cruise
   };
   Bench braked, stopped;
@@ -390,13 +390,13 @@ TEST(Motion, TheForceLimitBoundsAPushOnTheTable) {
     const double table_z = b.scene.def.table.top.xyz.z();
     Eigen::Isometry3d above = arm.tipPose();
     above.translation() = Eigen::Vector3d(0.50, -0.24, table_z + 0.03);  // beside the plate
-    EXPECT_FALSE(arm.run({arm.planMove("approach", above, 0.10).value()}));
+    EXPECT_TRUE(test::ok(arm.run({arm.planMove("approach", above, 0.10).value()})));
     while (arm.busy() && arm.time() < 20) arm.tick();
     Eigen::Isometry3d into = arm.tipPose();
     into.translation().z() = table_z - 0.04;
     auto m = arm.planMove("approach", into, 0.05);
     EXPECT_TRUE(m) << (m ? "" : m.error().message);
-    EXPECT_FALSE(arm.run({m.value()}));
+    EXPECT_TRUE(test::ok(arm.run({m.value()})));
     Push out;
     const double t0 = arm.time();
     while (arm.time() < t0 + 3.0) {
@@ -425,7 +425,7 @@ TEST(Motion, AJogHeldBackDoesNotPushOnOnceItsKeysChange) {
   const double table_z = b.scene.def.table.top.xyz.z();
   Eigen::Isometry3d above = b.arm.tipPose();
   above.translation() = Eigen::Vector3d(0.50, -0.24, table_z + 0.02);  // beside the plate
-  ASSERT_FALSE(b.arm.run({b.arm.planMove("approach", above, 0.10).value()}));
+  ASSERT_TRUE(test::ok(b.arm.run({b.arm.planMove("approach", above, 0.10).value()})));
   while (b.arm.busy() && b.arm.time() < 20) b.arm.tick();
   const Twist down{Eigen::Vector3d(0, 0, -0.05), Eigen::Vector3d::Zero()};
   bool blocked = false;
@@ -561,20 +561,20 @@ TEST(Motion, JoggingAwayFromASingularityIsNotSlowed) {
 
 TEST(Motion, LimitsAndControllerSettingsAreValidatedByName) {
   ControllerDef d;
-  EXPECT_FALSE(validate(d));
+  EXPECT_TRUE(test::ok(validate(d)));
   d.limits.linear_speed = 0.25;
   auto s = validate(d);
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->message.find("controller.limits.linear_speed must be in [0.04, 0.2] (got 0.25)"), std::string::npos)
-      << s->message;
+  ASSERT_FALSE(test::ok(s));
+  EXPECT_NE(s.error().message.find("controller.limits.linear_speed must be in [0.04, 0.2] (got 0.25)"), std::string::npos)
+      << s.error().message;
   d = ControllerDef{};
   d.limits.linear_accel = 0.9;
-  ASSERT_TRUE(validate(d));
-  EXPECT_NE(validate(d)->message.find("controller.limits.linear_accel"), std::string::npos);
+  ASSERT_FALSE(test::ok(validate(d)));
+  EXPECT_NE(validate(d).error().message.find("controller.limits.linear_accel"), std::string::npos);
   d = ControllerDef{};
   d.control_dt = 0.0125;
-  ASSERT_TRUE(validate(d));
-  EXPECT_NE(validate(d)->message.find("must be a multiple of"), std::string::npos);
+  ASSERT_FALSE(test::ok(validate(d)));
+  EXPECT_NE(validate(d).error().message.find("must be a multiple of"), std::string::npos);
 }
 
 TEST(MotionCli, ScoopWritesTheTraceAndOutOfReachExitsNonZero) {

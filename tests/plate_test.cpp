@@ -94,7 +94,7 @@ std::pair<double, Vector3d> castRay(const TriMesh& m, const Vector3d& o, const V
   return {best, normal};
 }
 
-TEST(Plate, DefaultsAreValid) { EXPECT_FALSE(feedsim::validate(PlateDef{})); }
+TEST(Plate, DefaultsAreValid) { EXPECT_TRUE(feedsim::test::ok(feedsim::validate(PlateDef{}))); }
 
 TEST(Plate, ValidationNamesEachField) {
   struct Case {
@@ -117,12 +117,12 @@ TEST(Plate, ValidationNamesEachField) {
     PlateDef d;
     c.spoil(d);
     const feedsim::Status s = feedsim::validate(d);
-    ASSERT_TRUE(s) << c.field;
-    EXPECT_EQ(s->message, c.expected);
+    ASSERT_FALSE(feedsim::test::ok(s)) << c.field;
+    EXPECT_EQ(s.error().message, c.expected);
     EXPECT_TRUE(feedsim::makePlate(d).empty()) << c.field;
     const feedsim::Status named = feedsim::validate(d, "scene.plates[2]");
-    ASSERT_TRUE(named);
-    EXPECT_EQ(named->message.rfind(std::string("scene.plates[2].") + c.field + " ", 0), 0u) << named->message;
+    ASSERT_FALSE(feedsim::test::ok(named));
+    EXPECT_EQ(named.error().message.rfind(std::string("scene.plates[2].") + c.field + " ", 0), 0u) << named.error().message;
   }
 }
 
@@ -130,16 +130,16 @@ TEST(Plate, ValidationRejectsNonFinite) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   PlateDef d;
   d.rim_height = nan;
-  ASSERT_TRUE(feedsim::validate(d));
-  EXPECT_EQ(feedsim::validate(d)->message, "plate.rim_height must be finite (got nan)");
+  ASSERT_FALSE(feedsim::test::ok(feedsim::validate(d)));
+  EXPECT_EQ(feedsim::validate(d).error().message, "plate.rim_height must be finite (got nan)");
   d = PlateDef{};
   d.thickness = inf;
-  ASSERT_TRUE(feedsim::validate(d));
-  EXPECT_EQ(feedsim::validate(d)->message, "plate.thickness must be finite (got inf)");
+  ASSERT_FALSE(feedsim::test::ok(feedsim::validate(d)));
+  EXPECT_EQ(feedsim::validate(d).error().message, "plate.thickness must be finite (got inf)");
   d = PlateDef{};
   d.rim_width = inf;  // ">= 0" alone would accept it
-  ASSERT_TRUE(feedsim::validate(d));
-  EXPECT_NE(feedsim::validate(d)->message.find("plate.rim_width must be finite"), std::string::npos);
+  ASSERT_FALSE(feedsim::test::ok(feedsim::validate(d)));
+  EXPECT_NE(feedsim::validate(d).error().message.find("plate.rim_width must be finite"), std::string::npos);
 }
 
 TEST(Plate, TopRadius) {

@@ -55,7 +55,7 @@ TEST(Profile, RoundTripIsExact) {
   p.mouth = pose(Vector3d(0.1 + 0.2, -12345.678901234567, 1e-7), 0.1, -0.7, 2.9);
   p.plate_centre = Vector3d(1.0 / 3.0, -0.0, 5e-300);
   p.plate_radius = 0.105;
-  ASSERT_FALSE(saveProfile(path, p));
+  ASSERT_TRUE(feedsim::test::ok(saveProfile(path, p)));
   const auto back = loadProfile(path);
   ASSERT_TRUE(back) << back.error().message;
   EXPECT_TRUE(*back == p) << readFile(path);
@@ -64,7 +64,7 @@ TEST(Profile, RoundTripIsExact) {
     EXPECT_EQ(back->mouth->matrix().data()[i], p.mouth->matrix().data()[i]) << i;
   // Saving what was loaded writes the same bytes.
   const std::string again = tempDir() + "/again.profile";
-  ASSERT_FALSE(saveProfile(again, *back));
+  ASSERT_TRUE(feedsim::test::ok(saveProfile(again, *back)));
   EXPECT_EQ(readFile(again), readFile(path));
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
 }
@@ -76,7 +76,7 @@ TEST(Profile, RoundTripOfPartialProfiles) {
   UserProfile only_mouth;
   only_mouth.mouth = pose(Vector3d(0.2, 0.6, 1.1), 0.0, 0.0, 0.0);
   for (const UserProfile& p : {UserProfile{}, only_radius, only_mouth}) {
-    ASSERT_FALSE(saveProfile(dir + "/p.profile", p));
+    ASSERT_TRUE(feedsim::test::ok(saveProfile(dir + "/p.profile", p)));
     const auto back = loadProfile(dir + "/p.profile");
     ASSERT_TRUE(back) << back.error().message;
     EXPECT_TRUE(*back == p) << readFile(dir + "/p.profile");
@@ -136,21 +136,21 @@ TEST(Profile, SaveRefusesWhatLoadWouldRefuse) {
   UserProfile p;
   p.plate_radius = -1.0;
   const auto e = saveProfile(path, p);
-  ASSERT_TRUE(e);
-  EXPECT_EQ(e->message, path + ": cannot save profile: plate.radius must be > 0 (got -1)");
+  ASSERT_FALSE(feedsim::test::ok(e));
+  EXPECT_EQ(e.error().message, path + ": cannot save profile: plate.radius must be > 0 (got -1)");
   p.plate_radius.reset();
   p.plate_centre = Vector3d(0, std::nan(""), 0);
-  EXPECT_EQ(saveProfile(path, p)->message, path + ": cannot save profile: plate.centre is not finite");
+  EXPECT_EQ(saveProfile(path, p).error().message, path + ": cannot save profile: plate.centre is not finite");
   p.plate_centre.reset();
   p.mouth = Eigen::Isometry3d::Identity();
   p.mouth->linear() *= 2.0;
-  EXPECT_EQ(saveProfile(path, p)->message, path + ": cannot save profile: the mouth rotation is not a rotation matrix");
+  EXPECT_EQ(saveProfile(path, p).error().message, path + ": cannot save profile: the mouth rotation is not a rotation matrix");
   p.mouth = Eigen::Isometry3d::Identity();
   p.mouth->translation().x() = INFINITY;
-  EXPECT_EQ(saveProfile(path, p)->message, path + ": cannot save profile: mouth.xyz is not finite");
+  EXPECT_EQ(saveProfile(path, p).error().message, path + ": cannot save profile: mouth.xyz is not finite");
   EXPECT_FALSE(std::filesystem::exists(path));
   const std::string nowhere = tempDir() + "/no/such/dir/p.profile";
-  EXPECT_EQ(saveProfile(nowhere, UserProfile{})->message, nowhere + ": cannot write profile");
+  EXPECT_EQ(saveProfile(nowhere, UserProfile{}).error().message, nowhere + ": cannot write profile");
 }
 
 TEST(Profile, EqualityComparesEveryField) {

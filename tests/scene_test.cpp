@@ -278,19 +278,19 @@ TEST(Assets, GeneratedAssetsAreUpToDate) {
 TEST(HomeClearance, StaticBodiesOverlappingTheArmAreRefusedAtLoad) {
   const SceneDef good = loadSceneFile(defaultScenePath()).value();
   ASSERT_TRUE(compileScene(good));
-  EXPECT_FALSE(checkHomeClearance(compileScene(good).value()));
+  EXPECT_TRUE(test::ok(checkHomeClearance(compileScene(good).value())));
   SceneDef d = good;
   d.head.pose.xyz = d.arm.mount.xyz + Eigen::Vector3d(0, 0, 0.05);  // the head in the arm's base
   Status s = checkHomeClearance(compileScene(d).value());
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->message.find("default.lua: head overlaps the arm's link 'j2n6s300_link_"), std::string::npos) << s->message;
-  EXPECT_NE(s->message.find("in the home pose"), std::string::npos);
+  ASSERT_FALSE(test::ok(s));
+  EXPECT_NE(s.error().message.find("default.lua: head overlaps the arm's link 'j2n6s300_link_"), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("in the home pose"), std::string::npos);
   d = good;
   d.table.top.xyz = d.arm.mount.xyz + Eigen::Vector3d(0, 0, 0.2);  // a thin table top through the arm
   d.table.size = Eigen::Vector3d(2, 2, 0.03);
   s = checkHomeClearance(compileScene(d).value());
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->message.find("table overlaps the arm's link"), std::string::npos) << s->message;
+  ASSERT_FALSE(test::ok(s));
+  EXPECT_NE(s.error().message.find("table overlaps the arm's link"), std::string::npos) << s.error().message;
   // a run refuses it before its session starts
   const std::string dir = test::tempDir();
   const std::string scene = test::writeFile(dir + "/s.lua", "return { arm = { mount = { xyz = { 0.25, -0.5, 0.72 } } }, head = { pose = { xyz = { 0.25, -0.5, 0.77 } } } }\n");

@@ -17,9 +17,9 @@ namespace {
 // An arm that moves nowhere and counts pause() and jog() (the host's way to stop it).
 class CountingArm final : public ArmInterface {
  public:
-  Status moveTo(const std::string&, const Eigen::Isometry3d&, double) override { return std::nullopt; }
-  Status scoop(const ScoopPlan&) override { return std::nullopt; }
-  Status regroup(const RegroupPlan&) override { return std::nullopt; }
+  Status moveTo(const std::string&, const Eigen::Isometry3d&, double) override { return {}; }
+  Status scoop(const ScoopPlan&) override { return {}; }
+  Status regroup(const RegroupPlan&) override { return {}; }
   void pause() override { ++pauses; }
   void resume() override {}
   void stop(const std::string&) override {}

@@ -37,7 +37,7 @@ std::string profileFile(const std::string& dir) {
   p.plate_centre = Eigen::Vector3d(0.50, -0.05, 0.749);
   p.plate_radius = 0.105;
   const std::string path = dir + "/me.profile";
-  EXPECT_FALSE(saveProfile(path, p));
+  EXPECT_TRUE(test::ok(saveProfile(path, p)));
   return path;
 }
 

@@ -3,9 +3,18 @@
 
 #include <string>
 
+#include <gtest/gtest.h>
+
+#include "feedsim/error.hpp"
 #include "feedsim/geom.hpp"
 
 namespace feedsim::test {
+
+// A Status as a gtest assertion: EXPECT_TRUE(test::ok(s)) fails with the error's message.
+inline ::testing::AssertionResult ok(const Status& s) {
+  if (s.ok()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << s.error().message;
+}
 
 struct CommandResult {
   int exit_code = -1;     // process exit status (-1 if it did not exit normally)

@@ -43,11 +43,11 @@ TEST(TraceRecorder, TheHashIsOfTheBytesInTheFile) {
   auto r = TraceRecorder::open(path, 6, kExtra);
   ASSERT_TRUE(r) << r.error().message;
   writeRows(*r.value());
-  EXPECT_FALSE(r.value()->finish());
+  EXPECT_TRUE(feedsim::test::ok(r.value()->finish()));
   const std::string text = test::readFile(path);
   EXPECT_EQ(text, expectedText());
   EXPECT_EQ(r.value()->sha256(), sha256Hex(text));
-  EXPECT_FALSE(r.value()->finish()) << "a second finish has nothing to do";
+  EXPECT_TRUE(feedsim::test::ok(r.value()->finish())) << "a second finish has nothing to do";
 }
 
 TEST(TraceRecorder, WithoutAFileTheHashIsKeptAnyway) {
@@ -57,7 +57,7 @@ TEST(TraceRecorder, WithoutAFileTheHashIsKeptAnyway) {
   writeRows(*r.value());
   EXPECT_EQ(r.value()->sha256(), sha256Hex(expectedText()));
   EXPECT_EQ(r.value()->sha256(), sha256Hex(expectedText())) << "reading the hash does not end it";
-  EXPECT_FALSE(r.value()->finish());
+  EXPECT_TRUE(feedsim::test::ok(r.value()->finish()));
 }
 
 TEST(TraceRecorder, TheHashGoesOnAfterItIsRead) {
@@ -82,8 +82,8 @@ TEST(TraceRecorder, AFailedWriteIsAnErrorAtTheFinish) {
   ASSERT_TRUE(r) << r.error().message;
   for (int k = 0; k < 2000; ++k) r.value()->write(row(0.01 * k));  // more than a stream buffer
   const Status s = r.value()->finish();
-  ASSERT_TRUE(s);
-  EXPECT_EQ(s->message, "/dev/full: error while writing the trace");
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_EQ(s.error().message, "/dev/full: error while writing the trace");
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // Measured errors are printed as "[measured] ..." lines.
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -352,12 +354,12 @@ TEST(CurveState, ThreeDimensionalOmegaIsTheSumOfThePlanarRates) {
 
 // --- Validation -------------------------------------------------------------------------------
 
-std::string message(const Status& s) { return s ? s->message : "(ok)"; }
+std::string message(const Status& s) { return !s.ok() ? s.error().message : "(ok)"; }
 
 TEST(Validate, DefaultsAreValid) {
-  EXPECT_FALSE(validate(ScoopDef{}));
-  EXPECT_FALSE(validate(RegroupDef{}));
-  EXPECT_FALSE(validate(scoopCurve()));
+  EXPECT_TRUE(feedsim::test::ok(validate(ScoopDef{})));
+  EXPECT_TRUE(feedsim::test::ok(validate(RegroupDef{})));
+  EXPECT_TRUE(feedsim::test::ok(validate(scoopCurve())));
 }
 
 TEST(Validate, ScoopMessagesNameTheField) {
@@ -388,7 +390,7 @@ TEST(Validate, ScoopMessagesNameTheField) {
   edge.depth = edge.length;  // depth / length = 1 is allowed
   edge.speed = 0.20;
   edge.lift = 0.0;
-  EXPECT_FALSE(validate(edge)) << message(validate(edge));
+  EXPECT_TRUE(feedsim::test::ok(validate(edge))) << message(validate(edge));
   EXPECT_EQ(message(validate(with([](ScoopDef& d) { d.depth = -1; }), "scene.scoop")),
             "scene.scoop.depth must be > 0 (got -1)");
 }
@@ -409,7 +411,7 @@ TEST(Validate, RegroupMessagesNameTheField) {
   d.direction = 0;
   EXPECT_EQ(message(validate(d)), "regroup.direction must be +1 or -1 (got 0)");
   d.direction = -1;
-  EXPECT_FALSE(validate(d));
+  EXPECT_TRUE(feedsim::test::ok(validate(d)));
 }
 
 TEST(Validate, CurveMessagesNameTheField) {

@@ -192,7 +192,7 @@ TEST(ViewerCore, SyntheticKeysRecordAndReplayToTheSameTrace) {
   Session& s = core->session();
   EXPECT_GT((s.arm().tipPose().translation() - tip0).norm(), 0.01) << "the jog keys moved the tip";
   ASSERT_EQ(s.keyEvents().size(), 8u);  // jog+x, jog-z, record and eat, each down and up
-  ASSERT_FALSE(s.finish());
+  ASSERT_TRUE(feedsim::test::ok(s.finish()));
   const KeyLog log = core->live().recording();
   EXPECT_EQ(log.duration, s.time());
   auto parsed = parseKeys(formatKeys(log), dir + "/view.keys");

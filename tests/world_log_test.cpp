@@ -63,7 +63,7 @@ TEST(WorldLog, ReplayEndsInTheRecordedStateBitForBit) {
   EXPECT_NEAR(log.simTime(), 0.09, 1e-12);
   Built b;
   EXPECT_EQ(worldDigest(b.world), log.startDigest());
-  ASSERT_FALSE(log.replay(b.world));
+  ASSERT_TRUE(feedsim::test::ok(log.replay(b.world)));
   EXPECT_EQ(worldDigest(b.world), recorded);
 }
 
@@ -72,11 +72,11 @@ TEST(WorldLog, ReplayInPiecesIsTheWholeReplay) {
   record(log);
   long long seen = 0;
   Built b;
-  ASSERT_FALSE(log.replay(b.world, 0, 40, [&](long long i) { EXPECT_EQ(i, seen++); }));
+  ASSERT_TRUE(feedsim::test::ok(log.replay(b.world, 0, 40, [&](long long i) { EXPECT_EQ(i, seen++); })));
   EXPECT_EQ(seen, 40);
   EXPECT_NE(worldDigest(b.world), log.endDigest());
-  ASSERT_FALSE(log.replay(b.world, 40, 41));
-  ASSERT_FALSE(log.replay(b.world, 41));
+  ASSERT_TRUE(feedsim::test::ok(log.replay(b.world, 40, 41)));
+  ASSERT_TRUE(feedsim::test::ok(log.replay(b.world, 41)));
   EXPECT_EQ(worldDigest(b.world), log.endDigest());
 }
 
@@ -94,14 +94,14 @@ TEST(WorldLog, ADifferentWorldIsRefused) {
   record(log);
   Built fewer(11);
   const Status s = log.replay(fewer.world);
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->message.find("the world has"), std::string::npos) << s->message;
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_NE(s.error().message.find("the world has"), std::string::npos) << s.error().message;
   EXPECT_EQ(fewer.world.time(), 0.0);  // nothing applied
   Built moved;
   moved.world.step(0.001);
   const Status t = log.replay(moved.world);
-  ASSERT_TRUE(t);
-  EXPECT_NE(t->message.find("state differs"), std::string::npos) << t->message;
+  ASSERT_FALSE(feedsim::test::ok(t));
+  EXPECT_NE(t.error().message.find("state differs"), std::string::npos) << t.error().message;
 }
 
 TEST(WorldLog, ASessionRecordsItsWorldToTheEnd) {

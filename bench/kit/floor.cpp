@@ -61,7 +61,7 @@ Result<FloorRun> replayFloor(const TimedRun& run, bool track_contacts) {
       advance(k + 1);
     }
   };
-  if (Status s = run.log.replay(world, 0, -1, after_step)) return *s;
+  if (Status s = run.log.replay(world, 0, -1, after_step); !s.ok()) return s.error();
   close(run.log.steps());
   out.wall_s = wall - wall0;
   out.cpu_s = cpu - cpu0;

@@ -39,7 +39,7 @@ Status scanTrace(const std::string& path, SoakFigure& fig) {
       at = comma + 1;
     }
   }
-  return std::nullopt;
+  return {};
 }
 
 int countEvents(const RunResult& r, const std::string& kind, const std::string& detail = "") {
@@ -132,7 +132,7 @@ Result<SoakFigure> measureSoak(const SoakOptions& options) {
     if (r.scene.empty()) return Error{"soak meal " + std::to_string(fig.meals) + " (" + scenario + "): " +
                                       (r.errors.empty() ? "did not start" : r.errors.front())};
     for (const std::string& e : r.errors) fig.errors.push_back("meal " + std::to_string(fig.meals) + ": " + e);
-    if (Status s = scanTrace(trace, fig)) return *s;
+    if (Status s = scanTrace(trace, fig); !s.ok()) return s.error();
     done += r.sim_time;
     fig.cycles += r.cycles;
     fig.steps += r.steps;

@@ -77,12 +77,12 @@ void BM_ScoopReplay(benchmark::State& state) {
       state.SkipWithError(w.error().message.c_str());
       return;
     }
-    if (Status s = run->log.replay(*w.value()->world, 0, from)) {
-      state.SkipWithError(s->message.c_str());
+    if (Status s = run->log.replay(*w.value()->world, 0, from); !s.ok()) {
+      state.SkipWithError(s.error().message.c_str());
       return;
     }
     state.ResumeTiming();
-    if (Status s = run->log.replay(*w.value()->world, from, to)) state.SkipWithError(s->message.c_str());
+    if (Status s = run->log.replay(*w.value()->world, from, to); !s.ok()) state.SkipWithError(s.error().message.c_str());
     state.PauseTiming();
     w.value().reset();  // the world's teardown is not timed
     state.ResumeTiming();

@@ -27,7 +27,7 @@ int scoop() {
   plan.heading = defaultScoopHeading(plan.at, T_world_root.translation(), sd.mouthPose().translation());
   auto motions = planScoop(arm, plan);
   if (!motions) return std::fprintf(stderr, "error: %s\n", motions.error().message.c_str()), 1;
-  if (Status s = arm.run(motions.value())) return std::fprintf(stderr, "error: %s\n", s->message.c_str()), 1;
+  if (Status s = arm.run(motions.value()); !s.ok()) return std::fprintf(stderr, "error: %s\n", s.error().message.c_str()), 1;
   while (arm.busy() && arm.time() < 60.0) arm.tick();
   if (arm.busy() || arm.stopReason())
     return std::fprintf(stderr, "error: the scoop did not end: %s\n", arm.stopReason().value_or("still moving after 60 s").c_str()), 1;

@@ -50,8 +50,8 @@ Status prepareOutputs(const ParsedArgs& args, const std::vector<OutputSpec>& out
       return Error{"--" + o->option + " " + path + ": cannot remove the earlier file (" + ec.message() + ")"};
   }
   for (const OutputSpec* o : given)
-    if (Status s = checkWritable(args.get(o->option), o->what)) return Error{"--" + o->option + " " + s->message};
-  return std::nullopt;
+    if (Status s = checkWritable(args.get(o->option), o->what); !s.ok()) return Error{"--" + o->option + " " + s.error().message};
+  return {};
 }
 
 void noteInterrupts() {

@@ -37,7 +37,7 @@ Status checkConfigurations(const SweepSpec& spec, const std::vector<SweepConfig>
       return fail(spec.file, "configuration " + std::to_string(i + 1) + " (" + describeConfig(configs[i]) + "): " + e.substr(0, e.find('\n')));
     }
   }
-  return std::nullopt;
+  return {};
 }
 
 std::vector<PlannedRun> planRuns(const SweepSpec& spec, const std::vector<SweepConfig>& configs, const fs::path& runs) {
@@ -121,7 +121,7 @@ Result<SweepOutcome> runPlanned(const std::vector<PlannedRun>& planned, const fs
   out.summary = std::move(summary.value());
   for (const std::string& r : reports)
     if (!fs::is_regular_file(r, ec)) out.summary.skipped.emplace_back(r, "no report (not run, or the run did not start)");
-  if (Status s = writeSummary(dir.string(), out.summary)) return *s;
+  if (Status s = writeSummary(dir.string(), out.summary); !s.ok()) return s.error();
   out.signal = interruptSignal();
   return out;
 }

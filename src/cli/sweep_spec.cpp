@@ -26,7 +26,7 @@ struct SpecReader {
     if (!t.items.empty()) return bad(where.empty() ? "the spec" : where, "expected named keys, not a list");
     for (const auto& [k, v] : t.fields)
       if (!keys.count(k)) return fail(file, "unknown key '" + (where.empty() ? k : where + "." + k) + "'");
-    return std::nullopt;
+    return {};
   }
 
   // A setting's value: a number, a boolean, a string or a list of numbers (as --set takes them).
@@ -56,7 +56,7 @@ struct SpecReader {
   Status fieldName(const std::string& field, const std::string& key) const {
     auto parsed = parseSceneSetting(field + " = 0");
     if (!parsed || parsed->field != field) return bad(key, "'" + field + "' is not a scene field name (a dotted path such as plate.inner_radius)");
-    return std::nullopt;
+    return {};
   }
 
   Result<std::vector<double>> numbers(const DataValue& v, const std::string& key, bool& scalar) const {
@@ -78,42 +78,42 @@ struct SpecReader {
 
   // A file the spec names (its scenario or scene): below the spec's folder or the data folder.
   Status confined(const std::string& key, const std::string& text, const std::string& resolved, const fs::path& dir) const {
-    if (allow_io) return std::nullopt;
-    if (Status e = checkConfinedPath(text, key, resolved, {dir.empty() ? "." : dir.string(), dataDir()})) return fail(file, e->message);
-    return std::nullopt;
+    if (allow_io) return {};
+    if (Status e = checkConfinedPath(text, key, resolved, {dir.empty() ? "." : dir.string(), dataDir()}); !e.ok()) return fail(file, e.error().message);
+    return {};
   }
   // A setting's value that names a file (a scene's file or the profile): relative, without '..'
   // (a profile also below the spec's folder).
   Status confinedValue(const std::string& field, const std::string& key, const SceneSetting::Value& v) const {
-    if (allow_io) return std::nullopt;
-    if (Status e = checkConfinedSetting(field, v, key, fs::path(file).parent_path().string())) return fail(file, e->message);
-    return std::nullopt;
+    if (allow_io) return {};
+    if (Status e = checkConfinedSetting(field, v, key, fs::path(file).parent_path().string()); !e.ok()) return fail(file, e.error().message);
+    return {};
   }
 
   Status read(const DataValue& t, SweepSpec& s) const {
-    if (Status e = known(t, "", {"scenario", "scene", "seeds", "set", "grid", "random"})) return e;
+    if (Status e = known(t, "", {"scenario", "scene", "seeds", "set", "grid", "random"}); !e.ok()) return e;
     const fs::path dir = fs::path(file).parent_path();
     const DataValue* scenario = t.find("scenario");
     if (!scenario || scenario->kind != Kind::String || scenario->text.empty())
       return bad("scenario", "expected the scenario file's path (relative to the spec's folder or the project)");
     s.scenario = fs::absolute(resolvePath(dir.string(), scenario->text)).lexically_normal().string();
-    if (Status e = confined("scenario", scenario->text, s.scenario, dir)) return e;
+    if (Status e = confined("scenario", scenario->text, s.scenario, dir); !e.ok()) return e;
     std::error_code ec;
     if (!fs::is_regular_file(s.scenario, ec)) return bad("scenario", "no such file '" + scenario->text + "'");
     if (const DataValue* scene = t.find("scene")) {
       if (scene->kind != Kind::String || scene->text.empty()) return bad("scene", "expected a scene file's path");
       s.scene = fs::absolute(resolvePath(dir.string(), scene->text)).lexically_normal().string();
-      if (Status e = confined("scene", scene->text, s.scene, dir)) return e;
+      if (Status e = confined("scene", scene->text, s.scene, dir); !e.ok()) return e;
       if (!fs::is_regular_file(s.scene, ec)) return bad("scene", "no such file '" + scene->text + "'");
     }
-    if (Status e = seeds(t.find("seeds"), s)) return e;
+    if (Status e = seeds(t.find("seeds"), s); !e.ok()) return e;
     if (const DataValue* set = t.find("set")) {
       if (set->kind != Kind::Table || !set->items.empty()) return bad("set", "expected a table of FIELD = VALUE");
       for (const auto& [field, v] : set->fields) {
-        if (Status e = fieldName(field, "set." + field)) return e;
+        if (Status e = fieldName(field, "set." + field); !e.ok()) return e;
         auto x = value(v, "set." + field);
         if (!x) return x.error();
-        if (Status e = confinedValue(field, "set." + field, x.value())) return e;
+        if (Status e = confinedValue(field, "set." + field, x.value()); !e.ok()) return e;
         s.fixed.push_back({field, x.value()});
       }
     }
@@ -123,13 +123,13 @@ struct SpecReader {
         return bad("grid", "expected a non-empty table of FIELD = {values...}");
       for (const auto& [field, list] : grid->fields) {
         const std::string key = "grid." + field;
-        if (Status e = fieldName(field, key)) return e;
+        if (Status e = fieldName(field, key); !e.ok()) return e;
         if (list.kind != Kind::Table || !list.fields.empty() || list.items.empty()) return bad(key, "expected a non-empty list of values");
         std::vector<SceneSetting::Value> values;
         for (size_t i = 0; i < list.items.size(); ++i) {
           auto x = value(list.items[i], key + "[" + std::to_string(i + 1) + "]");
           if (!x) return x.error();
-          if (Status e = confinedValue(field, key + "[" + std::to_string(i + 1) + "]", x.value())) return e;
+          if (Status e = confinedValue(field, key + "[" + std::to_string(i + 1) + "]", x.value()); !e.ok()) return e;
           values.push_back(x.value());
         }
         varying.insert(field);
@@ -137,23 +137,23 @@ struct SpecReader {
       }
     }
     if (const DataValue* random = t.find("random")) {
-      if (Status e = readRandom(*random, s, varying)) return e;
+      if (Status e = readRandom(*random, s, varying); !e.ok()) return e;
     }
     for (const SceneSetting& f : s.fixed)
       if (varying.count(f.field)) return bad("set." + f.field, "also varied by the grid or the random sample");
-    return std::nullopt;
+    return {};
   }
 
   Status seeds(const DataValue* v, SweepSpec& s) const {
     if (!v) {
       s.seeds = {1};
-      return std::nullopt;
+      return {};
     }
     if (v->kind == Kind::Number) {
       auto n = count(*v, "seeds", 1, 10000);
       if (!n) return n.error();
       for (int i = 1; i <= n.value(); ++i) s.seeds.push_back(static_cast<std::uint64_t>(i));
-      return std::nullopt;
+      return {};
     }
     if (v->kind != Kind::Table || !v->fields.empty() || v->items.empty())
       return bad("seeds", "expected a count (seeds 1..N) or a non-empty list of seeds");
@@ -164,12 +164,12 @@ struct SpecReader {
       if (!seen.insert(static_cast<std::uint64_t>(n.value())).second) return bad("seeds[" + std::to_string(i + 1) + "]", "repeats seed " + std::to_string(n.value()));
       s.seeds.push_back(static_cast<std::uint64_t>(n.value()));
     }
-    return std::nullopt;
+    return {};
   }
 
   Status readRandom(const DataValue& r, SweepSpec& s, std::set<std::string>& varying) const {
     if (r.kind != Kind::Table) return bad("random", "expected { n = N, seed = S, fields = { FIELD = { lo = ..., hi = ... } } }");
-    if (Status e = known(r, "random", {"n", "seed", "fields"})) return e;
+    if (Status e = known(r, "random", {"n", "seed", "fields"}); !e.ok()) return e;
     const DataValue* n = r.find("n");
     if (!n) return bad("random.n", "missing: how many random configurations");
     auto count_n = count(*n, "random.n", 1, 100000);
@@ -185,10 +185,10 @@ struct SpecReader {
       return bad("random.fields", "expected a non-empty table of FIELD = { lo = ..., hi = ... } or { values = {...} }");
     for (const auto& [field, def] : fields->fields) {
       const std::string key = "random.fields." + field;
-      if (Status e = fieldName(field, key)) return e;
+      if (Status e = fieldName(field, key); !e.ok()) return e;
       if (varying.count(field)) return bad(key, "also a grid field");
       if (def.kind != Kind::Table) return bad(key, "expected { lo = ..., hi = ... } or { values = {...} }");
-      if (Status e = known(def, key, {"lo", "hi", "values"})) return e;
+      if (Status e = known(def, key, {"lo", "hi", "values"}); !e.ok()) return e;
       RandomField f;
       f.field = field;
       if (const DataValue* values = def.find("values")) {
@@ -198,7 +198,7 @@ struct SpecReader {
         for (size_t i = 0; i < values->items.size(); ++i) {
           auto x = value(values->items[i], key + ".values[" + std::to_string(i + 1) + "]");
           if (!x) return x.error();
-          if (Status e = confinedValue(field, key + ".values[" + std::to_string(i + 1) + "]", x.value())) return e;
+          if (Status e = confinedValue(field, key + ".values[" + std::to_string(i + 1) + "]", x.value()); !e.ok()) return e;
           f.values.push_back(x.value());
         }
       } else {
@@ -220,7 +220,7 @@ struct SpecReader {
       varying.insert(field);
       s.random.push_back(std::move(f));
     }
-    return std::nullopt;
+    return {};
   }
 };
 
@@ -232,7 +232,7 @@ Result<SweepSpec> loadSweepSpec(const std::string& path, bool allow_io) {
   SweepSpec s;
   s.file = path;
   s.allow_io = allow_io;
-  if (Status e = SpecReader{path, allow_io}.read(data.value(), s)) return *e;
+  if (Status e = SpecReader{path, allow_io}.read(data.value(), s); !e.ok()) return e.error();
   return s;
 }
 

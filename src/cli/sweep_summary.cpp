@@ -245,7 +245,7 @@ std::string summaryCsv(const SweepSummary& s) {
 }
 
 Status writeSummary(const std::string& dir, const SweepSummary& s) {
-  if (Status e = writeFileAtomically((fs::path(dir) / "summary.json").string(), summaryJson(s).dump(2) + "\n", "the sweep summary")) return e;
+  if (Status e = writeFileAtomically((fs::path(dir) / "summary.json").string(), summaryJson(s).dump(2) + "\n", "the sweep summary"); !e.ok()) return e;
   return writeFileAtomically((fs::path(dir) / "summary.csv").string(), summaryCsv(s), "the sweep summary table");
 }
 

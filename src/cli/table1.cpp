@@ -107,14 +107,14 @@ Result<std::vector<Table1Condition>> table1Conditions(const std::vector<std::pai
     const double span = p.bites > 0 && std::isfinite(p.mean_per_min) && p.mean_per_min > 0 ? 60.0 * p.bites / p.mean_per_min : NAN;
     const double rest = excluding ? span - p.regrouping_s : span;  // the cut timeline holds no Gather time
     k.segments["user"].push_back(p.bites > 0 ? std::max(0.0, rest - in_steps) / p.bites : NAN);
-    return std::nullopt;
+    return {};
   };
   for (const auto& [file, r] : feeding) {
-    if (Status s = add(0, file, r, true)) return *s;
-    if (Status s = add(1, file, r, false)) return *s;
+    if (Status s = add(0, file, r, true); !s.ok()) return s.error();
+    if (Status s = add(1, file, r, false); !s.ok()) return s.error();
   }
   for (const auto& [file, r] : manual)
-    if (Status s = add(2, file, r, false)) return *s;
+    if (Status s = add(2, file, r, false); !s.ok()) return s.error();
   for (int c = 0; c < 3; ++c) {
     Table1Condition& t = out[static_cast<size_t>(c)];
     t.max_bites_per_min = userFigure(cols[c].max);

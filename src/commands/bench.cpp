@@ -131,7 +131,7 @@ int cmdBench(int argc, const char* const* argv, int first) {
   if (!opt) return reportError(opt.error().message);
   const Options& o = opt.value();
   if (o.only.count("soak"))  // the soak measures memory kept, not glibc's caches (docs/reliability.md §4)
-    if (Status s = fig::restartWithSoakAllocator(argc, argv)) return reportError(s->message);
+    if (Status s = fig::restartWithSoakAllocator(argc, argv); !s.ok()) return reportError(s.error().message);
   std::string command = "feedsim bench";
   for (int i = first; i < argc; ++i) command += std::string(" ") + argv[i];
   std::vector<SceneSetting> settings;
@@ -140,7 +140,7 @@ int cmdBench(int argc, const char* const* argv, int first) {
   if (!scene) return reportError(scene.error().message);
   const ControllerDef control = controllerDef(scene.value());
   if (args.has("json"))  // found unwritable now, not after the figures
-    if (Status s = checkWritable(args.get("json"), "the figures")) return reportError(s->message);
+    if (Status s = checkWritable(args.get("json"), "the figures"); !s.ok()) return reportError(s.error().message);
   const unsigned cores = std::thread::hardware_concurrency();
   Json out = Json::object();
   out.set("command", command).set("quick", o.quick);
@@ -169,7 +169,7 @@ int cmdBench(int argc, const char* const* argv, int first) {
   if (o.only.count("soak") && (code = section("soak", fig::soak(o, out)))) return code;
   out.set("load_average_at_end", loadAverage());
   if (args.has("json")) {
-    if (Status s = writeFileAtomically(args.get("json"), out.dump(2) + "\n", "the figures")) return reportError(s->message);
+    if (Status s = writeFileAtomically(args.get("json"), out.dump(2) + "\n", "the figures"); !s.ok()) return reportError(s.error().message);
   }
   return kExitOk;
 }

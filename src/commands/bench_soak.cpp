@@ -30,7 +30,7 @@ std::string fmt(const char* f, double v) {
 
 Status restartWithSoakAllocator(int argc, const char* const* argv) {
   const char* now = std::getenv("GLIBC_TUNABLES");
-  if (now && std::strstr(now, kSoakTunables)) return std::nullopt;
+  if (now && std::strstr(now, kSoakTunables)) return {};
   const std::string tunables = now && *now ? std::string(now) + ":" + kSoakTunables : std::string(kSoakTunables);
   if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return Error{std::string("soak: cannot set GLIBC_TUNABLES: ") + std::strerror(errno)};
   std::vector<char*> args;

@@ -86,13 +86,13 @@ int cmdDemo(int argc, const char* const* argv, int first) {
   plan.heading = defaultScoopHeading(plan.at, T_world_root.translation(), mouth);
   auto scoop = planScoop(arm, plan);
   Status scoop_ok = scoop ? arm.run(scoop.value()) : Status(scoop.error());
-  std::printf("reach    %-12s %s\n", "scoop", scoop_ok ? ("NOT reachable: " + scoop_ok->message).c_str() : "reachable");
+  std::printf("reach    %-12s %s\n", "scoop", !scoop_ok.ok() ? ("NOT reachable: " + scoop_ok.error().message).c_str() : "reachable");
   Eigen::Vector3d to_mouth = mouth - T_world_root.translation();
   to_mouth.z() = 0;
   if (to_mouth.norm() < 1e-9) to_mouth = -Eigen::Vector3d::UnitX();  // mouth right above the base
   auto q = solveIkMultiStart(m, tip, T_world_root.inverse() * spoonFrame(mouth, to_mouth), s.home);
   std::printf("reach    %-12s %s\n", "mouth", q ? "reachable" : ("NOT reachable: " + q.error().message).c_str());
-  const bool all = !scoop_ok && q.ok();
+  const bool all = scoop_ok.ok() && q.ok();
   return all ? kExitOk : kExitFailure;
 }
 

@@ -95,13 +95,13 @@ int cmdExperiment(int argc, const char* const* argv, int first) {
     std::error_code ec;
     fs::create_directories(dir / p.name / "runs", ec);
     if (ec) return reportError(fail((dir / p.name / "runs").string(), "cannot create the experiment's folder: " + ec.message()).message);
-    if (Status s = checkConfigurations(p.spec, p.configs)) return reportError(s->message);
+    if (Status s = checkConfigurations(p.spec, p.configs); !s.ok()) return reportError(s.error().message);
     p.planned = planRuns(p.spec, p.configs, dir / p.name / "runs");
   }
   for (const std::string& out : {json_path, md_path}) {  // checked before hours of runs
     std::error_code ec;
     fs::remove(out, ec);
-    if (Status s = checkWritable(out, "the experiment's table")) return reportError(s->message);
+    if (Status s = checkWritable(out, "the experiment's table"); !s.ok()) return reportError(s.error().message);
   }
   if (!quiet) {
     std::printf("feedsim experiment table1: %d users x 2 conditions (the feeding mode, counted with and without its regrouping; manual control), %d at once, in %s\n",
@@ -155,8 +155,8 @@ int cmdExperiment(int argc, const char* const* argv, int first) {
                             "\nWhere a bite's time goes: seconds per bite at the mouth in each step, and the user's own time between "
                             "them (median over the users; the medians need not add up to the median bite):\n\n" +
                             table1SegmentsMarkdown(conditions.value());
-  if (Status s = writeFileAtomically(json_path, json.dump() + "\n", "the experiment's table")) return reportError(s->message);
-  if (Status s = writeFileAtomically(md_path, table, "the experiment's table")) return reportError(s->message);
+  if (Status s = writeFileAtomically(json_path, json.dump() + "\n", "the experiment's table"); !s.ok()) return reportError(s.error().message);
+  if (Status s = writeFileAtomically(md_path, table, "the experiment's table"); !s.ok()) return reportError(s.error().message);
   if (!quiet) std::printf("\nTable I, maximum bites per minute (paper Section VI): %s\nwrote %s and %s\n", table.c_str(), json_path.c_str(),
                           md_path.c_str());
   return kExitOk;

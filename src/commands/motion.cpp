@@ -56,17 +56,17 @@ int cmdMotion(int argc, const char* const* argv, int first) {
   ArmController arm(*L.world, L.bodies.robot, L.scene.arm, T_world_root, controllerDef(sd));  // the scene's limits and step
   const Eigen::Vector3d plate = sd.plate.pose.xyz, mouth = sd.mouthPose().translation();
   auto number = [&args](const char* name, size_t n, std::vector<double>& out) -> Status {
-    if (!args.has(name)) return std::nullopt;
+    if (!args.has(name)) return {};
     auto v = parseNumberList(name, args.get(name));
     if (!v) return v.error();
     if (v->size() != n) return Error{std::string("--") + name + ": expected " + std::to_string(n) + " number" + (n > 1 ? "s" : "")};
     out = v.value();
-    return std::nullopt;
+    return {};
   };
   std::vector<double> at, speed, heading, radius;
   for (auto [name, n, out] : {std::tuple{"at", 3, &at}, std::tuple{"speed", 1, &speed}, std::tuple{"heading", 1, &heading},
                               std::tuple{"radius", 1, &radius}})
-    if (Status s = number(name, static_cast<size_t>(n), *out)) return reportError(s->message);
+    if (Status s = number(name, static_cast<size_t>(n), *out); !s.ok()) return reportError(s.error().message);
   Result<std::vector<motion::Motion>> motions = Error{""};
   if (scoop) {
     ScoopPlan plan;
@@ -93,7 +93,7 @@ int cmdMotion(int argc, const char* const* argv, int first) {
   }
   if (!motions) return reportError(motions.error().message);
 
-  if (Status s = arm.run(motions.value())) return reportError(s->message);
+  if (Status s = arm.run(motions.value()); !s.ok()) return reportError(s.error().message);
   std::unique_ptr<TraceRecorder> trace;
   if (args.has("trace")) {
     auto t = TraceRecorder::open(args.get("trace"), L.scene.arm.nq, {"ref_err_m", "ref_err_rad", "cmd_scale"});
@@ -119,7 +119,7 @@ int cmdMotion(int argc, const char* const* argv, int first) {
   }
   if (trace) {
     trace->write(arm.traceRow(), extras());
-    if (Status s = trace->finish()) return reportError(s->message);
+    if (Status s = trace->finish(); !s.ok()) return reportError(s.error().message);
   }
   if (arm.stopReason()) return reportError("motion stopped early: " + *arm.stopReason());
   const Eigen::Vector3d p = arm.tipPose().translation();

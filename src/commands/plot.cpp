@@ -244,7 +244,7 @@ int cmdPlot(int argc, const char* const* argv, int first) {
   }
 
   const std::string out = args.get("svg");
-  if (Status s = writeFileAtomically(out, plotSvg(curve, trace), "the SVG file")) return reportError(s->message);
+  if (Status s = writeFileAtomically(out, plotSvg(curve, trace), "the SVG file"); !s.ok()) return reportError(s.error().message);
   std::printf("wrote %s\n", out.c_str());
   if (args.has("trace")) {
     std::printf("trace: %zu scoop rows%s, max deviation from y(z) %.3f mm\n", rows,

@@ -15,13 +15,13 @@ std::optional<int> preparePlot(const std::string& command, const ParsedArgs& arg
   }
   std::vector<std::pair<std::string, std::string>> named;
   for (const std::string& in : inputs) named.emplace_back(in, "the input " + in);
-  if (Status s = prepareOutputs(args, {{"svg", "the plot"}}, named)) return reportError(s->message);
+  if (Status s = prepareOutputs(args, {{"svg", "the plot"}}, named); !s.ok()) return reportError(s.error().message);
   return std::nullopt;
 }
 
 int writePlot(const ParsedArgs& args, const std::string& svg, const std::string& note) {
   const std::string out = args.get("svg");
-  if (Status s = writeFileAtomically(out, svg, "the plot")) return reportError(s->message);
+  if (Status s = writeFileAtomically(out, svg, "the plot"); !s.ok()) return reportError(s.error().message);
   std::printf("wrote %s\n", out.c_str());
   if (!note.empty()) std::printf("%s\n", note.c_str());
   return kExitOk;

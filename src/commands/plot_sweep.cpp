@@ -238,8 +238,8 @@ int cmdPlotSweep(int argc, const char* const* argv, int first) {
     for (auto& [sum, n] : col)
       if (n > 0) sum /= n;
   const std::string title = (metric == "ok" ? std::string("share of configurations ok") : metric + (stat == "mean" ? "" : " (" + stat + ")"));
-  if (Status s = writeFileAtomically(args.get("svg"), heatMap(ax, ay, cells, sx->text, sy->text, title), "the heat map"))
-    return reportError(s->message);
+  if (Status s = writeFileAtomically(args.get("svg"), heatMap(ax, ay, cells, sx->text, sy->text, title), "the heat map"); !s.ok())
+    return reportError(s.error().message);
   std::printf("wrote %s (%zu x %zu cells, %zu configurations)\n", args.get("svg").c_str(), ax.cells(), ay.cells(), points.size());
   return kExitOk;
 }

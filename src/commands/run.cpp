@@ -302,10 +302,10 @@ int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
   }
   int code = sig ? 128 + sig : r.ok() ? kExitOk : kExitFailure;
   if (args.has("write-golden"))
-    if (Status s = writeText(args.get("write-golden"), formatGolden(r.contacts, r.safety_stops, r.source), "the golden file"))
-      code = std::max(code, reportError(s->message));
+    if (Status s = writeText(args.get("write-golden"), formatGolden(r.contacts, r.safety_stops, r.source), "the golden file"); !s.ok())
+      code = std::max(code, reportError(s.error().message));
   if (args.has("report"))
-    if (Status s = writeText(args.get("report"), reportJson(r, sig != 0).dump(2) + "\n", "the report")) code = std::max(code, reportError(s->message));
+    if (Status s = writeText(args.get("report"), reportJson(r, sig != 0).dump(2) + "\n", "the report"); !s.ok()) code = std::max(code, reportError(s.error().message));
   if (args.has("contacts")) {
     std::string csv = "t,event,a,b,x,y,z,nx,ny,nz,depth_m,force_n,impulse_ns\n";
     for (const ContactEvent& e : r.contact_events) {
@@ -315,10 +315,10 @@ int finish(const char* cmd, RunResult r, const ParsedArgs& args) {
         csv += "," + shortestNumber(v);
       csv += "\n";
     }
-    if (Status s = writeText(args.get("contacts"), csv, "the contact events")) code = std::max(code, reportError(s->message));
+    if (Status s = writeText(args.get("contacts"), csv, "the contact events"); !s.ok()) code = std::max(code, reportError(s.error().message));
   }
   if (args.has("keys-out"))
-    if (Status s = writeText(args.get("keys-out"), formatKeys(r.keys), "the key log")) code = std::max(code, reportError(s->message));
+    if (Status s = writeText(args.get("keys-out"), formatKeys(r.keys), "the key log"); !s.ok()) code = std::max(code, reportError(s.error().message));
   if (progressShown(args)) std::printf("\n");
   if (!args.has("quiet")) printSummary(cmd, r);
   for (const auto& e : r.errors) reportError(e);
@@ -332,12 +332,13 @@ Status startRun(const ParsedArgs& args, const char* input, RunOptions& options) 
   if (args.has("scene") && !std::filesystem::is_regular_file(args.get("scene"), ec))
     return Error{"--scene " + args.get("scene") + ": no such scene file"};
   if (Status s = prepareOutputs(args, kOutputs, {{args.positional[0], input}, {args.get("golden"), "--golden"},
-                                                 {args.get("scene"), "--scene"}}))
+                                                 {args.get("scene"), "--scene"}});
+      !s.ok())
     return s;
   if (args.has("trace")) options.trace_path = traceTemporary(args.get("trace"));
   noteInterrupts();
   options.after_tick = [](const Session&) { return interruptSignal() == 0; };
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace
@@ -388,7 +389,7 @@ int cmdRun(int argc, const char* const* argv, int first) {
   if (!parseOrExit(kRunSpec, argc, argv, first, args, code)) return code;
   auto options = runOptions(args);
   if (!options) return reportError(options.error().message);
-  if (Status s = startRun(args, "the scenario", options.value())) return reportError(s->message);
+  if (Status s = startRun(args, "the scenario", options.value()); !s.ok()) return reportError(s.error().message);
   return finish("run", runScenario(args.positional[0], options.value()), args);
 }
 
@@ -400,7 +401,7 @@ int cmdReplay(int argc, const char* const* argv, int first) {
   if (!options) return reportError(options.error().message);
   auto log = loadKeysFile(args.positional[0]);
   if (!log) return reportError(log.error().message);
-  if (Status s = startRun(args, "the key log", options.value())) return reportError(s->message);
+  if (Status s = startRun(args, "the key log", options.value()); !s.ok()) return reportError(s.error().message);
   return finish("replay", replayKeys(log.value(), args.positional[0], options.value()), args);
 }
 

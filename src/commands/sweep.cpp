@@ -69,7 +69,7 @@ int collect(int argc, const char* const* argv, int first) {
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) return reportError(fail(out, "cannot create the summary's folder: " + ec.message()).message);
-  if (Status s = writeSummary(out, summary.value())) return reportError(s->message);
+  if (Status s = writeSummary(out, summary.value()); !s.ok()) return reportError(s.error().message);
   if (!args.has("quiet"))
     std::printf("feedsim sweep collect: %zu configurations, %d runs (%d ok), %zu reports skipped; wrote %s/summary.json and summary.csv\n",
                 summary->configurations.size(), summary->runs(), summary->runsOk(), summary->skipped.size(), out.c_str());
@@ -110,7 +110,7 @@ int cmdSweep(int argc, const char* const* argv, int first) {
   fs::create_directories(runs, ec);
   if (ec) return reportError(fail(runs.string(), "cannot create the sweep's folder: " + ec.message()).message);
   if (!args.has("no-check"))
-    if (Status s = checkConfigurations(spec.value(), configs)) return reportError(s->message);
+    if (Status s = checkConfigurations(spec.value(), configs); !s.ok()) return reportError(s.error().message);
   std::vector<PlannedRun> planned = planRuns(spec.value(), configs, runs);
   const bool quiet = args.has("quiet");
 
@@ -121,7 +121,7 @@ int cmdSweep(int argc, const char* const* argv, int first) {
       for (const std::string& a : r.job.argv) text += " " + shellQuoted(a);
       text += "\n";
     }
-    if (Status s = writeFileAtomically(args.get("emit-jobs"), text, "the job list")) return reportError(s->message);
+    if (Status s = writeFileAtomically(args.get("emit-jobs"), text, "the job list"); !s.ok()) return reportError(s.error().message);
     if (!quiet)
       std::printf("feedsim sweep: %zu configurations x %zu seeds: %zu commands in %s; reports go to %s (then `feedsim sweep collect %s`)\n",
                   configs.size(), spec->seeds.size(), planned.size(), args.get("emit-jobs").c_str(), runs.c_str(), dir.c_str());

@@ -150,9 +150,9 @@ int cmdView(int argc, const char* const* argv, int first) {
   app.hud = !args.has("no-hud");
   // outputs found unwritable now, not after the session
   if (args.has("record"))
-    if (Status s = checkWritable(args.get("record"), "the key log")) return reportError(s->message);
+    if (Status s = checkWritable(args.get("record"), "the key log"); !s.ok()) return reportError(s.error().message);
   if (!app.screenshot.empty())
-    if (Status s = checkWritable(app.screenshot, "the picture")) return reportError(s->message);
+    if (Status s = checkWritable(app.screenshot, "the picture"); !s.ok()) return reportError(s.error().message);
 
   auto live_options = liveOptions(args, run.value());
   if (!live_options) return reportError(live_options.error().message);
@@ -164,12 +164,12 @@ int cmdView(int argc, const char* const* argv, int first) {
 
   const Status shown = viewer::runApp(core, app);
   Session& session = core.session();
-  if (Status s = session.finish()) code = reportError(s->message);
+  if (Status s = session.finish(); !s.ok()) code = reportError(s.error().message);
   if (args.has("record")) {
-    if (Status s = writeFileAtomically(args.get("record"), formatKeys(core.live().recording()), "the key log"))
-      code = reportError(s->message);
+    if (Status s = writeFileAtomically(args.get("record"), formatKeys(core.live().recording()), "the key log"); !s.ok())
+      code = reportError(s.error().message);
   }
-  if (shown) return reportError(shown->message);
+  if (!shown.ok()) return reportError(shown.error().message);
   if (!args.has("quiet")) {
     std::printf("feedsim view: %.2f s simulated, %zu key events, %zu events\n", session.time(), session.keyEvents().size(),
                 session.events().size());

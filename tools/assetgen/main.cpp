@@ -15,8 +15,8 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> written;
   for (auto* writer : {feedsim::assetgen::writeJacoAssets, feedsim::assetgen::writeSceneAssets}) {
-    if (feedsim::Status s = writer(argv[1], written)) {
-      std::cerr << "feedsim-assetgen: error: " << s->message << "\n";
+    if (feedsim::Status s = writer(argv[1], written); !s.ok()) {
+      std::cerr << "feedsim-assetgen: error: " << s.error().message << "\n";
       return 1;
     }
   }

@@ -39,7 +39,7 @@ Status writePlate(const std::string& root, const std::string& rel, double inner_
   PlateDef def;
   def.inner_radius = inner_radius;
   def.rim_height = 0.035;  // >= the utensil heads (bowl 0.012 m, blade 0.03 m)
-  if (auto e = validate(def, "plate")) return e;
+  if (Status e = validate(def, "plate"); !e.ok()) return e;
   const std::vector<std::string> header = {
       kGenerator,
       "plate (feedsim::makePlate): inner_radius=" + num(def.inner_radius) + " rim_height=" + num(def.rim_height) +
@@ -118,19 +118,19 @@ Status writeUtensils(const std::string& root, std::vector<std::string>& written)
   };
   for (const Item& it : items) {
     const std::vector<std::string> header = {kGenerator, tool_line, it.frame + "; units: m; visual mesh"};
-    if (auto e = writeText(root, it.rel, geom::toObj({it.part->visual}, header), written)) return e;
+    if (Status e = writeText(root, it.rel, geom::toObj({it.part->visual}, header), written); !e.ok()) return e;
   }
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace
 
 Status writeSceneAssets(const std::string& root, std::vector<std::string>& written) {
-  if (auto e = writePlate(root, "plates/plate_r080.obj", 0.080, written)) return e;
-  if (auto e = writePlate(root, "plates/plate_r105.obj", 0.105, written)) return e;
-  if (auto e = writePlate(root, "plates/plate_r130.obj", 0.130, written)) return e;
-  if (auto e = writeHead(root, written)) return e;
-  if (auto e = writeTable(root, written)) return e;
+  if (Status e = writePlate(root, "plates/plate_r080.obj", 0.080, written); !e.ok()) return e;
+  if (Status e = writePlate(root, "plates/plate_r105.obj", 0.105, written); !e.ok()) return e;
+  if (Status e = writePlate(root, "plates/plate_r130.obj", 0.130, written); !e.ok()) return e;
+  if (Status e = writeHead(root, written); !e.ok()) return e;
+  if (Status e = writeTable(root, written); !e.ok()) return e;
   return writeUtensils(root, written);
 }
 

@@ -16,7 +16,7 @@ Status writeText(const std::string& root, const std::string& rel, const std::str
   out.close();
   if (!out) return Error{p.string() + ": cannot write file"};
   written.push_back(rel);
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace feedsim::assetgen

@@ -14,7 +14,7 @@ struct Error {
   std::string message;  // e.g. "assets/x.urdf:42: <joint name=\"elbow\">: missing <axis>"
 };
 
-// Either a value or an Error (BehaviorTree.CPP's Expected<T>); test with ok() before value().
+// Either a value or an Error (BehaviorTree.CPP's Expected<T>); test with ok() before value() or error().
 template <typename T>
 class Result {
  public:
@@ -35,8 +35,20 @@ class Result {
   std::variant<T, Error> v_;
 };
 
-// Result of an operation with no value: an optional Error (empty = success).
-using Status = std::optional<Error>;
+// Result of an operation with no value: success or an Error, with Result's polarity: ok() (and
+// `if (status)`) is success; error() only when !ok(). `return {};` is success, `return Error{...};`
+// a failure: `if (Status s = f(); !s.ok()) return s.error();` passes one on.
+class Status {
+ public:
+  Status() = default;                                  // success
+  Status(Error error) : error_(std::move(error)) {}    // NOLINT: implicit by design
+  bool ok() const { return !error_.has_value(); }
+  explicit operator bool() const { return ok(); }
+  const Error& error() const { return *error_; }
+
+ private:
+  std::optional<Error> error_;
+};
 
 // Builds an Error from parts: fail("file.urdf", 12, "missing <axis>") -> "file.urdf:12: missing <axis>".
 Error fail(const std::string& file, int line, const std::string& what);

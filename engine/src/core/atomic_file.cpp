@@ -50,7 +50,7 @@ Status writeFileAtomically(const std::string& path, const std::string& text, con
     std::remove(tmp.c_str());
     return fail(path, "cannot write " + what + " (" + std::strerror(error) + ")");
   }
-  return std::nullopt;
+  return {};
 }
 
 Status checkWritable(const std::string& path, const std::string& what) {
@@ -62,7 +62,7 @@ Status checkWritable(const std::string& path, const std::string& what) {
   if (::access(dir.c_str(), W_OK) != 0) return fail(path, "cannot write " + what + ": the folder '" + dir + "' is not writable");
   if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0 && fs::is_regular_file(path, ec))
     return fail(path, "cannot write " + what + ": the file is not writable");
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace feedsim

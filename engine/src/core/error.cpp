@@ -25,12 +25,12 @@ Error fieldError(const std::string& prefix, const std::string& field, const std:
 Status checkReal(const std::string& prefix, const std::string& field, double v, bool ok, const std::string& rule) {
   if (!std::isfinite(v)) return fieldError(prefix, field, "must be finite", shortestNumber(v));
   if (!ok) return fieldError(prefix, field, rule, shortestNumber(v));
-  return std::nullopt;
+  return {};
 }
 
 Status checkRange(const std::string& field, double v, double lo, double hi, bool lo_open) {
   const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
-  if (ok) return std::nullopt;
+  if (ok) return {};
   return Error{field + " must be in " + (lo_open ? "(" : "[") + shortestNumber(lo) + ", " + shortestNumber(hi) + "] (got " +
                shortestNumber(v) + ")"};
 }

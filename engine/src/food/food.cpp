@@ -39,7 +39,7 @@ Status validate(const FoodDef& d, const std::string& p) {
   if (foodParticleCount(d) > kMaxFoodParticles)
     return Error{p + ": " + std::to_string(foodParticleCount(d)) + " particles (volume_ml " + shortestNumber(d.volume_ml) +
                  ", diameter " + shortestNumber(d.diameter) + ") are over the limit of " + std::to_string(kMaxFoodParticles)};
-  return std::nullopt;
+  return {};
 }
 
 double foodParticleVolume(const FoodDef& d) { return M_PI / 6.0 * d.diameter * d.diameter * d.diameter / d.packing; }

@@ -50,15 +50,16 @@ std::vector<ProfilePoint> profile(const PlateDef& def) {
 }  // namespace
 
 Status validate(const PlateDef& def, const std::string& prefix) {
-  if (auto e = checkReal(prefix, "inner_radius", def.inner_radius, def.inner_radius > 0, "must be > 0")) return e;
-  if (auto e = checkReal(prefix, "rim_height", def.rim_height, def.rim_height > 0, "must be > 0")) return e;
-  if (auto e = checkReal(prefix, "wall_slope_deg", def.wall_slope_deg,
-                         def.wall_slope_deg >= 0 && def.wall_slope_deg < 60, "must be in [0, 60)"))
+  if (Status e = checkReal(prefix, "inner_radius", def.inner_radius, def.inner_radius > 0, "must be > 0"); !e.ok()) return e;
+  if (Status e = checkReal(prefix, "rim_height", def.rim_height, def.rim_height > 0, "must be > 0"); !e.ok()) return e;
+  if (Status e = checkReal(prefix, "wall_slope_deg", def.wall_slope_deg, def.wall_slope_deg >= 0 && def.wall_slope_deg < 60,
+                           "must be in [0, 60)");
+      !e.ok())
     return e;
-  if (auto e = checkReal(prefix, "thickness", def.thickness, def.thickness > 0, "must be > 0")) return e;
-  if (auto e = checkReal(prefix, "rim_width", def.rim_width, def.rim_width >= 0, "must be >= 0")) return e;
+  if (Status e = checkReal(prefix, "thickness", def.thickness, def.thickness > 0, "must be > 0"); !e.ok()) return e;
+  if (Status e = checkReal(prefix, "rim_width", def.rim_width, def.rim_width >= 0, "must be >= 0"); !e.ok()) return e;
   if (def.segments < 16) return fieldError(prefix, "segments", "must be >= 16", std::to_string(def.segments));
-  return std::nullopt;
+  return {};
 }
 
 double plateTopRadius(const PlateDef& def) {
@@ -66,7 +67,7 @@ double plateTopRadius(const PlateDef& def) {
 }
 
 std::vector<geom::TriMesh> makePlate(const PlateDef& def) {
-  if (validate(def)) return {};  // invalid definitions give no mesh (callers validate first)
+  if (!validate(def).ok()) return {};  // invalid definitions give no mesh (callers validate first)
   const std::vector<ProfilePoint> p = profile(def);
   const int n = static_cast<int>(p.size());
   const int seg = def.segments;

@@ -91,7 +91,7 @@ Status checkRaw(const aiScene& scene, const std::string& path) {
           return fail(path, "face " + std::to_string(f) + " uses vertex " + std::to_string(m.mFaces[f].mIndices[i]) +
                                 " of " + std::to_string(m.mNumVertices));
   }
-  return std::nullopt;
+  return {};
 }
 
 // assimp's triangulation asserts (aborts) when a mesh says it has polygons and has none. The
@@ -120,12 +120,12 @@ Status checkOffIndices(const std::string& path) {
     line = line.substr(0, line.find('#'));
     if (line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
   }
-  if (lines.empty() || lines[0].find("OFF") == std::string::npos) return std::nullopt;  // assimp says what is wrong
+  if (lines.empty() || lines[0].find("OFF") == std::string::npos) return {};  // assimp says what is wrong
   std::istringstream counts(lines[0].substr(lines[0].find("OFF") + 3) + " " + (lines.size() > 1 ? lines[1] : ""));
   long nv = -1, nf = -1;
   counts >> nv >> nf;
   const std::size_t first_face = lines[0].find_first_of("0123456789") != std::string::npos ? 1 : 2;
-  if (nv < 0 || nf < 0) return std::nullopt;
+  if (nv < 0 || nf < 0) return {};
   for (long f = 0; f < nf && first_face + static_cast<std::size_t>(nv + f) < lines.size(); ++f) {
     std::istringstream face(lines[first_face + static_cast<std::size_t>(nv + f)]);
     long k = 0, index = 0;
@@ -134,7 +134,7 @@ Status checkOffIndices(const std::string& path) {
       if (index < 0 || index >= nv)
         return fail(path, "face " + std::to_string(f) + " uses vertex " + std::to_string(index) + " of " + std::to_string(nv));
   }
-  return std::nullopt;
+  return {};
 }
 
 bool isPlyType(const std::string& t) {
@@ -189,7 +189,7 @@ Status checkPlyHeader(const std::string& path) {
     const std::string why = plyHeaderLineError(line);
     if (!why.empty()) return fail(path + ":" + std::to_string(n), "PLY header line not understood: " + why);
   }
-  return std::nullopt;
+  return {};
 }
 
 // assimp's OBJ reader allocates and zeroes a 16 MB read buffer for every file, whatever its size
@@ -210,9 +210,9 @@ Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) 
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".off")
-    if (Status s = checkOffIndices(path)) return *s;
+    if (Status s = checkOffIndices(path); !s.ok()) return s.error();
   if (ext == ".ply")
-    if (Status s = checkPlyHeader(path)) return *s;
+    if (Status s = checkPlyHeader(path); !s.ok()) return s.error();
   keepReadBuffersInTheHeap();
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
@@ -223,7 +223,7 @@ Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) 
   const aiScene* scene = importer.ReadFile(path, 0);
   if (!scene || !scene->mRootNode)
     return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
-  if (Status s = checkRaw(*scene, path)) return *s;
+  if (Status s = checkRaw(*scene, path); !s.ok()) return s.error();
   scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode)
     return fail(path, std::string("malformed mesh: ") + importer.GetErrorString());

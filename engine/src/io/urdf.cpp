@@ -104,7 +104,7 @@ class Loader {
   Error urdfdomError(const std::vector<std::string>& messages) const;
   Status checkInertial(const Link& link) const;
   Status checkSize(double size, const Link& link, const std::string& what) const {
-    if (size <= kMaxShapeSize) return std::nullopt;
+    if (size <= kMaxShapeSize) return {};
     return at(link.line, elem("link", link.name) + ": " + what + " of " + shortestNumber(size) + " m is over " +
                              shortestNumber(kMaxShapeSize) + " m");
   }
@@ -148,7 +148,7 @@ Status Loader::checkNumbers(const TiXmlElement* owner, const std::string& owner_
     }
     for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
   }
-  return std::nullopt;
+  return {};
 }
 
 // A joint keeps the links a tree: not its own parent, and each link the child of one joint.
@@ -161,11 +161,11 @@ Status Loader::checkTree(const TiXmlElement* joint, const std::string& name, con
                                 it->second + "' (line " + std::to_string(index_.joint_line[it->second]) +
                                 "); a link has one parent");
   index_.parent_joint[child] = name;
-  return std::nullopt;
+  return {};
 }
 
 Status Loader::indexXml(const std::string& xml) {
-  if (Status s = io::scanXml(xml, source_, opt_.max_file_bytes, opt_.max_xml_depth)) return s;
+  if (Status s = io::scanXml(xml, source_, opt_.max_file_bytes, opt_.max_xml_depth); !s.ok()) return s;
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
@@ -182,7 +182,7 @@ Status Loader::indexXml(const std::string& xml) {
     index_.link_line[name] = e->Row();
     if (static_cast<int>(index_.link_line.size()) > opt_.max_links)
       return at(e->Row(), "more than " + std::to_string(opt_.max_links) + " links (the limit of a URDF)");
-    if (Status s = checkNumbers(e, elem("link", name))) return s;
+    if (Status s = checkNumbers(e, elem("link", name)); !s.ok()) return s;
   }
   for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     const std::string name = attr(e, "name");
@@ -207,13 +207,13 @@ Status Loader::indexXml(const std::string& xml) {
         return at(r->Row(), elem("joint", name) + ": " + role + " link '" + link +
                                 "' is not defined (no <link name=\"" + link + "\">)");
     }
-    if (Status s = checkTree(e, name, attr(e->FirstChildElement("parent"), "link"),
-                             attr(e->FirstChildElement("child"), "link")))
+    if (Status s = checkTree(e, name, attr(e->FirstChildElement("parent"), "link"), attr(e->FirstChildElement("child"), "link"));
+        !s.ok())
       return s;
-    if (Status s = checkNumbers(e, elem("joint", name))) return s;
+    if (Status s = checkNumbers(e, elem("joint", name)); !s.ok()) return s;
   }
   if (index_.link_line.empty()) return at(robot->Row(), "<robot> has no <link>");
-  return std::nullopt;
+  return {};
 }
 
 Error Loader::urdfdomError(const std::vector<std::string>& messages) const {
@@ -253,7 +253,7 @@ Status Loader::checkInertial(const Link& link) const {
                              std::to_string(d[2]) + ")");
   if (in.mass == 0.0 && d.maxCoeff() > 0.0)
     return at(link.line, where + "inertia given with zero mass");
-  return std::nullopt;
+  return {};
 }
 
 Status Loader::convertGeometry(const urdf::Geometry& g, const urdf::Pose& origin, const Link& link,
@@ -288,7 +288,7 @@ Status Loader::convertGeometry(const urdf::Geometry& g, const urdf::Pose& origin
       out.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
       if (!(out.scale.minCoeff() > 0.0 && out.scale.maxCoeff() <= kMaxMeshScale))
         return at(link.line, where + "mesh '" + m.filename + "': scale must be in (0, " + shortestNumber(kMaxMeshScale) + "]");
-      if (!opt_.load_meshes) return std::nullopt;
+      if (!opt_.load_meshes) return {};
       auto resolved = resolveMeshUri(m.filename, base_dir_, opt_.packages);
       if (!resolved) return at(link.line, where + resolved.error().message);
       if (resolved->path.empty()) {
@@ -333,7 +333,7 @@ struct BreakLinkCycles {
 };
 
 Result<RobotModel> Loader::run(const std::string& xml) {
-  if (Status s = indexXml(xml)) return *s;
+  if (Status s = indexXml(xml); !s.ok()) return s.error();
   urdf::ModelInterfaceSharedPtr urdf;
   const BreakLinkCycles unlink{urdf};
   {
@@ -365,20 +365,20 @@ Result<RobotModel> Loader::run(const std::string& xml) {
       link.inertial.T_link_inertial = toIso(i.origin);
       link.inertial.inertia << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
     }
-    if (Status s = checkInertial(link)) return s;
+    if (Status s = checkInertial(link); !s.ok()) return s;
     for (const auto& v : ul->visual_array) {
       if (!v || !v->geometry) continue;
       Geometry g;
       g.name = v->name;
       if (v->material) g.rgba = {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
-      if (Status s = convertGeometry(*v->geometry, v->origin, link, g)) return s;
+      if (Status s = convertGeometry(*v->geometry, v->origin, link, g); !s.ok()) return s;
       link.visuals.push_back(g);
     }
     for (const auto& c : ul->collision_array) {
       if (!c || !c->geometry) continue;
       Geometry g;
       g.name = c->name;
-      if (Status s = convertGeometry(*c->geometry, c->origin, link, g)) return s;
+      if (Status s = convertGeometry(*c->geometry, c->origin, link, g); !s.ok()) return s;
       link.collisions.push_back(g);
     }
     const int self = static_cast<int>(model_.links.size());
@@ -388,10 +388,10 @@ Result<RobotModel> Loader::run(const std::string& xml) {
     std::sort(children.begin(), children.end(),
               [&](const auto& a, const auto& b) { return order[a->name] > order[b->name]; });  // the first on top
     for (const auto& uj : children) todo.push_back({uj, self});
-    return std::nullopt;
+    return {};
   };
   if (!urdf->getRoot()) return at(0, "URDF has no root link");
-  if (Status s = addLink(urdf->getRoot(), -1)) return *s;
+  if (Status s = addLink(urdf->getRoot(), -1); !s.ok()) return s.error();
   while (!todo.empty()) {
     const Pending p = todo.back();
     todo.pop_back();
@@ -431,7 +431,7 @@ Result<RobotModel> Loader::run(const std::string& xml) {
     model_.links[static_cast<size_t>(p.parent_link)].child_joints.push_back(ji);
     const urdf::LinkConstSharedPtr child = urdf->getLink(uj->child_link_name);
     if (!child) return at(j.line, where + "child link '" + uj->child_link_name + "' is not defined");
-    if (Status s = addLink(child, ji)) return *s;
+    if (Status s = addLink(child, ji); !s.ok()) return s.error();
   }
   // Links the walk did not reach hang on a cycle of joints (each has a parent, none is the root).
   if (model_.links.size() != index_.link_line.size())

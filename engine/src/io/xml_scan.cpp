@@ -64,7 +64,7 @@ Status scanXml(std::string_view text, const std::string& source, std::size_t max
       i = j + 1;
     }
   }
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace feedsim::io

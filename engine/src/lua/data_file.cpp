@@ -108,7 +108,7 @@ Result<DataValue> loadDataFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return fail(path, "cannot open: file not found");
   lua::LuaState lua;
-  if (Status s = lua.runFile(path, 1)) return *s;
+  if (Status s = lua.runFile(path, 1); !s.ok()) return s.error();
   if (lua_type(lua.L(), -1) != LUA_TTABLE) return fail(path, std::string("must return a table (got ") + luaL_typename(lua.L(), -1) + ")");
   Reader r{lua.L(), path};
   return r.read(lua_gettop(lua.L()), "", 0);

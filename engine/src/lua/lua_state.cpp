@@ -57,7 +57,7 @@ LuaState::~LuaState() {
 
 Status LuaState::call(int nargs, int nresults, long long budget) {
   const int base = lua_gettop(L_) - nargs;  // the function
-  if (init_) {
+  if (!init_.ok()) {
     lua_settop(L_, base - 1);
     return init_;
   }
@@ -77,11 +77,11 @@ Status LuaState::call(int nargs, int nresults, long long budget) {
     return e;
   }
   lua_remove(L_, base);
-  return std::nullopt;
+  return {};
 }
 
 Status LuaState::loadChunk(const char* text, size_t size, const std::string& chunkname) {
-  if (init_) return init_;
+  if (!init_.ok()) return init_;
   rememberChunkName(rt_, chunkname);
   // lua_load is protected inside Lua: it returns an error instead of raising.
   if (luaL_loadbufferx(L_, text, size, ("@" + chunkname).c_str(), "t") != LUA_OK) {
@@ -90,16 +90,16 @@ Status LuaState::loadChunk(const char* text, size_t size, const std::string& chu
     if (message.rfind("attempt to load", 0) == 0) message = chunkname + ": " + message;  // binary chunk
     return Error{message};
   }
-  return std::nullopt;
+  return {};
 }
 
 Status LuaState::run(const char* text, size_t size, const std::string& chunkname, int nresults, long long budget) {
-  if (Status s = loadChunk(text, size, chunkname)) return s;
+  if (Status s = loadChunk(text, size, chunkname); !s.ok()) return s;
   return call(0, nresults, budget);
 }
 
 Status LuaState::loadFile(const std::string& path) {
-  if (init_) return init_;
+  if (!init_.ok()) return init_;
   std::error_code ec;
   if (fs::is_directory(path, ec)) return fail(path, "cannot open file: is a folder");
   std::ifstream in(path, std::ios::binary);
@@ -115,7 +115,7 @@ Status LuaState::loadFile(const std::string& path) {
 }
 
 Status LuaState::runFile(const std::string& path, int nresults, long long budget) {
-  if (Status s = loadFile(path)) return s;
+  if (Status s = loadFile(path); !s.ok()) return s;
   return call(0, nresults, budget);
 }
 
@@ -124,7 +124,7 @@ Status LuaState::runString(const std::string& code, const std::string& chunkname
 }
 
 Status LuaState::setFunction(const char* name, lua_CFunction f, void* context) {
-  if (init_) return init_;
+  if (!init_.ok()) return init_;
   lua_pushcfunction(L_, setGlobalFunction);
   lua_pushlightuserdata(L_, const_cast<char*>(name));
   lua_pushlightuserdata(L_, &f);
@@ -134,7 +134,7 @@ Status LuaState::setFunction(const char* name, lua_CFunction f, void* context) {
     lua_pop(L_, 1);
     return e;
   }
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace feedsim::lua

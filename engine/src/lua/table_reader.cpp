@@ -27,7 +27,7 @@ TableReader::TableReader(lua_State* L, int index, std::string file, std::string 
   while (lua_next(L_, index_) != 0) {
     if (lua_type(L_, -2) == LUA_TSTRING) {
       unread_.insert(lua_tostring(L_, -2));
-    } else if (!status_) {
+    } else if (status_.ok()) {
       status_ = fail(file_, (path_.empty() ? std::string("the scene") : path_) +
                                 " must have only named fields (found a " + typeName(L_, lua_type(L_, -2)) + " key)");
     }
@@ -48,44 +48,44 @@ int TableReader::push(const char* key) {
 Status TableReader::number(const char* key, double& out) {
   const int t = push(key);
   Pop pop{L_};
-  if (t == LUA_TNIL) return std::nullopt;
+  if (t == LUA_TNIL) return {};
   if (t != LUA_TNUMBER) return invalid(key, "must be a number (got " + typeName(L_, t) + ")");
   const double v = lua_tonumber(L_, -1);
   if (!std::isfinite(v)) return invalid(key, "must be a finite number");
   out = v;
-  return std::nullopt;
+  return {};
 }
 
 Status TableReader::integer(const char* key, int& out) {
   double v = out;
-  if (Status s = number(key, v)) return s;
+  if (Status s = number(key, v); !s.ok()) return s;
   if (v != std::floor(v) || std::abs(v) > 2147483647.0) return invalid(key, "must be an integer (got " + std::to_string(v) + ")");
   out = static_cast<int>(v);
-  return std::nullopt;
+  return {};
 }
 
 Status TableReader::boolean(const char* key, bool& out) {
   const int t = push(key);
   Pop pop{L_};
-  if (t == LUA_TNIL) return std::nullopt;
+  if (t == LUA_TNIL) return {};
   if (t != LUA_TBOOLEAN) return invalid(key, "must be true or false (got " + typeName(L_, t) + ")");
   out = lua_toboolean(L_, -1);
-  return std::nullopt;
+  return {};
 }
 
 Status TableReader::string(const char* key, std::string& out) {
   const int t = push(key);
   Pop pop{L_};
-  if (t == LUA_TNIL) return std::nullopt;
+  if (t == LUA_TNIL) return {};
   if (t != LUA_TSTRING) return invalid(key, "must be a string (got " + typeName(L_, t) + ")");
   out = lua_tostring(L_, -1);
-  return std::nullopt;
+  return {};
 }
 
 Status TableReader::numbers(const char* key, std::vector<double>& out) {
   const int t = push(key);
   Pop pop{L_};
-  if (t == LUA_TNIL) return std::nullopt;
+  if (t == LUA_TNIL) return {};
   if (t != LUA_TTABLE) return invalid(key, "must be a list of numbers (got " + typeName(L_, t) + ")");
   std::vector<double> v;
   const lua_Integer n = static_cast<lua_Integer>(lua_rawlen(L_, -1));
@@ -98,13 +98,13 @@ Status TableReader::numbers(const char* key, std::vector<double>& out) {
     v.push_back(x);
   }
   out = std::move(v);
-  return std::nullopt;
+  return {};
 }
 
 Status TableReader::strings(const char* key, std::vector<std::string>& out) {
   const int t = push(key);
   Pop pop{L_};
-  if (t == LUA_TNIL) return std::nullopt;
+  if (t == LUA_TNIL) return {};
   if (t != LUA_TTABLE) return invalid(key, "must be a list of strings (got " + typeName(L_, t) + ")");
   std::vector<std::string> v;
   const lua_Integer n = static_cast<lua_Integer>(lua_rawlen(L_, -1));
@@ -118,13 +118,13 @@ Status TableReader::strings(const char* key, std::vector<std::string>& out) {
     lua_pop(L_, 1);
   }
   out = std::move(v);
-  return std::nullopt;
+  return {};
 }
 
 Status TableReader::stringMap(const char* key, std::vector<std::pair<std::string, std::string>>& out) {
   const int t = push(key);
   Pop pop{L_};
-  if (t == LUA_TNIL) return std::nullopt;
+  if (t == LUA_TNIL) return {};
   if (t != LUA_TTABLE) return invalid(key, "must be a table of names to strings (got " + typeName(L_, t) + ")");
   std::vector<std::pair<std::string, std::string>> v;
   lua_pushnil(L_);
@@ -145,7 +145,7 @@ Status TableReader::stringMap(const char* key, std::vector<std::pair<std::string
   }
   std::sort(v.begin(), v.end());
   out = std::move(v);
-  return std::nullopt;
+  return {};
 }
 
 Status TableReader::vec3(const char* key, Eigen::Vector3d& out) {
@@ -156,26 +156,26 @@ Status TableReader::vec3(const char* key, Eigen::Vector3d& out) {
     lua_pop(L_, 1);
     return p;
   }();
-  if (Status s = numbers(key, v)) return s;
+  if (Status s = numbers(key, v); !s.ok()) return s;
   if (present && v.size() != 3) return invalid(key, "must have 3 numbers {x, y, z} (got " + std::to_string(v.size()) + ")");
   out = Eigen::Vector3d(v[0], v[1], v[2]);
-  return std::nullopt;
+  return {};
 }
 
 Status TableReader::table(const char* key, const std::function<Status(TableReader&)>& read) {
   const int t = push(key);
   Pop pop{L_};
-  if (t == LUA_TNIL) return std::nullopt;
+  if (t == LUA_TNIL) return {};
   if (t != LUA_TTABLE) return invalid(key, "must be a table (got " + typeName(L_, t) + ")");
   TableReader sub(L_, -1, file_, field(key));
-  if (sub.status()) return sub.status();
-  if (Status s = read(sub)) return s;
+  if (!sub.status().ok()) return sub.status();
+  if (Status s = read(sub); !s.ok()) return s;
   return sub.finish();
 }
 
 Status TableReader::finish() const {
-  if (status_) return status_;
-  if (unread_.empty()) return std::nullopt;
+  if (!status_.ok()) return status_;
+  if (unread_.empty()) return {};
   return fail(file_, "unknown field '" + field(unread_.begin()->c_str()) + "'");
 }
 

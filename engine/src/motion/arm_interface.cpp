@@ -4,7 +4,7 @@ namespace feedsim {
 
 Status SimArm::moveTo(const std::string& tool, const Eigen::Isometry3d& T_world_tip, double speed) {
   if (c_.busy()) return Error{"move: the arm is busy with '" + c_.state() + "'"};
-  if (Status s = c_.setTool(tool)) return s;
+  if (Status s = c_.setTool(tool); !s.ok()) return s;
   auto m = c_.planMove("move", T_world_tip, speed);
   if (!m) return m.error();
   return c_.run({m.value()});

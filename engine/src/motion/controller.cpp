@@ -37,16 +37,16 @@ const char* tipLinkOf(const std::string& tool) {
 }  // namespace
 
 Status validate(const ControllerDef& d, const std::string& p) {
-  if (Status s = checkRange(p + ".physics_dt", d.physics_dt, 0.0, 0.01, true)) return s;
-  if (Status s = checkRange(p + ".control_dt", d.control_dt, d.physics_dt, 0.1)) return s;
+  if (Status s = checkRange(p + ".physics_dt", d.physics_dt, 0.0, 0.01, true); !s.ok()) return s;
+  if (Status s = checkRange(p + ".control_dt", d.control_dt, d.physics_dt, 0.1); !s.ok()) return s;
   const double ratio = d.control_dt / d.physics_dt;
   if (std::abs(ratio - std::round(ratio)) > 1e-9)
     return Error{p + ".control_dt must be a multiple of " + p + ".physics_dt (got " + num(d.control_dt) + " and " +
                  num(d.physics_dt) + ")"};
-  if (Status s = checkRange(p + ".damping", d.damping, 0.0, 1.0)) return s;
-  if (Status s = checkRange(p + ".position_gain", d.position_gain, 0.0, 100.0)) return s;
-  if (Status s = checkRange(p + ".orientation_gain", d.orientation_gain, 0.0, 100.0)) return s;
-  if (Status s = checkRange(p + ".max_tracking_error", d.max_tracking_error, 0.0, 1.0, true)) return s;
+  if (Status s = checkRange(p + ".damping", d.damping, 0.0, 1.0); !s.ok()) return s;
+  if (Status s = checkRange(p + ".position_gain", d.position_gain, 0.0, 100.0); !s.ok()) return s;
+  if (Status s = checkRange(p + ".orientation_gain", d.orientation_gain, 0.0, 100.0); !s.ok()) return s;
+  if (Status s = checkRange(p + ".max_tracking_error", d.max_tracking_error, 0.0, 1.0, true); !s.ok()) return s;
   return validate(d.limits, p + ".limits");
 }
 
@@ -54,7 +54,7 @@ ArmController::ArmController(PhysicsWorld& world, RobotId robot, const RobotMode
                              const ControllerDef& def)
     : world_(world), robot_(robot), model_(model), T_world_root_(T_world_root), def_(def) {
   def_error_ = validate(def_);
-  if (def_error_) def_ = ControllerDef{};  // run() refuses; holding still stays safe
+  if (!def_error_.ok()) def_ = ControllerDef{};  // run() refuses; holding still stays safe
   setTool("spoon");
   hold_pose_ = tipPose();
   if (tip_link_ >= 0) {
@@ -84,7 +84,7 @@ Status ArmController::setTool(const std::string& tool) {
   if (l < 0) return Error{"the model '" + model_.name + "' has no " + link + " frame for the " + tool};
   tool_ = tool;
   tip_link_ = l;
-  return std::nullopt;
+  return {};
 }
 
 const std::string& ArmController::state() const { return queue_.empty() ? hold_ : queue_.front().state; }
@@ -171,11 +171,11 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
       return Error{"motion '" + m.state + "' refused: it passes through a singularity at " + num(100.0 * frac, "%.0f") +
                    " % of its path (smallest singular value " + num(smin) + " < " + num(def_.limits.singular_stop) + ")"};
   }
-  return std::nullopt;
+  return {};
 }
 
 Status ArmController::run(std::vector<motion::Motion> motions) {
-  if (def_error_) return def_error_;
+  if (!def_error_.ok()) return def_error_;
   if (!queue_.empty()) return Error{"the arm is busy with '" + queue_.front().state + "'"};
   const double smin = smallestSingularValue();
   if (smin < def_.limits.singular_stop)
@@ -183,7 +183,7 @@ Status ArmController::run(std::vector<motion::Motion> motions) {
                  num(def_.limits.singular_stop) + "): move it away by jogging first"};
   Eigen::VectorXd q = world_.jointPositions(robot_);
   for (const motion::Motion& m : motions)
-    if (Status s = checkPath(m, q)) return s;
+    if (Status s = checkPath(m, q); !s.ok()) return s;
   queue_ = std::move(motions);
   motion_time_ = 0.0;
   jog_ff_ = Twist{};
@@ -194,7 +194,7 @@ Status ArmController::run(std::vector<motion::Motion> motions) {
     Eigen::Vector3d v, w;
     queue_.front().reference(0.0, hold_pose_, v, w);
   }
-  return std::nullopt;
+  return {};
 }
 
 void ArmController::commandTwist(const Twist& twist, TwistFrame frame) {

@@ -48,7 +48,7 @@ Eigen::Vector3d defaultScoopHeading(const Eigen::Vector3d& at, const Eigen::Vect
 }
 
 Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const ScoopPlan& plan) {
-  if (Status s = motion::validate(plan.scoop, "scoop")) return *s;
+  if (Status s = motion::validate(plan.scoop, "scoop"); !s.ok()) return s.error();
   if (!plan.at.allFinite()) return Error{"scoop.at must be finite"};
   const motion::MotionLimits lim = limitsOf(arm);
   auto path = std::shared_ptr<const motion::Path>(
@@ -79,7 +79,7 @@ double plateBottomAngle(const Eigen::Vector3d& plate, const Eigen::Vector3d& mou
 }
 
 Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan) {
-  if (Status s = motion::validate(plan.regroup, "regroup")) return *s;
+  if (Status s = motion::validate(plan.regroup, "regroup"); !s.ok()) return s.error();
   if (!plan.centre.allFinite() || !std::isfinite(plan.phi0)) return Error{"regroup.centre and phi0 must be finite"};
   if (!(plan.approach_height >= 0.0)) return Error{"regroup.approach_height must be >= 0"};
   if (plan.sweep_to >= 0.0 && !(plan.sweep_to < plan.sweep_from && std::isfinite(plan.sweep_from)))

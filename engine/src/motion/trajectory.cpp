@@ -90,7 +90,7 @@ Status checkPolynomial(const std::string& prefix, const std::string& name, const
   for (size_t i = 0; i < p.a.size(); ++i)
     if (!std::isfinite(p.a[i]))
       return fieldError(prefix, name + ".a[" + std::to_string(i) + "]", "must be finite", shortestNumber(p.a[i]));
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace
@@ -141,8 +141,8 @@ double planarAngularRate(const Polynomial& p, double z, double v) {
 // --- Curves -----------------------------------------------------------------------------------
 
 Status validate(const ToolCurve& c, const std::string& prefix) {
-  if (auto e = checkPolynomial(prefix, "x", c.x)) return e;
-  if (auto e = checkPolynomial(prefix, "y", c.y)) return e;
+  if (Status e = checkPolynomial(prefix, "x", c.x); !e.ok()) return e;
+  if (Status e = checkPolynomial(prefix, "y", c.y); !e.ok()) return e;
   return checkReal(prefix, "z_end", c.z_end, c.z_end > 0.0, "must be > 0");
 }
 
@@ -206,11 +206,11 @@ CurveState curveState(const ToolCurve& c, double z, double v) {
 // --- Eq. (9): scooping ------------------------------------------------------------------------
 
 Status validate(const ScoopDef& d, const std::string& prefix) {
-  if (auto e = checkReal(prefix, "depth", d.depth, d.depth > 0.0, "must be > 0")) return e;
-  if (auto e = checkReal(prefix, "length", d.length, d.length > 0.0, "must be > 0")) return e;
+  if (Status e = checkReal(prefix, "depth", d.depth, d.depth > 0.0, "must be > 0"); !e.ok()) return e;
+  if (Status e = checkReal(prefix, "length", d.length, d.length > 0.0, "must be > 0"); !e.ok()) return e;
   if (d.depth > d.length)
     return fieldError(prefix, "depth", "must be <= " + prefix + ".length = " + shortestNumber(d.length), shortestNumber(d.depth));
-  if (auto e = checkSpeed(prefix, d.speed)) return e;
+  if (Status e = checkSpeed(prefix, d.speed); !e.ok()) return e;
   return checkReal(prefix, "lift", d.lift, d.lift >= 0.0, "must be >= 0");
 }
 
@@ -226,11 +226,11 @@ ToolCurve scoopCurve(const ScoopDef& d) {
 // --- Eqs. (10)-(11): regrouping -------------------------------------------------------------
 
 Status validate(const RegroupDef& d, const std::string& prefix) {
-  if (auto e = checkReal(prefix, "radius", d.radius, d.radius > 0.0 && d.radius <= 1.0, "must be in (0, 1] m")) return e;
-  if (auto e = checkSpeed(prefix, d.speed)) return e;
+  if (Status e = checkReal(prefix, "radius", d.radius, d.radius > 0.0 && d.radius <= 1.0, "must be in (0, 1] m"); !e.ok()) return e;
+  if (Status e = checkSpeed(prefix, d.speed); !e.ok()) return e;
   if (d.direction != 1 && d.direction != -1)
     return fieldError(prefix, "direction", "must be +1 or -1", std::to_string(d.direction));
-  return std::nullopt;
+  return {};
 }
 
 double regroupDuration(const RegroupDef& d) { return std::numbers::pi * d.radius / d.speed; }

@@ -92,7 +92,7 @@ Status WorldLog::replay(PhysicsWorld& world, long long from, long long to,
       case Kind::Steps: break;
     }
   }
-  return std::nullopt;
+  return {};
 }
 
 std::string worldDigest(const PhysicsWorld& world) {

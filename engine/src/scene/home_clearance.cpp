@@ -120,7 +120,7 @@ Status checkHomeClearance(const SceneModel& s) {
       if (l != 0 && overlap(b, table)) return refuse("table", c);  // the base may stand on the table
     }
   }
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace feedsim

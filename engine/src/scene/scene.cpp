@@ -47,7 +47,7 @@ Status checkConfinedPath(const std::string& path, const std::string& what, const
   // symbolic links on the way may still lead out: the resolved file must be below one of the folders
   if (auto real = io::outsideFolders(resolved, folders))
     return Error{what + " '" + path + "': leads outside its folder (through a symbolic link) to " + *real + " (needs --allow-io)"};
-  return std::nullopt;
+  return {};
 }
 
 std::string defaultScenePath() { return dataPath("assets/scenes/default.lua"); }
@@ -56,7 +56,7 @@ namespace {
 
 Status readPose(TableReader& t, const char* key, PoseDef& pose) {
   return t.table(key, [&](TableReader& p) -> Status {
-    if (Status s = p.vec3("xyz", pose.xyz)) return s;
+    if (Status s = p.vec3("xyz", pose.xyz); !s.ok()) return s;
     return p.vec3("rpy", pose.rpy);
   });
 }
@@ -72,9 +72,9 @@ Status readField(TableReader& t, const char* key, const SceneField& f, SceneDef&
                                             [&](std::vector<std::string>* v) { return t.strings(key, *v); },
                                             [&](StringMap* v) { return t.stringMap(key, *v); }},
                                  f.at(s));
-  if (read) return read;
-  if (Status bad = checkSceneField(f, s)) return t.invalid(key, bad->message.substr(std::string(f.name).size() + 1));
-  return std::nullopt;
+  if (!read.ok()) return read;
+  if (Status bad = checkSceneField(f, s); !bad.ok()) return t.invalid(key, bad.error().message.substr(std::string(f.name).size() + 1));
+  return {};
 }
 
 // Every field of sceneFields(), those of one table ("user.*") read inside it; unknown fields fail.
@@ -84,7 +84,7 @@ Status readScene(TableReader& t, SceneDef& s) {
     const std::string_view name = fields[i].name;
     const std::size_t dot = name.find('.');
     if (dot == std::string_view::npos) {
-      if (Status e = readField(t, fields[i].name, fields[i], s)) return e;
+      if (Status e = readField(t, fields[i].name, fields[i], s); !e.ok()) return e;
       ++i;
       continue;
     }
@@ -93,9 +93,10 @@ Status readScene(TableReader& t, SceneDef& s) {
     while (end < fields.size() && std::string_view(fields[end].name).substr(0, table.size()) == table) ++end;
     if (Status e = t.table(table.substr(0, dot).c_str(), [&](TableReader& a) -> Status {
           for (std::size_t k = i; k < end; ++k)
-            if (Status e2 = readField(a, fields[k].name + table.size(), fields[k], s)) return e2;
-          return std::nullopt;
-        }))
+            if (Status e2 = readField(a, fields[k].name + table.size(), fields[k], s); !e2.ok()) return e2;
+          return {};
+        });
+        !e.ok())
       return e;
     i = end;
   }
@@ -110,7 +111,7 @@ Status readScene(TableReader& t, SceneDef& s) {
 // The scene's own user.profile (before any setting) stays below the scene's folder (raw reads:
 // no metamethod runs outside a protected call).
 Status checkOwnProfile(lua_State* L, const std::string& path) {
-  if (lua_type(L, -1) != LUA_TTABLE) return std::nullopt;
+  if (lua_type(L, -1) != LUA_TTABLE) return {};
   std::string profile;
   lua_pushliteral(L, "user");
   if (lua_rawget(L, -2) == LUA_TTABLE) {
@@ -119,11 +120,11 @@ Status checkOwnProfile(lua_State* L, const std::string& path) {
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
-  if (profile.empty()) return std::nullopt;
+  if (profile.empty()) return {};
   const std::string dir = fs::path(path).parent_path().string();
-  if (Status s = checkConfinedPath(profile, "user.profile", (fs::path(dir) / profile).string(), {dir.empty() ? "." : dir}))
-    return fail(path, s->message);
-  return std::nullopt;
+  if (Status s = checkConfinedPath(profile, "user.profile", (fs::path(dir) / profile).string(), {dir.empty() ? "." : dir}); !s.ok())
+    return fail(path, s.error().message);
+  return {};
 }
 
 }  // namespace
@@ -135,9 +136,9 @@ bool isScenePathField(const std::string& field) {
 Status checkConfinedSetting(const std::string& field, const SceneSetting::Value& value, const std::string& what,
                             const std::string& folder) {
   const auto* path = std::get_if<std::string>(&value);
-  if (!path || path->empty()) return std::nullopt;
+  if (!path || path->empty()) return {};
   if (isScenePathField(field)) return checkConfinedPath(*path, what);
-  if (field != "user.profile") return std::nullopt;
+  if (field != "user.profile") return {};
   const std::string dir = folder.empty() ? "." : folder;
   return checkConfinedPath(*path, what, (fs::path(dir) / *path).string(), {dir});
 }
@@ -159,9 +160,9 @@ Status checkScenePaths(const SceneDef& def, const std::vector<std::string>& trus
     named.emplace_back("arm.package_paths", def.arm.package_paths[i]);
   for (const auto& [field, file] : named) {
     if (isTrusted(field)) continue;
-    if (Status s = checkConfinedPath(file, field, def.resolve(file), def.confine_to)) return fail(def.source, s->message);
+    if (Status s = checkConfinedPath(file, field, def.resolve(file), def.confine_to); !s.ok()) return fail(def.source, s.error().message);
   }
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace
@@ -177,23 +178,23 @@ Result<SceneDef> loadSceneFile(const std::string& path, const std::vector<SceneS
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return fail(path, "cannot open scene: file not found");
   lua::LuaState lua;
-  if (Status s = lua.runFile(path, 1)) return *s;
-  if (Status s = checkOwnProfile(lua.L(), path)) return *s;
+  if (Status s = lua.runFile(path, 1); !s.ok()) return s.error();
+  if (Status s = checkOwnProfile(lua.L(), path); !s.ok()) return s.error();
   for (const SceneSetting& setting : settings)
-    if (Status s = lua::applySceneSetting(lua.L(), -1, setting)) return fail(path, s->message);
+    if (Status s = lua::applySceneSetting(lua.L(), -1, setting); !s.ok()) return fail(path, s.error().message);
   SceneDef def;
   def.source = path;
   def.dir = fs::path(path).parent_path().string();
   def.name = fs::path(path).stem().string();
   TableReader t(lua.L(), -1, path, "");
-  if (t.status()) return *t.status();
-  if (Status s = readScene(t, def)) return *s;
-  if (Status s = validate(def.plate.shape, "plate")) return fail(path, s->message);
-  if (Status s = validate(def.limits, "limits")) return fail(path, s->message);
-  if (Status s = validate(def.food, "food")) return fail(path, s->message);
+  if (!t.status().ok()) return t.status().error();
+  if (Status s = readScene(t, def); !s.ok()) return s.error();
+  if (Status s = validate(def.plate.shape, "plate"); !s.ok()) return fail(path, s.error().message);
+  if (Status s = validate(def.limits, "limits"); !s.ok()) return fail(path, s.error().message);
+  if (Status s = validate(def.food, "food"); !s.ok()) return fail(path, s.error().message);
   if (!options.allow_io) {
     def.confine_to = {def.dir.empty() ? "." : def.dir, dataDir()};
-    if (Status s = checkScenePaths(def, options.trusted_fields)) return *s;
+    if (Status s = checkScenePaths(def, options.trusted_fields); !s.ok()) return s.error();
   }
   for (const auto& [field, file] : {std::pair{"arm.urdf", def.arm.urdf}, std::pair{"plate.mesh", def.plate.mesh},
                                     std::pair{"head.mesh", def.head.mesh}}) {

@@ -203,7 +203,7 @@ std::string sceneFieldRule(const SceneField& f) {
 }
 
 Status checkSceneField(const SceneField& f, SceneDef& def) {
-  if (f.checked_by) return std::nullopt;
+  if (f.checked_by) return {};
   const SceneFieldRef r = f.at(def);
   std::string got;
   bool ok = true;
@@ -221,7 +221,7 @@ Status checkSceneField(const SceneField& f, SceneDef& def) {
     ok = std::find(c.begin(), c.end(), **s) != c.end();
     got = "\"" + **s + "\"";
   }
-  if (ok) return std::nullopt;
+  if (ok) return {};
   const std::string unit = *f.unit ? std::string(f.unit) + "; " : "";
   return Error{std::string(f.name) + " must be " + sceneFieldRule(f) + " (" + unit + "got " + got + ")"};
 }

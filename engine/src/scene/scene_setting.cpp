@@ -74,7 +74,7 @@ Result<SceneSetting> parseSceneSetting(std::string_view text) {
   lua::SandboxOptions options;
   options.instruction_budget = 10000;
   lua::LuaState lua(options);
-  if (Status s = lua.runString("return " + literal, "setting", 1))
+  if (Status s = lua.runString("return " + literal, "setting", 1); !s.ok())
     return Error{"bad value for '" + field + "': " + literal};
   auto value = lua::settingValue(lua.L(), -1, "value of '" + field + "'");
   if (!value) return value.error();

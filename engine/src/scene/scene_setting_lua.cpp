@@ -57,7 +57,7 @@ Status applySceneSetting(lua_State* L, int index, const SceneSetting& setting) {
   pushValue(L, setting.value);
   lua_rawset(L, -3);
   lua_settop(L, top);
-  return std::nullopt;
+  return {};
 }
 
 Result<SceneSetting::Value> settingValue(lua_State* L, int index, const std::string& what) {

@@ -23,7 +23,7 @@ int rawField(lua_State* L, int t, const char* key) {
 
 Status needTable(lua_State* L, const char* fn) {
   if (lua_type(L, 1) != LUA_TTABLE) return Error{std::string(fn) + ": expected a table of fields"};
-  return std::nullopt;
+  return {};
 }
 
 Result<double> number(lua_State* L, const char* fn, const char* key, std::optional<double> fallback) {
@@ -70,20 +70,20 @@ Status readApproach(lua_State* L, const char* fn, Plan& plan) {
   if (!speed) return speed.error();
   plan.approach_only = only.value();
   plan.approach_speed = speed.value();
-  return std::nullopt;
+  return {};
 }
 
 // true, or false and the message: a refused motion is an answer, not a script error.
 int pushStatus(lua_State* L, const Status& s) {
-  lua_pushboolean(L, !s);
-  if (!s) return 1;
-  lua_pushstring(L, s->message.c_str());
+  lua_pushboolean(L, s.ok());
+  if (s.ok()) return 1;
+  lua_pushstring(L, s.error().message.c_str());
   return 2;
 }
 
 Result<int> moveTo(lua_State* L) {
   const char* fn = "arm.move_to";
-  if (Status s = needTable(L, fn)) return *s;
+  if (Status s = needTable(L, fn); !s.ok()) return s.error();
   auto tool = text(L, fn, "tool", "spoon");
   if (!tool) return tool.error();
   auto now = armOf(L).tipPose(tool.value());
@@ -106,7 +106,7 @@ Result<int> moveTo(lua_State* L) {
 
 Result<int> scoop(lua_State* L) {
   const char* fn = "arm.scoop";
-  if (Status s = needTable(L, fn)) return *s;
+  if (Status s = needTable(L, fn); !s.ok()) return s.error();
   ScoopPlan plan;
   auto at = vec3(L, fn, "at", std::nullopt);
   if (!at) return at.error();
@@ -117,13 +117,13 @@ Result<int> scoop(lua_State* L) {
   plan.at = at.value();
   plan.heading = Eigen::Vector3d(std::cos(heading.value() * M_PI / 180.0), std::sin(heading.value() * M_PI / 180.0), 0.0);
   plan.scoop.speed = speed.value();
-  if (Status s = readApproach(L, fn, plan)) return *s;
+  if (Status s = readApproach(L, fn, plan); !s.ok()) return s.error();
   return pushStatus(L, armOf(L).scoop(plan));
 }
 
 Result<int> regroup(lua_State* L) {
   const char* fn = "arm.regroup";
-  if (Status s = needTable(L, fn)) return *s;
+  if (Status s = needTable(L, fn); !s.ok()) return s.error();
   RegroupPlan plan;
   auto centre = vec3(L, fn, "centre", std::nullopt);
   if (!centre) return centre.error();
@@ -151,13 +151,13 @@ Result<int> regroup(lua_State* L) {
   auto blade = number(L, fn, "blade_angle_deg", 0.0);
   if (!blade) return blade.error();
   plan.blade_angle = blade.value() * M_PI / 180.0;
-  if (Status s = readApproach(L, fn, plan)) return *s;
+  if (Status s = readApproach(L, fn, plan); !s.ok()) return s.error();
   return pushStatus(L, armOf(L).regroup(plan));
 }
 
 Result<int> jog(lua_State* L) {
   const char* fn = "arm.jog";
-  if (Status s = needTable(L, fn)) return *s;
+  if (Status s = needTable(L, fn); !s.ok()) return s.error();
   auto v = vec3(L, fn, "v", Eigen::Vector3d::Zero());
   if (!v) return v.error();
   auto w = vec3(L, fn, "w", Eigen::Vector3d::Zero());
@@ -249,8 +249,8 @@ Status bindArm(LuaState& lua, ArmInterface& arm) {
       {"arm_state", guarded<&state>},    {"arm_tip", guarded<&tip>},       {"arm_stop_reason", guarded<&stopReason>},
       {"arm_base", guarded<&base>},      {"arm_at_rest", guarded<&atRest>}};
   for (const auto& [name, f] : fns)
-    if (Status s = lua.setFunction(name, f, &arm)) return s;
-  return std::nullopt;
+    if (Status s = lua.setFunction(name, f, &arm); !s.ok()) return s;
+  return {};
 }
 
 }  // namespace feedsim::lua

@@ -132,9 +132,9 @@ Result<int> setRecord(lua_State* L) {
   p.plate_centre = r.plate_centre;
   p.plate_radius = r.plate_radius;
   const Status s = hostOf(L).setRecord(r, p);
-  lua_pushboolean(L, !s);
-  if (!s) return 1;
-  lua_pushstring(L, s->message.c_str());
+  lua_pushboolean(L, s.ok());
+  if (s.ok()) return 1;
+  lua_pushstring(L, s.error().message.c_str());
   return 2;
 }
 
@@ -217,8 +217,8 @@ Status bindFeeding(LuaState& lua, FeedingHost& host) {
       {"feeding_regroup_direction", guarded<&regroupDirectionBinding>},
       {"feeding_traceback", coroutineTraceback}};
   for (const auto& [name, f] : fns)
-    if (Status s = lua.setFunction(name, f, &host)) return s;
-  return std::nullopt;
+    if (Status s = lua.setFunction(name, f, &host); !s.ok()) return s;
+  return {};
 }
 
 }  // namespace feedsim::lua

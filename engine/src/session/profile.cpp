@@ -168,8 +168,8 @@ Result<std::string> formatProfile(const UserProfile& profile, const std::string&
 Status saveProfile(const std::string& path, const UserProfile& profile) {
   auto formatted = formatProfile(profile, path);
   if (!formatted) return formatted.error();
-  if (Status s = writeFileAtomically(path, formatted.value(), "profile")) return fail(path, "cannot write profile");
-  return std::nullopt;
+  if (Status s = writeFileAtomically(path, formatted.value(), "profile"); !s.ok()) return fail(path, "cannot write profile");
+  return {};
 }
 
 }  // namespace feedsim

@@ -33,27 +33,27 @@ struct Runner final : lua::ScenarioHost {
     if (started) return Error{"use_scene: the simulation has started: choose the scene before the first key or wait"};
     if (path.empty()) return Error{"use_scene: expected the scene file's path (got an empty string)"};
     if (!options.allow_io)
-      if (Status s = checkConfinedPath(path, "use_scene", resolvePath(base_dir, path), {folder(), dataDir()}))
+      if (Status s = checkConfinedPath(path, "use_scene", resolvePath(base_dir, path), {folder(), dataDir()}); !s.ok())
         return s;
     scene_path = resolvePath(base_dir, path);
-    return std::nullopt;
+    return {};
   }
   Status setScene(const SceneSetting& setting) override {
     if (started) return Error{"set_scene: the simulation has started: set scene fields before the first key or wait"};
     SceneSetting s = setting;
-    if (Status e = confinedSetting(s, "set_scene")) return e;
+    if (Status e = confinedSetting(s, "set_scene"); !e.ok()) return e;
     // a profile named by a scenario is relative to the scenario's folder (a scene's, to the scene's)
     if (const auto* path = std::get_if<std::string>(&s.value); s.field == "user.profile" && path && !path->empty() &&
                                                                   !fs::path(*path).is_absolute())
       s.value = fs::absolute(fs::path(base_dir) / *path).lexically_normal().string();
     settings.push_back(s);
-    return std::nullopt;
+    return {};
   }
   std::string folder() const { return base_dir.empty() ? "." : base_dir; }
   // A user.profile or a file of the scene (arm.urdf, head.mesh, ...) set by a file we did not
   // write: confined unless --allow-io (the scene's files stay in its or the data folder: loadScene).
   Status confinedSetting(const SceneSetting& s, const std::string& what) const {
-    if (options.allow_io) return std::nullopt;
+    if (options.allow_io) return {};
     return checkConfinedSetting(s.field, s.value, what + " " + s.field, folder());
   }
   // The scene file with `with` applied, its files confined unless --allow-io (the --set ones are the user's own).
@@ -95,7 +95,7 @@ struct Runner final : lua::ScenarioHost {
     result.seed = static_cast<std::uint64_t>(def->seed);
     auto scene = compileScene(def.value());
     if (!scene) return scene.error();
-    if (Status e = checkHomeClearance(scene.value())) return *e;
+    if (Status e = checkHomeClearance(scene.value()); !e.ok()) return e.error();
     SessionOptions so;
     so.seed = result.seed;
     so.trace_path = options.trace_path;
@@ -128,7 +128,7 @@ struct Runner final : lua::ScenarioHost {
     if (!def) return Error{"expect: unknown expectation '" + kind + "'"};
     if (def->pair && (a.empty() || b.empty())) return Error{"expect." + kind + ": needs two name patterns"};
     expects.push_back({def, a, b, state, value});
-    return std::nullopt;
+    return {};
   }
 
   // The expectations against what the session recorded.
@@ -237,7 +237,7 @@ struct Runner final : lua::ScenarioHost {
   RunResult finish() {
     checkExpectations();
     if (session_) {
-      if (Status s = session_->finish()) session_->abort(s->message);
+      if (Status s = session_->finish(); !s.ok()) session_->abort(s.error().message);
       result.sim_time = session_->time();
       result.events = session_->events();
       result.states_visited = session_->statesVisited();
@@ -311,24 +311,24 @@ RunResult runScenario(const std::string& path, const RunOptions& options) {
   lua_State* L = lua.L();
   int api = LUA_NOREF;
   auto setup = [&]() -> Status {
-    if (Status s = lua::bindScenario(lua, r)) return s;
+    if (Status s = lua::bindScenario(lua, r); !s.ok()) return s;
     const std::string prelude = dataPath("scripts/session/scenario.lua");
     lua.addApiChunk(prelude);
-    if (Status s = lua.runFile(prelude, 1)) return s;
+    if (Status s = lua.runFile(prelude, 1); !s.ok()) return s;
     if (lua_type(L, -1) != LUA_TTABLE) return Error{prelude + ": must return a table"};
     api = luaL_ref(L, LUA_REGISTRYINDEX);
     // api.begin(chunk): the scenario's main chunk becomes the coroutine api.step() resumes.
     lua_rawgeti(L, LUA_REGISTRYINDEX, api);
     lua_getfield(L, -1, "begin");
     lua_remove(L, -2);
-    if (Status s = lua.loadFile(path)) {
+    if (Status s = lua.loadFile(path); !s.ok()) {
       lua_pop(L, 1);
       return s;
     }
     return lua.call(1, 0);
   };
-  if (Status s = setup()) {
-    r.result.errors.push_back(s->message);
+  if (Status s = setup(); !s.ok()) {
+    r.result.errors.push_back(s.error().message);
     return r.finish();
   }
   // One resume of the scenario per tick, before the session's tick; it ends when the scenario returns.
@@ -336,8 +336,8 @@ RunResult runScenario(const std::string& path, const RunOptions& options) {
     lua_rawgeti(L, LUA_REGISTRYINDEX, api);
     lua_getfield(L, -1, "step");
     lua_remove(L, -2);
-    if (Status s = lua.call(0, 1)) {
-      r.error(s->message);
+    if (Status s = lua.call(0, 1); !s.ok()) {
+      r.error(s.error().message);
       break;
     }
     const bool done = lua_toboolean(L, -1);
@@ -366,8 +366,8 @@ Result<std::string> keyLogScene(const KeyLog& log, const std::string& source, bo
   const std::string dir = fs::path(source).parent_path().string();
   const std::string path = resolvePath(dir, *log.scene);
   if (allow_io) return path;
-  if (Status bad = checkConfinedPath(*log.scene, "# scene:", path, {dir.empty() ? "." : dir, dataDir()}))
-    return Error{source + (log.scene_line > 0 ? ":" + std::to_string(log.scene_line) : "") + ": " + bad->message +
+  if (Status bad = checkConfinedPath(*log.scene, "# scene:", path, {dir.empty() ? "." : dir, dataDir()}); !bad.ok())
+    return Error{source + (log.scene_line > 0 ? ":" + std::to_string(log.scene_line) : "") + ": " + bad.error().message +
                  " (or name the scene with --scene)"};
   return path;
 }
@@ -377,13 +377,13 @@ Result<std::vector<SceneSetting>> keyLogSettings(const KeyLog& log, const std::s
   std::vector<SceneSetting> out;
   for (std::size_t i = 0; i < log.settings.size(); ++i) {
     auto s = parseSceneSetting(log.settings[i]);
-    Status bad = !s ? Status(s.error()) : std::nullopt;
+    Status bad = !s ? Status(s.error()) : Status();
     // with a "# profile:" header the profile file is not read
-    if (!bad && !allow_io && !(log.profile && s->field == "user.profile"))
+    if (bad.ok() && !allow_io && !(log.profile && s->field == "user.profile"))
       bad = checkConfinedSetting(s->field, s->value, "# set: " + s->field, folder);
-    if (bad) {
+    if (!bad.ok()) {
       const int line = i < log.setting_lines.size() ? log.setting_lines[i] : 0;
-      return Error{source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + bad->message};
+      return Error{source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + bad.error().message};
     }
     out.push_back(s.value());
   }

@@ -50,7 +50,7 @@ Result<Key> keyArg(lua_State* L, const char* fn) {
 
 Result<int> useScene(lua_State* L) {
   if (lua_type(L, 1) != LUA_TSTRING) return Error{"use_scene: expected the scene file's path"};
-  if (Status s = hostOf(L).useScene(lua_tostring(L, 1))) return *s;
+  if (Status s = hostOf(L).useScene(lua_tostring(L, 1)); !s.ok()) return s.error();
   return 0;
 }
 
@@ -59,7 +59,7 @@ Result<int> setScene(lua_State* L) {
   const std::string field = lua_tostring(L, 1);
   auto value = settingValue(L, 2, "set_scene: the value of '" + field + "'");
   if (!value) return value.error();
-  if (Status s = hostOf(L).setScene(SceneSetting{field, value.value()})) return *s;
+  if (Status s = hostOf(L).setScene(SceneSetting{field, value.value()}); !s.ok()) return s.error();
   return 0;
 }
 
@@ -320,7 +320,7 @@ Result<int> expect(lua_State* L) {
     if (lua_type(L, 4) != LUA_TNUMBER || !std::isfinite(lua_tonumber(L, 4))) return Error{"expect: the limit must be a finite number"};
     value = lua_tonumber(L, 4);
   }
-  if (Status s = hostOf(L).expect(lua_tostring(L, 1), a.value(), b.value(), value, state.value())) return *s;
+  if (Status s = hostOf(L).expect(lua_tostring(L, 1), a.value(), b.value(), value, state.value()); !s.ok()) return s.error();
   return 0;
 }
 
@@ -338,8 +338,8 @@ Status bindScenario(LuaState& lua, ScenarioHost& host) {
       {"sim_expect", guarded<&expect>},       {"sim_food", guarded<&food>},
       {"sim_food_particles", guarded<&foodParticles>}};
   for (const auto& [name, f] : fns)
-    if (Status s = lua.setFunction(name, f, &host)) return s;
-  return std::nullopt;
+    if (Status s = lua.setFunction(name, f, &host); !s.ok()) return s;
+  return {};
 }
 
 }  // namespace feedsim::lua

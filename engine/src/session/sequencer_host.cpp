@@ -19,15 +19,15 @@ Result<std::unique_ptr<SequencerHost>> SequencerHost::create(const SceneDef& sce
                                                              ArmInterface& arm, Links links) {
   auto host = std::unique_ptr<SequencerHost>(new SequencerHost(scene, arm, std::move(links)));
   host->write_profile_ = options.write_profile;
-  if (Status e = host->loadUserProfile(options)) return *e;
-  if (Status e = host->start(options)) return *e;
+  if (Status e = host->loadUserProfile(options); !e.ok()) return e.error();
+  if (Status e = host->start(options); !e.ok()) return e.error();
   if (host->visited_.empty()) host->setState(host->state_);
   return host;
 }
 
 Status SequencerHost::loadUserProfile(const SessionOptions& options) {
   const std::string& file = scene_.user.profile;
-  if (file.empty()) return std::nullopt;
+  if (file.empty()) return {};
   profile_path_ = fs::path(file).is_absolute() ? file : (fs::path(scene_.dir) / file).lexically_normal().string();
   if (options.initial_profile) {
     user_profile_ = *options.initial_profile;
@@ -37,7 +37,7 @@ Status SequencerHost::loadUserProfile(const SessionOptions& options) {
     user_profile_ = p.value();
   }
   initial_profile_ = user_profile_;
-  return std::nullopt;
+  return {};
 }
 
 Status SequencerHost::start(const SessionOptions& options) {
@@ -45,9 +45,9 @@ Status SequencerHost::start(const SessionOptions& options) {
   sandbox.seed = options.seed;
   sandbox.instruction_budget = options.instruction_budget;
   lua_ = std::make_unique<lua::LuaState>(sandbox);
-  if (Status e = lua::bindArm(*lua_, arm_)) return e;
-  if (Status e = lua::bindFeeding(*lua_, *this)) return e;
-  if (Status e = lua_->runFile(options.entry, 1)) return e;
+  if (Status e = lua::bindArm(*lua_, arm_); !e.ok()) return e;
+  if (Status e = lua::bindFeeding(*lua_, *this); !e.ok()) return e;
+  if (Status e = lua_->runFile(options.entry, 1); !e.ok()) return e;
   lua_State* L = lua_->L();
   if (lua_type(L, -1) != LUA_TTABLE) {
     lua_pop(L, 1);
@@ -64,7 +64,7 @@ Status SequencerHost::start(const SessionOptions& options) {
   }
   mode_ref_ = luaL_ref(L, LUA_REGISTRYINDEX);
   if (mode_ref_ == LUA_REFNIL || mode_ref_ == LUA_NOREF) return feedsim::fail(options.entry, "cannot keep the returned table");
-  return std::nullopt;
+  return {};
 }
 
 template <typename Push>
@@ -80,7 +80,7 @@ void SequencerHost::call(const char* fn, int nargs, Push push, bool optional) {
     return;
   }
   push(L);
-  if (Status s = lua_->call(nargs, 0)) fail(s->message);
+  if (Status s = lua_->call(nargs, 0); !s.ok()) fail(s.error().message);
 }
 
 void SequencerHost::key(Key key, bool down) {
@@ -120,9 +120,9 @@ void SequencerHost::setState(const std::string& s) {
 
 Status SequencerHost::setRecord(const SessionRecord& r, const UserProfile& p) {
   recorded_ = r;
-  if (profile_path_.empty() || p == user_profile_) return std::nullopt;
+  if (profile_path_.empty() || p == user_profile_) return {};
   user_profile_ = p;
-  if (!write_profile_) return std::nullopt;
+  if (!write_profile_) return {};
   return saveProfile(profile_path_, p);
 }
 

@@ -68,7 +68,7 @@ struct Session::Impl {
     goal.translation() += away.normalized() * kRetreat;
     auto m = controller->planMove("retreat", goal, kRetreatSpeed);
     controller->resume();
-    if (m && !controller->run({m.value()})) sequencer->emit("retreat", "1 cm away from the user");
+    if (m && controller->run({m.value()}).ok()) sequencer->emit("retreat", "1 cm away from the user");
   }
 
   // After a tick: which pairs touched in which state, and the safety monitor's judgement of

@@ -31,12 +31,12 @@ std::string TraceRecorder::sha256() const {
 }
 
 Status TraceRecorder::finish() {
-  if (!out_.is_open()) return std::nullopt;
+  if (!out_.is_open()) return {};
   out_.flush();
   const bool ok = static_cast<bool>(out_) && !failed_;
   out_.close();
   if (!ok) return fail(path_, "error while writing the trace");
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace feedsim
