@@ -2,6 +2,13 @@
 
 namespace feedsim::lua {
 
+int pushStatus(lua_State* L, const Status& s) {
+  lua_pushboolean(L, s.ok());
+  if (s.ok()) return 1;
+  lua_pushstring(L, s.error().message.c_str());
+  return 2;
+}
+
 void pushVec3(lua_State* L, const Eigen::Vector3d& v) {
   lua_createtable(L, 3, 0);
   for (int i = 0; i < 3; ++i) {

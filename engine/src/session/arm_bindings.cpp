@@ -73,13 +73,6 @@ Status readApproach(lua_State* L, const char* fn, Plan& plan) {
   return {};
 }
 
-// true, or false and the message: a refused motion is an answer, not a script error.
-int pushStatus(lua_State* L, const Status& s) {
-  lua_pushboolean(L, s.ok());
-  if (s.ok()) return 1;
-  lua_pushstring(L, s.error().message.c_str());
-  return 2;
-}
 
 Result<int> moveTo(lua_State* L) {
   const char* fn = "arm.move_to";

@@ -131,11 +131,7 @@ Result<int> setRecord(lua_State* L) {
   }
   p.plate_centre = r.plate_centre;
   p.plate_radius = r.plate_radius;
-  const Status s = hostOf(L).setRecord(r, p);
-  lua_pushboolean(L, s.ok());
-  if (s.ok()) return 1;
-  lua_pushstring(L, s.error().message.c_str());
-  return 2;
+  return pushStatus(L, hostOf(L).setRecord(r, p));
 }
 
 // feeding.fit_circle(points) -> {centre = {..}, radius = r, rms = e}, or nil and the refusal.
