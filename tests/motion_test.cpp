@@ -67,6 +67,36 @@ void expectWithinLimits(const std::vector<TraceRow>& trace, const ControlLimits&
   EXPECT_GT(vmax, 0.01) << what << ": the arm moved";
 }
 
+// The executed scoop, from the trace: in its start frame C the tip follows y(z) within 1 mm, the
+// spoon is level when the curve ends, and the lift goes straight up without turning.
+void expectTheScoop(const Bench& b, const ScoopPlan& plan, const std::string& name) {
+  // In the start frame C the executed tip path follows y(z).
+  const Eigen::Isometry3d C = scoopFrame(plan);
+  const motion::ToolCurve curve = motion::scoopCurve(plan.scoop);
+  const auto scoop = b.rows("scoop"), lift = b.rows("lift");
+  ASSERT_GT(scoop.size(), 50u) << name;
+  ASSERT_FALSE(lift.empty()) << name;
+  double worst = 0.0;
+  for (const TraceRow* r : scoop) {
+    const Eigen::Vector3d p = C.inverse() * r->tip.translation();
+    const double z = std::clamp(p.z(), 0.0, curve.z_end);
+    worst = std::max({worst, std::abs(p.y() - curve.y.value(z)), std::abs(p.x())});
+  }
+  EXPECT_LE(worst, 1e-3) << name << ": deviation from y(z) (m)";
+  // Level when the scoop ends: the bowl's forward axis horizontal.
+  const Eigen::Vector3d fwd = lift.front()->tip.linear().col(2);
+  EXPECT_LE(std::abs(std::asin(fwd.z())), 1.0 * kDeg) << name << ": pitch at the end of the scoop";
+  // Then the lift: vertical within 1 mm, orientation unchanged within 0.5 deg.
+  const Eigen::Isometry3d& L0 = lift.front()->tip;
+  for (const TraceRow* r : lift) {
+    const Eigen::Vector3d d = r->tip.translation() - L0.translation();
+    EXPECT_LE(std::hypot(d.x(), d.y()), 1e-3) << name << ": lift drift";
+    EXPECT_LE(Eigen::AngleAxisd(L0.linear().transpose() * r->tip.linear()).angle(), 0.5 * kDeg) << name;
+  }
+  const Eigen::Vector3d rise = b.trace.back().tip.translation() - L0.translation();
+  EXPECT_NEAR(rise.z(), plan.scoop.lift, 1e-3) << name;
+}
+
 struct ScoopCase {
   double x, y, heading_offset_deg;  // plate centre on the table; heading relative to the default
 };
@@ -93,35 +123,65 @@ TEST(Motion, ScoopIsConfigurationIndependent) {
     b.runToEnd();
     ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
     const std::string name = "scoop at (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
-
-    // In the start frame C the executed tip path follows y(z).
-    const Eigen::Isometry3d C = scoopFrame(plan);
-    const motion::ToolCurve curve = motion::scoopCurve(plan.scoop);
-    const auto scoop = b.rows("scoop"), lift = b.rows("lift");
-    ASSERT_GT(scoop.size(), 50u);
-    double worst = 0.0;
-    for (const TraceRow* r : scoop) {
-      const Eigen::Vector3d p = C.inverse() * r->tip.translation();
-      const double z = std::clamp(p.z(), 0.0, curve.z_end);
-      worst = std::max({worst, std::abs(p.y() - curve.y.value(z)), std::abs(p.x())});
-    }
-    EXPECT_LE(worst, 1e-3) << name << ": deviation from y(z) (m)";
-    // Level when the scoop ends: the bowl's forward axis horizontal.
-    const Eigen::Vector3d fwd = lift.front()->tip.linear().col(2);
-    EXPECT_LE(std::abs(std::asin(fwd.z())), 1.0 * kDeg) << name << ": pitch at the end of the scoop";
-    // Then the lift: vertical within 1 mm, orientation unchanged within 0.5 deg.
-    const Eigen::Isometry3d& L0 = lift.front()->tip;
-    for (const TraceRow* r : lift) {
-      const Eigen::Vector3d d = r->tip.translation() - L0.translation();
-      EXPECT_LE(std::hypot(d.x(), d.y()), 1e-3) << name << ": lift drift";
-      EXPECT_LE(Eigen::AngleAxisd(L0.linear().transpose() * r->tip.linear()).angle(), 0.5 * kDeg) << name;
-    }
-    const Eigen::Vector3d rise = b.trace.back().tip.translation() - L0.translation();
-    EXPECT_NEAR(rise.z(), plan.scoop.lift, 1e-3) << name;
+    expectTheScoop(b, plan, name);
     expectWithinLimits(b.trace, b.arm.def().limits, name);
     ++done;
   }
   EXPECT_GE(done, 5);
+}
+
+// Headings at which the straight approach from home turns the spoon through orientations the
+// 60-deg wrist cannot take (docs/motion.md §3.3): the approach goes to another configuration of
+// the start pose, one that can follow the scoop and lift, and comes down straight to it.
+TEST(Motion, AScoopTheStraightApproachCannotReachGoesThroughAnotherConfiguration) {
+  for (double heading_deg : {-120.0, -90.0, -45.0}) {
+    Bench b;
+    ScoopPlan plan;
+    plan.at = b.plate() + Eigen::Vector3d(0, 0, plan.scoop.depth + 0.003);
+    plan.heading = Eigen::AngleAxisd(heading_deg * kDeg, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX();
+    const std::string name = "heading " + std::to_string(heading_deg) + " deg";
+    // The straight line alone is refused on the way.
+    const Eigen::Isometry3d start =
+        motion::curvePath(motion::scoopCurve(plan.scoop), scoopFrame(plan), Eigen::Matrix3d::Identity())->at(0.0).T;
+    auto straight = b.arm.planMove("approach", start, plan.approach_speed);
+    ASSERT_TRUE(straight) << name;
+    EXPECT_FALSE(b.arm.follow({straight.value()}, b.arm.jointPositions()).ok()) << name << ": the straight approach";
+    auto motions = planScoop(b.arm, plan);
+    ASSERT_TRUE(motions) << name << ": " << motions.error().message;
+    ASSERT_GE(motions->size(), 4u) << name << ": joint-space approach in 1-3 parts, the way down, scoop, lift";
+    ASSERT_LE(motions->size(), 6u) << name;
+    EXPECT_EQ((*motions)[motions->size() - 3].path->at(1.0).T.translation().z(), plan.at.z()) << name << ": down to the start";
+    const double lowest = std::min(b.arm.tipPose().translation().z(), plan.at.z() + plan.via_height) - 0.01;
+    ASSERT_TRUE(test::ok(b.arm.run(motions.value()))) << name;
+    b.runToEnd();
+    ASSERT_FALSE(b.arm.stopReason()) << name << ": " << *b.arm.stopReason();
+    expectTheScoop(b, plan, name);
+    expectWithinLimits(b.trace, b.arm.def().limits, name);
+    const auto approach = b.rows("approach");
+    ASSERT_FALSE(approach.empty());
+    int low = 0;  // rows lower than the approach may go, other than straight above the start
+    for (const TraceRow* r : approach)
+      if (r->tip.translation().z() < lowest && (r->tip.translation() - plan.at).head<2>().norm() > 2e-3) ++low;
+    EXPECT_EQ(low, 0) << name << ": the spoon comes down only straight above the start";
+  }
+}
+
+TEST(Motion, AScoopHeadingNoConfigurationCanFollowIsRefusedSayingSo) {
+  Bench b;
+  const Eigen::Isometry3d before = b.arm.tipPose();
+  ScoopPlan plan;
+  plan.at = b.plate() + Eigen::Vector3d(0, 0, plan.scoop.depth + 0.003);
+  plan.heading = -Eigen::Vector3d::UnitX();  // 180 deg: towards the arm's base
+  auto motions = planScoop(b.arm, plan);
+  ASSERT_FALSE(motions);
+  const std::string& why = motions.error().message;
+  EXPECT_NE(why.find("scoop at (0.500, -0.050,"), std::string::npos) << why;
+  EXPECT_NE(why.find("180 deg"), std::string::npos) << why;
+  EXPECT_NE(why.find("starts found no configuration of the arm that puts the spoon at the start pose"), std::string::npos) << why;
+  EXPECT_NE(why.find("through another configuration: "), std::string::npos) << why;
+  EXPECT_FALSE(b.arm.busy());
+  for (int k = 0; k < 50; ++k) b.arm.tick();
+  EXPECT_LT((b.arm.tipPose().translation() - before.translation()).norm(), 1e-4) << "no motion";
 }
 
 TEST(Motion, RegroupArcFollowsTheCircleAndLastsPiROverV) {
@@ -260,11 +320,17 @@ TEST(Motion, OutOfReachIsRefusedBeforeAnythingMoves) {
   ScoopPlan plan;
   plan.at = Eigen::Vector3d(1.4, 0.3, 0.76);  // beyond the arm's reach
   plan.heading = Eigen::Vector3d::UnitX();
-  auto motions = planScoop(b.arm, plan);
-  ASSERT_TRUE(motions);
-  const Status s = b.arm.run(motions.value());
-  ASSERT_FALSE(test::ok(s));
-  EXPECT_NE(s.error().message.find("motion 'approach' refused: out of reach at"), std::string::npos) << s.error().message;
+  auto motions = planScoop(b.arm, plan);  // refused when planned: every plan is checked whole
+  ASSERT_FALSE(motions);
+  const std::string& why = motions.error().message;
+  EXPECT_NE(why.find("motion 'approach' refused: out of reach at"), std::string::npos) << why;
+  EXPECT_NE(why.find("starts found no configuration of the arm that puts the spoon at the start pose"), std::string::npos) << why;
+  // run() refuses the same straight line on its own.
+  Eigen::Isometry3d goal = b.arm.tipPose();
+  goal.translation() = plan.at;
+  auto line = b.arm.planMove("approach", goal, 0.1);
+  ASSERT_TRUE(line);
+  EXPECT_FALSE(test::ok(b.arm.run({line.value()})));
   EXPECT_FALSE(b.arm.busy());
   for (int k = 0; k < 100; ++k) b.arm.tick();
   EXPECT_LT((b.arm.tipPose().translation() - before.translation()).norm(), 1e-4) << "no motion";

@@ -72,6 +72,10 @@ class ArmController {
   Result<motion::Motion> planMove(const std::string& state, const Eigen::Isometry3d& T_world_goal, double speed) const;
   // Planned start pose of the next motion: where the queue ends, or the current tip pose.
   Eigen::Isometry3d plannedEndPose() const;
+  // Follows `motions` with IK as run() checks them, but from the joint positions q (model order)
+  // instead of the arm's: the configuration at their end, or why they cannot be followed (run()'s
+  // messages). Nothing moves.
+  Result<Eigen::VectorXd> follow(const std::vector<motion::Motion>& motions, Eigen::VectorXd q) const;
 
   // Jogging: moves the held pose with `twist` (ramped within the acceleration limits) until the
   // next call, the tip tracking it with the motions' feedback; zero decelerates to a hold.
@@ -114,6 +118,10 @@ class ArmController {
   TraceRow traceRow() const;
   const ControllerDef& def() const { return def_; }
   RobotId robot() const { return robot_; }  // the robot of the world it controls
+  const RobotModel& model() const { return model_; }  // the arm's kinematic model
+  Eigen::VectorXd jointPositions() const;  // now, from Bullet (model q order; rad)
+  // The model's link index of `tool`'s tip frame ("spoon" or "pusher"); -1 when unknown.
+  int tipLink(const std::string& tool) const;
   const Eigen::Isometry3d& rootPose() const { return T_world_root_; }  // T_world_root of the arm
   // How much the last tick's command was scaled down (1 = not at all) and by what.
   double lastScale() const { return last_scale_; }

@@ -20,6 +20,7 @@ struct ScoopPlan {
   motion::ScoopDef scoop;                               // curve, speed, lift
   double approach_speed = 0.15;                         // m/s, for the move to the start
   bool approach_only = false;                           // plan only the approach (the eating cycle's step 1)
+  double via_height = 0.06;                             // m: an approach in another configuration comes down straight from this high above `at`
 };
 
 // The scoop's start frame C: origin `at`, z along `heading`, y up.
@@ -33,8 +34,13 @@ Eigen::Vector3d defaultScoopHeading(const Eigen::Vector3d& at, const Eigen::Vect
 
 // Motions "approach" (straight line to the start pose; none when the spoon is already there,
 // within 2 mm and 2 deg), "scoop" (the curve, interrupted where the spoon is level), "lift"
-// (straight up by scoop.lift, orientation unchanged), for the spoon.
-// Errors name the bad parameter.
+// (straight up by scoop.lift, orientation unchanged), for the spoon; all three checked as
+// ArmController::run() checks them, from where the arm is. When the straight approach cannot be
+// followed, or leaves the arm in a configuration that cannot follow the scoop and lift (the
+// 60-deg wrist cannot take every orientation on the way), the approach goes to the start pose's
+// configuration that can, nearest in joint space: a joint-space path to via_height above `at`,
+// then straight down (docs/motion.md §3.3). Errors name the bad parameter, or say why no
+// configuration can (the scoop's place and heading first).
 Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const ScoopPlan& plan);
 
 // Where and how to regroup: a half circle of the pusher tip about `centre` (its z is the tip's

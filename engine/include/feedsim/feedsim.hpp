@@ -17,6 +17,7 @@
 #include "feedsim/food_state.hpp"
 #include "feedsim/geom.hpp"
 #include "feedsim/golden.hpp"
+#include "feedsim/joint_path.hpp"
 #include "feedsim/keys.hpp"
 #include "feedsim/kinematics.hpp"
 #include "feedsim/limits.hpp"

@@ -174,6 +174,20 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
   return {};
 }
 
+Result<Eigen::VectorXd> ArmController::follow(const std::vector<motion::Motion>& motions, Eigen::VectorXd q) const {
+  if (q.size() != model_.nq) return Error{"follow: q has " + std::to_string(q.size()) + " values, the model " + std::to_string(model_.nq)};
+  for (const motion::Motion& m : motions)
+    if (Status s = checkPath(m, q); !s.ok()) return s.error();
+  return q;
+}
+
+Eigen::VectorXd ArmController::jointPositions() const { return world_.jointPositions(robot_); }
+
+int ArmController::tipLink(const std::string& tool) const {
+  const char* name = tipLinkOf(tool);
+  return name ? model_.linkIndex(name) : -1;
+}
+
 Status ArmController::run(std::vector<motion::Motion> motions) {
   if (!def_error_.ok()) return def_error_;
   if (!queue_.empty()) return Error{"the arm is busy with '" + queue_.front().state + "'"};

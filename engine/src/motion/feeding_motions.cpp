@@ -1,6 +1,9 @@
 #include "feedsim/feeding_motions.hpp"
 
 #include <cmath>
+#include <cstdio>
+
+#include "approach_search.hpp"
 
 namespace feedsim {
 namespace {
@@ -56,13 +59,34 @@ Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const Sc
   const Eigen::Isometry3d start = path->at(0.0).T, end = path->at(path->length()).T;
   if (arm.busy()) return Error{"scoop: plan it while the arm is idle"};
   const Eigen::Isometry3d from = arm.toolTipPose("spoon").value();
-  std::vector<motion::Motion> out;
+  std::vector<motion::Motion> body;  // the scoop and the lift: every approach must lead into them
+  body.push_back(motion::makeMotion("scoop", "spoon", path, plan.scoop.speed, lim));
+  body.push_back(motion::makeMotion("lift", "spoon", motion::linePath(end, raised(end, plan.scoop.lift)), 0.05, lim));
+  auto finish = [&](std::vector<motion::Motion> approach) {
+    if (!plan.approach_only) approach.insert(approach.end(), body.begin(), body.end());
+    return approach;
+  };
+  // The straight approach, checked with what follows it.
+  std::vector<motion::Motion> straight;
   if (!near(from, start))
-    out.push_back(motion::makeMotion("approach", "spoon", motion::linePath(from, start), plan.approach_speed, lim));
-  if (plan.approach_only) return out;
-  out.push_back(motion::makeMotion("scoop", "spoon", path, plan.scoop.speed, lim));
-  out.push_back(motion::makeMotion("lift", "spoon", motion::linePath(end, raised(end, plan.scoop.lift)), 0.05, lim));
-  return out;
+    straight.push_back(motion::makeMotion("approach", "spoon", motion::linePath(from, start), plan.approach_speed, lim));
+  std::vector<motion::Motion> whole = straight;
+  whole.insert(whole.end(), body.begin(), body.end());
+  auto followed = arm.follow(whole, arm.jointPositions());
+  if (followed) return finish(std::move(straight));
+  // Else through the configuration, of those the start pose has, that can follow the scoop.
+  char where[160];
+  const double heading_deg = std::atan2(plan.heading.y(), plan.heading.x()) * 180.0 / M_PI;
+  std::snprintf(where, sizeof where, "scoop at (%.3f, %.3f, %.3f) m heading %.0f deg: ", plan.at.x(), plan.at.y(), plan.at.z(),
+                heading_deg);
+  if (straight.empty()) return Error{where + followed.error().message};
+  ApproachRequest request{"spoon", start, body};
+  request.via_height = plan.via_height;
+  request.speed = plan.approach_speed;
+  request.down_speed = std::min(plan.approach_speed, 0.05);
+  auto other = approachInAnotherConfiguration(arm, request, lim);
+  if (!other) return Error{where + followed.error().message + "; and through another configuration: " + other.error().message};
+  return finish(std::move(other.value()));
 }
 
 int regroupDirection(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth, bool left) {
