@@ -184,6 +184,16 @@ TEST(Motion, AScoopHeadingNoConfigurationCanFollowIsRefusedSayingSo) {
   EXPECT_LT((b.arm.tipPose().translation() - before.translation()).norm(), 1e-4) << "no motion";
 }
 
+// The largest distance of the rows' tips from the regroup's circle, radially or in height (m).
+double offCircle(const std::vector<const TraceRow*>& rows, const RegroupPlan& plan) {
+  double worst = 0.0;
+  for (const TraceRow* r : rows) {
+    const Eigen::Vector3d d = r->tip.translation() - plan.centre;
+    worst = std::max({worst, std::abs(std::hypot(d.x(), d.y()) - plan.regroup.radius), std::abs(d.z())});
+  }
+  return worst;
+}
+
 TEST(Motion, RegroupArcFollowsTheCircleAndLastsPiROverV) {
   for (bool left : {true, false}) {
     Bench b;
@@ -201,12 +211,7 @@ TEST(Motion, RegroupArcFollowsTheCircleAndLastsPiROverV) {
     ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
     const auto arc = b.rows("regroup");
     ASSERT_GT(arc.size(), 100u);
-    double worst = 0.0;
-    for (const TraceRow* r : arc) {
-      const Eigen::Vector3d d = r->tip.translation() - plan.centre;
-      worst = std::max({worst, std::abs(std::hypot(d.x(), d.y()) - plan.regroup.radius), std::abs(d.z())});
-    }
-    EXPECT_LE(worst, 2e-3) << (left ? "left" : "right") << ": distance from the circle (m)";
+    EXPECT_LE(offCircle(arc, plan), 2e-3) << (left ? "left" : "right") << ": distance from the circle (m)";
     const double duration = arc.back()->t - arc.front()->t + b.arm.def().control_dt;
     EXPECT_NEAR(duration, M_PI * 0.07 / 0.05, 0.02 * M_PI * 0.07 / 0.05) << "eq. 10";
     // It swept the requested half: the middle of the arc is on the user's left or right.
@@ -222,6 +227,38 @@ TEST(Motion, RegroupArcFollowsTheCircleAndLastsPiROverV) {
 
 // user.regroup_sweep_to: after the arc the pusher lifts, comes down behind the pile past the
 // arc's end with the blade facing the centre, pushes straight in to the given radius, and lifts.
+// A regroup arc that starts where the straight approach from home cannot lead into it (30 deg
+// about the plate centre from +x: the straight line, or the arc after it, leaves the wrist's
+// reach): the pusher goes through another configuration and the arc is the same circle.
+TEST(Motion, ARegroupTheStraightApproachCannotLeadIntoGoesThroughAnotherConfiguration) {
+  Bench b;
+  RegroupPlan plan;
+  plan.regroup.radius = 0.07;
+  plan.centre = b.plate() + Eigen::Vector3d(0, 0, 0.002);
+  plan.phi0 = 30.0 * kDeg;
+  const Eigen::Isometry3d start = motion::arcPath(plan.centre, 0.07, plan.phi0, plan.regroup.direction)->at(0.0).T;
+  Eigen::Isometry3d above = start;
+  above.translation().z() += plan.approach_height;
+  auto arc = motion::makeTimedMotion("regroup", "pusher",
+                                     std::shared_ptr<const motion::Path>(motion::arcPath(plan.centre, 0.07, plan.phi0, plan.regroup.direction)),
+                                     motion::regroupDuration(plan.regroup), motion::MotionLimits{});
+  ASSERT_TRUE(arc);
+  ASSERT_TRUE(test::ok(b.arm.setTool("pusher")));
+  auto to_above = b.arm.planMove("approach", above, plan.approach_speed);
+  ASSERT_TRUE(to_above);
+  motion::Motion way_down = motion::makeMotion("approach", "pusher", motion::linePath(above, start), 0.05, motion::MotionLimits{});
+  EXPECT_FALSE(b.arm.follow({to_above.value(), way_down, arc.value()}, b.arm.jointPositions()).ok()) << "the straight way";
+  auto motions = planRegroup(b.arm, plan);
+  ASSERT_TRUE(motions) << motions.error().message;
+  ASSERT_TRUE(test::ok(b.arm.run(motions.value())));
+  b.runToEnd();
+  ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
+  const auto rows = b.rows("regroup");
+  ASSERT_GT(rows.size(), 100u);
+  EXPECT_LE(offCircle(rows, plan), 2e-3) << "distance from the circle (m)";
+  expectWithinLimits(b.trace, b.arm.def().limits, "regroup through another configuration");
+}
+
 TEST(Motion, RegroupSweepPushesThePileAtTheArcsEndIntoTheCentre) {
   for (bool left : {true, false}) {
     Bench b;

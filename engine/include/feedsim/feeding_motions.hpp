@@ -67,7 +67,8 @@ struct RegroupPlan {
 // already there),
 // "regroup" (the arc, lasting pi R / v), "lift" (straight up); with sweep_to >= 0 then "over"
 // (above the sweep's start, turning the blade to face the centre), "down", "sweep" (straight in
-// at the arc's speed) and "lift"; for the pusher.
+// at the arc's speed) and "lift"; for the pusher. Checked whole from where the arm is; where the
+// straight approach cannot lead into the arc, through another configuration as planScoop's.
 Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan);
 
 // The regroup direction (+1 counter-clockwise seen from above) that sweeps the user's left half

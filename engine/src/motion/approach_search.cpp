@@ -164,4 +164,21 @@ Result<std::vector<motion::Motion>> approachInAnotherConfiguration(const ArmCont
                " configurations that can follow it (the nearest: " + first_way + ")"};
 }
 
+Result<std::vector<motion::Motion>> planApproach(const ArmController& arm, const ApproachRequest& r,
+                                                 std::vector<motion::Motion> straight, bool approach_only, const std::string& what,
+                                                 const motion::MotionLimits& lim) {
+  auto finish = [&](std::vector<motion::Motion> approach) {
+    if (!approach_only) approach.insert(approach.end(), r.then.begin(), r.then.end());
+    return approach;
+  };
+  std::vector<motion::Motion> whole = straight;
+  whole.insert(whole.end(), r.then.begin(), r.then.end());
+  auto followed = arm.follow(whole, arm.jointPositions());
+  if (followed) return finish(std::move(straight));
+  if (straight.empty()) return Error{what + followed.error().message};
+  auto other = approachInAnotherConfiguration(arm, r, lim);
+  if (!other) return Error{what + followed.error().message + "; and through another configuration: " + other.error().message};
+  return finish(std::move(other.value()));
+}
+
 }  // namespace feedsim

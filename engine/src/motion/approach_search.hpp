@@ -35,4 +35,12 @@ struct ApproachRequest {
 Result<std::vector<motion::Motion>> approachInAnotherConfiguration(const ArmController& arm, const ApproachRequest& r,
                                                                    const motion::MotionLimits& limits);
 
+// What to run: `straight` (the straight approach; empty when the tool is at r.start already) if
+// it and r.then can be followed from where the arm is, else approachInAnotherConfiguration's
+// approach; then r.then unless approach_only. A refusal starts with `what` and gives the straight
+// approach's reason and the search's.
+Result<std::vector<motion::Motion>> planApproach(const ArmController& arm, const ApproachRequest& r,
+                                                 std::vector<motion::Motion> straight, bool approach_only, const std::string& what,
+                                                 const motion::MotionLimits& limits);
+
 }  // namespace feedsim

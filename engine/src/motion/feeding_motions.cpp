@@ -62,31 +62,18 @@ Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const Sc
   std::vector<motion::Motion> body;  // the scoop and the lift: every approach must lead into them
   body.push_back(motion::makeMotion("scoop", "spoon", path, plan.scoop.speed, lim));
   body.push_back(motion::makeMotion("lift", "spoon", motion::linePath(end, raised(end, plan.scoop.lift)), 0.05, lim));
-  auto finish = [&](std::vector<motion::Motion> approach) {
-    if (!plan.approach_only) approach.insert(approach.end(), body.begin(), body.end());
-    return approach;
-  };
-  // The straight approach, checked with what follows it.
   std::vector<motion::Motion> straight;
   if (!near(from, start))
     straight.push_back(motion::makeMotion("approach", "spoon", motion::linePath(from, start), plan.approach_speed, lim));
-  std::vector<motion::Motion> whole = straight;
-  whole.insert(whole.end(), body.begin(), body.end());
-  auto followed = arm.follow(whole, arm.jointPositions());
-  if (followed) return finish(std::move(straight));
-  // Else through the configuration, of those the start pose has, that can follow the scoop.
   char where[160];
   const double heading_deg = std::atan2(plan.heading.y(), plan.heading.x()) * 180.0 / M_PI;
   std::snprintf(where, sizeof where, "scoop at (%.3f, %.3f, %.3f) m heading %.0f deg: ", plan.at.x(), plan.at.y(), plan.at.z(),
                 heading_deg);
-  if (straight.empty()) return Error{where + followed.error().message};
-  ApproachRequest request{"spoon", start, body};
+  ApproachRequest request{"spoon", start, std::move(body)};
   request.via_height = plan.via_height;
   request.speed = plan.approach_speed;
   request.down_speed = std::min(plan.approach_speed, 0.05);
-  auto other = approachInAnotherConfiguration(arm, request, lim);
-  if (!other) return Error{where + followed.error().message + "; and through another configuration: " + other.error().message};
-  return finish(std::move(other.value()));
+  return planApproach(arm, request, std::move(straight), plan.approach_only, where, lim);
 }
 
 int regroupDirection(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth, bool left) {
@@ -119,7 +106,7 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   const Eigen::Isometry3d from = arm.toolTipPose("pusher").value();
   auto timed = motion::makeTimedMotion("regroup", "pusher", arc, motion::regroupDuration(plan.regroup), lim);
   if (!timed) return timed.error();
-  std::vector<motion::Motion> out;
+  std::vector<motion::Motion> straight;  // the approach
   if (!near(from, start)) {
     // From low over the plate (the spoon at a scoop target, say), first straight up, so that the
     // turn to the pusher's pose does not swing the spoon through the wall or the rim.
@@ -130,35 +117,43 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
     Eigen::Isometry3d lifted = from;
     if (rise > 0.002) {
       lifted = raised(from, rise);
-      out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(from, lifted), 0.05, lim));
+      straight.push_back(motion::makeMotion("approach", "pusher", motion::linePath(from, lifted), 0.05, lim));
     }
-    out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(lifted, above), plan.approach_speed, lim));
-    out.push_back(motion::makeMotion("approach", "pusher", motion::linePath(above, start), 0.05, lim));
+    straight.push_back(motion::makeMotion("approach", "pusher", motion::linePath(lifted, above), plan.approach_speed, lim));
+    straight.push_back(motion::makeMotion("approach", "pusher", motion::linePath(above, start), 0.05, lim));
   }
-  if (plan.approach_only) return out;
-  out.push_back(timed.value());
-  out.push_back(motion::makeMotion("lift", "pusher", motion::linePath(end, raised(end, plan.approach_height)), 0.05, lim));
-  if (plan.sweep_to < 0.0) return out;
-  // On the arc the blade normal (tip x) lies along the motion; at the sweep's angle, a quarter
-  // turn further about world z (the tip's z is down) lays it along the radius: the blade faces
-  // the centre.
-  const int dir = plan.regroup.direction;
-  const double lead = plan.sweep_lead / plan.regroup.radius;  // rad past the arc's end
-  const double phi = plan.phi0 + dir * (M_PI + lead);
-  const Eigen::Vector3d radial(std::cos(phi), std::sin(phi), 0.0);
-  Eigen::Isometry3d from_pose = end, to_pose = end;
-  from_pose.linear() = Eigen::AngleAxisd(dir * (M_PI / 2.0 + lead - plan.blade_angle), Eigen::Vector3d::UnitZ()) * end.linear();
-  to_pose.linear() = from_pose.linear();
-  from_pose.translation() = plan.centre + plan.sweep_from * radial;
-  to_pose.translation() = plan.centre + plan.sweep_to * radial;
-  out.push_back(motion::makeMotion("over", "pusher", motion::linePath(raised(end, plan.approach_height),
-                                                                      raised(from_pose, plan.approach_height)),
-                                   plan.approach_speed, lim));
-  out.push_back(motion::makeMotion("down", "pusher", motion::linePath(raised(from_pose, plan.approach_height), from_pose),
-                                   0.05, lim));
-  out.push_back(motion::makeMotion("sweep", "pusher", motion::linePath(from_pose, to_pose), plan.regroup.speed, lim));
-  out.push_back(motion::makeMotion("lift", "pusher", motion::linePath(to_pose, raised(to_pose, plan.approach_height)), 0.05, lim));
-  return out;
+  std::vector<motion::Motion> body;  // the arc, its lift and the sweep: every approach must lead into them
+  body.push_back(timed.value());
+  body.push_back(motion::makeMotion("lift", "pusher", motion::linePath(end, raised(end, plan.approach_height)), 0.05, lim));
+  if (plan.sweep_to >= 0.0) {
+    // On the arc the blade normal (tip x) lies along the motion; at the sweep's angle, a quarter
+    // turn further about world z (the tip's z is down) lays it along the radius: the blade faces
+    // the centre.
+    const int dir = plan.regroup.direction;
+    const double lead = plan.sweep_lead / plan.regroup.radius;  // rad past the arc's end
+    const double phi = plan.phi0 + dir * (M_PI + lead);
+    const Eigen::Vector3d radial(std::cos(phi), std::sin(phi), 0.0);
+    Eigen::Isometry3d from_pose = end, to_pose = end;
+    from_pose.linear() = Eigen::AngleAxisd(dir * (M_PI / 2.0 + lead - plan.blade_angle), Eigen::Vector3d::UnitZ()) * end.linear();
+    to_pose.linear() = from_pose.linear();
+    from_pose.translation() = plan.centre + plan.sweep_from * radial;
+    to_pose.translation() = plan.centre + plan.sweep_to * radial;
+    body.push_back(motion::makeMotion("over", "pusher", motion::linePath(raised(end, plan.approach_height),
+                                                                         raised(from_pose, plan.approach_height)),
+                                      plan.approach_speed, lim));
+    body.push_back(motion::makeMotion("down", "pusher", motion::linePath(raised(from_pose, plan.approach_height), from_pose),
+                                      0.05, lim));
+    body.push_back(motion::makeMotion("sweep", "pusher", motion::linePath(from_pose, to_pose), plan.regroup.speed, lim));
+    body.push_back(motion::makeMotion("lift", "pusher", motion::linePath(to_pose, raised(to_pose, plan.approach_height)), 0.05, lim));
+  }
+  char where[160];
+  std::snprintf(where, sizeof where, "regroup about (%.3f, %.3f, %.3f) m, radius %.3f m: ", plan.centre.x(), plan.centre.y(),
+                plan.centre.z(), plan.regroup.radius);
+  ApproachRequest request{"pusher", start, std::move(body)};
+  request.via_height = plan.approach_height;
+  request.speed = plan.approach_speed;
+  request.down_speed = std::min(plan.approach_speed, 0.05);
+  return planApproach(arm, request, std::move(straight), plan.approach_only, where, lim);
 }
 
 }  // namespace feedsim
