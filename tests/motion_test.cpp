@@ -9,6 +9,7 @@
 #include "feedsim/feeding_motions.hpp"
 #include "feedsim/kinematics.hpp"
 #include "feedsim/scene_model.hpp"
+#include "motion/approach_search.hpp"
 #include "test_util.hpp"
 
 namespace feedsim {
@@ -257,6 +258,45 @@ TEST(Motion, ARegroupTheStraightApproachCannotLeadIntoGoesThroughAnotherConfigur
   ASSERT_GT(rows.size(), 100u);
   EXPECT_LE(offCircle(rows, plan), 2e-3) << "distance from the circle (m)";
   expectWithinLimits(b.trace, b.arm.def().limits, "regroup through another configuration");
+}
+
+// What an approach must do first (planRegroup's straight rise off the plate) is kept: the
+// search starts where it ends.
+TEST(Motion, AnApproachThroughAnotherConfigurationKeepsWhatMustComeFirst) {
+  Bench b;
+  ASSERT_TRUE(test::ok(b.arm.setTool("pusher")));
+  const Eigen::Vector3d centre = b.plate() + Eigen::Vector3d(0, 0, 0.002);
+  auto arc_path = std::shared_ptr<const motion::Path>(motion::arcPath(centre, 0.07, 30.0 * kDeg, +1));
+  auto arc = motion::makeTimedMotion("regroup", "pusher", arc_path, M_PI * 0.07 / 0.05, motion::MotionLimits{});
+  ASSERT_TRUE(arc);
+  const Eigen::Isometry3d from = b.arm.tipPose();
+  Eigen::Isometry3d up = from;
+  up.translation().z() += 0.03;
+  ApproachRequest r{"pusher", arc_path->at(0.0).T, {arc.value()},
+                    {motion::makeMotion("approach", "pusher", motion::linePath(from, up), 0.05, motion::MotionLimits{})}};
+  r.via_height = 0.05;
+  auto plan = approachInAnotherConfiguration(b.arm, r, motion::MotionLimits{});
+  ASSERT_TRUE(plan) << plan.error().message;
+  ASSERT_GE(plan->size(), 3u) << "the rise, 1-3 joint-space parts, the way down";
+  EXPECT_EQ(plan->front().path, r.before.front().path) << "the rise first";
+  EXPECT_LE((plan->back().path->at(1.0).T.translation() - arc_path->at(0.0).T.translation()).norm(), 1e-9) << "down to the start";
+  std::vector<motion::Motion> all = plan.value();
+  all.push_back(arc.value());
+  ASSERT_TRUE(test::ok(b.arm.run(all)));
+  b.runToEnd();
+  ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
+  RegroupPlan circle;
+  circle.centre = centre;
+  circle.regroup.radius = 0.07;
+  EXPECT_LE(offCircle(b.rows("regroup"), circle), 2e-3);
+  // Where the rise ends (its planned duration, give or take the time scaling), the pusher is
+  // 3 cm straight above where it started.
+  const auto risen = std::find_if(b.trace.begin(), b.trace.end(), [&](const TraceRow& row) {
+    return row.tip.translation().z() >= from.translation().z() + 0.03 - 5e-4;
+  });
+  ASSERT_NE(risen, b.trace.end());
+  EXPECT_LE((risen->tip.translation() - from.translation()).head<2>().norm(), 1e-3) << "straight up";
+  EXPECT_LE(risen->t, plan->front().duration() + 0.2) << "first";
 }
 
 TEST(Motion, RegroupSweepPushesThePileAtTheArcsEndIntoTheCentre) {

@@ -110,13 +110,15 @@ Result<std::vector<motion::Motion>> approachInAnotherConfiguration(const ArmCont
   if (link < 0) return Error{"approach: unknown tool '" + r.tool + "'"};
   if (!(r.via_height >= 0.0) || !(r.speed > 0.0) || !(r.down_speed > 0.0))
     return Error{"approach: via_height must be >= 0 and the speeds > 0"};
-  const Eigen::VectorXd q_now = arm.jointPositions();
+  auto after_before = arm.follow(r.before, arm.jointPositions());
+  if (!after_before) return after_before.error();
+  const Eigen::VectorXd q_now = after_before.value();  // where the joint-space part starts
   Eigen::Isometry3d above = r.start;
   above.translation().z() += r.via_height;
 
   std::vector<Eigen::VectorXd> found = configurations(arm.model(), link, arm.rootPose().inverse() * r.start, q_now);
   if (found.empty())
-    return Error{"IK from " + std::to_string(kSeeds) + " starts found no configuration of the arm that puts the " + r.tool +
+    return Error{"IK from " + std::to_string(arm.model().nq < 6 ? 1 : kSeeds) + " starts found no configuration of the arm that puts the " + r.tool +
                  " at the start pose"};
   auto turns = [&](const Eigen::VectorXd& q) { return (q - q_now).cwiseAbs().sum(); };
   std::stable_sort(found.begin(), found.end(), [&](const auto& a, const auto& b) { return turns(a) < turns(b); });
@@ -142,7 +144,7 @@ Result<std::vector<motion::Motion>> approachInAnotherConfiguration(const ArmCont
         if (first_way.empty()) first_way = s.error().message;
         continue;
       }
-      std::vector<motion::Motion> plan;
+      std::vector<motion::Motion> plan = r.before;
       for (size_t k = 1; k < waypoints.size(); ++k) {
         plan.push_back(jointMotion(arm, link, waypoints[k - 1], waypoints[k], r.speed, lim));
         plan.back().tool = r.tool;
@@ -150,7 +152,7 @@ Result<std::vector<motion::Motion>> approachInAnotherConfiguration(const ArmCont
       plan.push_back(motion::makeMotion("approach", r.tool, motion::linePath(above, r.start), r.down_speed, lim));
       std::vector<motion::Motion> whole = plan;
       whole.insert(whole.end(), r.then.begin(), r.then.end());
-      if (auto end = arm.follow(whole, q_now); !end) {
+      if (auto end = arm.follow(whole, arm.jointPositions()); !end) {
         if (first_way.empty()) first_way = end.error().message;
         continue;
       }

@@ -20,6 +20,7 @@ struct ApproachRequest {
   std::string tool;                       // "spoon" or "pusher"
   Eigen::Isometry3d start;                // T_world_tip where `then` starts
   std::vector<motion::Motion> then;       // what follows the approach; it must be followed whole
+  std::vector<motion::Motion> before;     // run first, from where the arm is (e.g. a straight rise off the plate); the search starts where they end
   double via_height = 0.06;               // m: the joint-space part ends this far above start
   double speed = 0.15;                    // m/s: tip speed of the joint-space part
   double down_speed = 0.05;               // m/s: the straight way down

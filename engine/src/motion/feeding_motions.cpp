@@ -69,7 +69,7 @@ Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const Sc
   const double heading_deg = std::atan2(plan.heading.y(), plan.heading.x()) * 180.0 / M_PI;
   std::snprintf(where, sizeof where, "scoop at (%.3f, %.3f, %.3f) m heading %.0f deg: ", plan.at.x(), plan.at.y(), plan.at.z(),
                 heading_deg);
-  ApproachRequest request{"spoon", start, std::move(body)};
+  ApproachRequest request{"spoon", start, std::move(body), {}};
   request.via_height = plan.via_height;
   request.speed = plan.approach_speed;
   request.down_speed = std::min(plan.approach_speed, 0.05);
@@ -106,7 +106,8 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   const Eigen::Isometry3d from = arm.toolTipPose("pusher").value();
   auto timed = motion::makeTimedMotion("regroup", "pusher", arc, motion::regroupDuration(plan.regroup), lim);
   if (!timed) return timed.error();
-  std::vector<motion::Motion> straight;  // the approach
+  std::vector<motion::Motion> straight;    // the approach
+  std::vector<motion::Motion> rise_first;  // its straight rise off the plate, kept by any other approach
   if (!near(from, start)) {
     // From low over the plate (the spoon at a scoop target, say), first straight up, so that the
     // turn to the pusher's pose does not swing the spoon through the wall or the rim.
@@ -118,6 +119,7 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
     if (rise > 0.002) {
       lifted = raised(from, rise);
       straight.push_back(motion::makeMotion("approach", "pusher", motion::linePath(from, lifted), 0.05, lim));
+      rise_first.push_back(straight.back());
     }
     straight.push_back(motion::makeMotion("approach", "pusher", motion::linePath(lifted, above), plan.approach_speed, lim));
     straight.push_back(motion::makeMotion("approach", "pusher", motion::linePath(above, start), 0.05, lim));
@@ -149,7 +151,7 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   char where[160];
   std::snprintf(where, sizeof where, "regroup about (%.3f, %.3f, %.3f) m, radius %.3f m: ", plan.centre.x(), plan.centre.y(),
                 plan.centre.z(), plan.regroup.radius);
-  ApproachRequest request{"pusher", start, std::move(body)};
+  ApproachRequest request{"pusher", start, std::move(body), std::move(rise_first)};
   request.via_height = plan.approach_height;
   request.speed = plan.approach_speed;
   request.down_speed = std::min(plan.approach_speed, 0.05);
