@@ -10,7 +10,10 @@
 namespace feedsim {
 namespace {
 
-constexpr int kSeeds = 8 * 4 * 2 * 2;  // configurations(): the IK starts for a pose of a 6-joint arm
+// configurations()' IK starts for a 6-joint arm: base turns x first wrist joint turns x second
+// wrist joint as is or mirrored x last joint as is or turned half round.
+constexpr int kBaseTurns = 8, kWristTurns = 4;
+constexpr int kSeeds = kBaseTurns * kWristTurns * 2 * 2;
 
 // The configurations that put the tip at T_root_target: IK from q_now with the joints turned by
 // a fixed set of offsets (the base in 45 deg steps, the first wrist joint in 90 deg steps, the
@@ -27,13 +30,13 @@ std::vector<Eigen::VectorXd> configurations(const RobotModel& model, int link, c
     if (auto q = solveIk(model, link, T_root_target, q_now, opt)) out.push_back(q.value());
     return out;
   }
-  for (int a = 0; a < 8; ++a)
-    for (int b = 0; b < 4; ++b)
+  for (int a = 0; a < kBaseTurns; ++a)
+    for (int b = 0; b < kWristTurns; ++b)
       for (int m = 0; m < 2; ++m)
         for (int c = 0; c < 2; ++c) {
           Eigen::VectorXd seed = q_now;
-          seed[0] += a * M_PI / 4;
-          seed[3] += b * M_PI / 2;
+          seed[0] += a * 2.0 * M_PI / kBaseTurns;
+          seed[3] += b * 2.0 * M_PI / kWristTurns;
           if (m == 1) seed[4] = 2.0 * M_PI - seed[4];
           seed[n - 1] += c * M_PI;
           auto q = solveIk(model, link, T_root_target, seed, opt);

@@ -121,8 +121,7 @@ Result<motion::Motion> ArmController::planMove(const std::string& state, const E
 }
 
 Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) const {
-  const char* link_name = tipLinkOf(m.tool);
-  const int link = link_name ? model_.linkIndex(link_name) : -1;
+  const int link = tipLink(m.tool);
   if (link < 0) return Error{"motion '" + m.state + "': unknown tool '" + m.tool + "'"};
   const double U = m.path->length();
   // Follow the path with IK every few millimetres (or degrees), from where the arm will be.
@@ -195,9 +194,7 @@ Status ArmController::run(std::vector<motion::Motion> motions) {
   if (smin < def_.limits.singular_stop)
     return Error{"the arm is at a singular configuration (smallest singular value " + num(smin) + " < " +
                  num(def_.limits.singular_stop) + "): move it away by jogging first"};
-  Eigen::VectorXd q = world_.jointPositions(robot_);
-  for (const motion::Motion& m : motions)
-    if (Status s = checkPath(m, q); !s.ok()) return s;
+  if (auto end = follow(motions, jointPositions()); !end) return end.error();
   queue_ = std::move(motions);
   motion_time_ = 0.0;
   jog_ff_ = Twist{};
