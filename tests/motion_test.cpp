@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "feedsim/controller.hpp"
 #include "feedsim/feeding_motions.hpp"
@@ -516,6 +517,20 @@ TEST(Motion, AStepWatchBrakesTheArmInTheStepItFires) {
   EXPECT_LT(after_brake, 0.2 * after_stop) << "braked: at rest at once (m travelled in the next 0.3 s)";
 }
 
+// An arm with the force limit at limit_n (N; 0 = off), sensor-style forces on, its spoon tip
+// 3 cm above the table beside the plate.
+std::unique_ptr<ArmController> armAboveTheTable(Bench& b, double limit_n) {
+  b.world.trackContacts(true);  // sensor-style forces (docs/report.md)
+  ControllerDef def = controllerDef(b.scene.def);
+  def.limits.contact_force_n = limit_n;
+  auto arm = std::make_unique<ArmController>(b.world, b.bodies.robot, b.scene.arm, b.scene.def.arm.mount.transform(), def);
+  Eigen::Isometry3d above = arm->tipPose();
+  above.translation() = Eigen::Vector3d(0.50, -0.24, b.scene.def.table.top.xyz.z() + 0.03);
+  EXPECT_TRUE(test::ok(arm->run({arm->planMove("approach", above, 0.10).value()})));
+  while (arm->busy() && arm->time() < 20) arm->tick();
+  return arm;
+}
+
 // The force limit (limits.contact_force_n): a motion driving the spoon 4 cm into the rigid table
 // at 5 cm/s. Without the limit the velocity motors push on at their saturation; with it the tip
 // gives way near the limit; either way the motion ends on its tracking error, 10 mm behind.
@@ -526,15 +541,9 @@ TEST(Motion, TheForceLimitBoundsAPushOnTheTable) {
   };
   auto push = [](double limit_n) {
     Bench b;
-    b.world.trackContacts(true);  // sensor-style forces (docs/report.md)
-    ControllerDef def = controllerDef(b.scene.def);
-    def.limits.contact_force_n = limit_n;
-    ArmController arm(b.world, b.bodies.robot, b.scene.arm, b.scene.def.arm.mount.transform(), def);
+    const std::unique_ptr<ArmController> owned = armAboveTheTable(b, limit_n);
+    ArmController& arm = *owned;
     const double table_z = b.scene.def.table.top.xyz.z();
-    Eigen::Isometry3d above = arm.tipPose();
-    above.translation() = Eigen::Vector3d(0.50, -0.24, table_z + 0.03);  // beside the plate
-    EXPECT_TRUE(test::ok(arm.run({arm.planMove("approach", above, 0.10).value()})));
-    while (arm.busy() && arm.time() < 20) arm.tick();
     Eigen::Isometry3d into = arm.tipPose();
     into.translation().z() = table_z - 0.04;
     auto m = arm.planMove("approach", into, 0.05);
@@ -553,10 +562,56 @@ TEST(Motion, TheForceLimitBoundsAPushOnTheTable) {
   };
   const Push off = push(0.0), on = push(40.0);
   EXPECT_GT(off.peak, 55.0) << "without the limit the push rises to the motors' saturation (N)";
-  EXPECT_LT(on.peak, 50.0) << "with it the tip gives way near 40 N";
+  EXPECT_LT(on.peak, 40.0) << "with it the push stops within the limit";
   EXPECT_NE(on.limit.find("force limit: "), std::string::npos) << "lastLimit() says so";
   EXPECT_NE(on.stop.find("tracking error"), std::string::npos) << "the blocked motion ends on its tracking error: " << on.stop;
   std::printf("push on the table: off peak %.1f N (%s); on peak %.1f N (%s)\n", off.peak, off.stop.c_str(), on.peak, on.stop.c_str());
+}
+
+// The force limit bounds a jog too (issue 16 §3): the spoon jogged down onto the rigid table at
+// the jog speed and held there for 3 s. Without the limit the velocity motors push at their
+// saturation; with it the joints stop within the tick where the push passes half the limit, so
+// the sensor's force stays within it, whatever the limit; the spoon rests on the table, not in
+// it, and the keys released, the arm no longer presses.
+TEST(Motion, TheForceLimitBoundsAJogIntoTheTable) {
+  struct Jog {
+    double peak = 0.0;  // the wrist sensor's largest force (N)
+    double lowest = 1.0;  // the spoon tip's lowest height (m)
+    double after = 0.0;   // the largest force in the second after the release (N)
+    bool said = false;    // lastLimit() named the force limit
+  };
+  auto jog = [](double limit_n) {
+    Bench b;
+    const std::unique_ptr<ArmController> owned = armAboveTheTable(b, limit_n);
+    ArmController& arm = *owned;
+    const double table_z = b.scene.def.table.top.xyz.z();
+    Jog out;
+    const Twist down{Eigen::Vector3d(0, 0, -0.05), Eigen::Vector3d::Zero()};
+    for (int k = 0; k < 400; ++k) {
+      arm.commandTwist(down, TwistFrame::World);
+      arm.tick();
+      out.peak = std::max(out.peak, arm.traceRow().wrench.force.norm());
+      out.lowest = std::min(out.lowest, arm.tipPose().translation().z() - table_z);
+      out.said = out.said || arm.lastLimit().find("force limit: ") != std::string::npos;
+    }
+    for (int k = 0; k < 200; ++k) {
+      arm.commandTwist(Twist{}, TwistFrame::World);
+      arm.tick();
+      if (k >= 100) out.after = std::max(out.after, arm.traceRow().wrench.force.norm());
+    }
+    return out;
+  };
+  const Jog off = jog(0.0);
+  EXPECT_GT(off.peak, 55.0) << "without the limit the jog pushes at the motors' saturation (N)";
+  for (double limit : {40.0, 20.0}) {
+    const Jog on = jog(limit);
+    EXPECT_LT(on.peak, limit) << "the jog's push stays within the limit of " << limit << " N";
+    EXPECT_GT(on.peak, 0.2 * limit) << "and it does press: the table holds the jog back";
+    EXPECT_TRUE(on.said) << "lastLimit() names the force limit";
+    EXPECT_GT(on.lowest, -0.002) << "on the table, not through it (m below its top)";
+    EXPECT_LT(on.after, 2.0) << "released, the arm no longer presses (N)";
+    std::printf("jog onto the table: off peak %.1f N; limit %.0f N: peak %.1f N\n", off.peak, limit, on.peak);
+  }
 }
 
 // A jog held back (here by the table) leaves its reference max_tracking_error ahead of the tip:

@@ -75,11 +75,13 @@ end
 
 -- Servo loop over the jog groups `groups` (each { names, error_of(r) -> world vector, tol, accel_of(sc) }):
 -- all groups move at once; done when every error is within its tolerance and the arm is still,
--- or (with `touch` = { tool, body }) as soon as that tool touches that body.
+-- or (with `touch` = { tool, body }) as soon as that tool touches that body. With `touch[3]` (a
+-- height, m) the tool's tip below it moves by taps, a key held one tick in three, as a person
+-- nears a surface they expect to touch.
 local function servo(groups, timeout, what, touch)
   local sc = scene()
   local t_end = now() + (timeout or 60)
-  local prev, prev_t = {}, nil
+  local prev, prev_t, ticks = {}, nil, 0
   while true do
     local r = robot()
     local axes = jog_axes(r, sc)
@@ -109,9 +111,16 @@ local function servo(groups, timeout, what, touch)
     if now() >= t_end then
       release_all()
       local e = errs[1].err
-      error(string.format("%s: not there after %g s (error %.4f, %.4f, %.4f)", what, timeout or 60, e[1], e[2], e[3]), 3)
+      local held = r.limit ~= "" and "; the arm held back: " .. r.limit or ""
+      error(string.format("%s: not there after %g s (error %.4f, %.4f, %.4f)%s", what, timeout or 60, e[1], e[2], e[3], held), 3)
     end
-    for g, group in ipairs(groups) do set_keys(group.names, decide(errs[g].err, errs[g].vel, group.tol, group.accel_of(sc))) end
+    local tapping = touch and touch[3] and r[touch[1]].xyz[3] < touch[3]
+    ticks = ticks + 1
+    for g, group in ipairs(groups) do
+      local want = decide(errs[g].err, errs[g].vel, group.tol, group.accel_of(sc))
+      if tapping and ticks % 3 ~= 0 then want = { 0, 0, 0 } end
+      set_keys(group.names, want)
+    end
     wait(0.01)
   end
 end
@@ -179,10 +188,12 @@ end
 
 -- Jogs `tool`'s tip ("spoon" or "pusher") to world point `xyz` (m) within `tol` (default 0.3 mm);
 -- with `until_touching` (a body name prefix, "plate") it stops short where the tool touches that
--- body, as a person does, and returns "touched".
-function user.jog_to(xyz, tool, tol, timeout, until_touching)
+-- body, as a person does, and returns "touched"; with `taps_below` (m) too, the tip below that
+-- height moves by taps (servo above).
+function user.jog_to(xyz, tool, tol, timeout, until_touching, taps_below)
   tool = tool or "spoon"
-  local touched = servo({ position_group(xyz, tool, tol) }, timeout, "jog_to", until_touching and { tool, until_touching })
+  local touched = servo({ position_group(xyz, tool, tol) }, timeout, "jog_to",
+                        until_touching and { tool, until_touching, taps_below })
   return touched  -- not a tail call: an error names the caller's line
 end
 
@@ -250,12 +261,15 @@ end
 
 -- The plate centre: the pusher pointing straight down, its tip 3 mm above the centre of the floor
 -- (off it by the scene's user.record_error, a user who misjudges where the centre is); aiming
--- lower than the floor, the user stops where the pusher touches the plate.
+-- at or below the floor, the user taps the last centimetre down and stops where the pusher
+-- touches the plate.
 function user.record_plate_centre()
   local sc = scene()
   local c, e = sc.plate_centre, sc.record_error
+  local aim = sc.floor_z + 0.003 + e[3]
   user.move_along("pusher", { c[1] + e[1], c[2] + e[2], sc.floor_z + 0.03 + e[3] }, { 0, 0, -1 }, nil, 0.002)
-  user.jog_to({ c[1] + e[1], c[2] + e[2], sc.floor_z + 0.003 + e[3] }, "pusher", 0.0005, nil, "plate")
+  user.jog_to({ c[1] + e[1], c[2] + e[2], aim }, "pusher", 0.0005, nil, "plate",
+              aim < sc.floor_z + 0.002 and sc.floor_z + 0.01 or nil)
   local out = select(2, user.record())
   user.jog_to({ c[1], c[2], sc.floor_z + 0.15 }, "pusher", 0.002)
   return out

@@ -9,9 +9,13 @@ set_scene("food.volume_ml", 100)
 require("session.meal_tuning")()  -- the default meal's scoop and regroup tuning (one pass)
 local user = require("session.user")
 
+-- The force limit (limits.contact_force_n, docs/motion.md §5.3) at 20 N, and no utensil pressing
+-- the plate harder than it.
+local FORCE_LIMIT_N = 20
+set_scene("limits.contact_force_n", FORCE_LIMIT_N)
 expect.no_safety_stop()
-expect.max_force("spoon", "plate/*", 20)
-expect.max_force("pusher", "plate/*", 20)
+expect.max_force("spoon", "plate/*", FORCE_LIMIT_N)
+expect.max_force("pusher", "plate/*", FORCE_LIMIT_N)
 
 user.initialize()
 

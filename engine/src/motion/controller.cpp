@@ -11,6 +11,10 @@
 namespace feedsim {
 namespace {
 
+// Within a tick the push into a contact stops at this share of limits.contact_force_n (the
+// sensor's mean over its period lags the steps; docs/motion.md §5.3).
+constexpr double kForceYieldShare = 0.5;
+
 std::string num(double v, const char* fmt = "%.4g") {
   char buf[48];
   std::snprintf(buf, sizeof buf, fmt, v);
@@ -362,9 +366,9 @@ void ArmController::tick() {
     // Held back (pressing on something): the reference waits max_tracking_error ahead of the
     // tip, so the push stays bounded instead of growing with the jog's duration.
     const Eigen::Vector3d lag = hold_pose_.translation() - T.translation();
-    jog_blocked = lag.norm() > def_.max_tracking_error;
+    jog_blocked = lag.norm() > 0.9 * def_.max_tracking_error;  // at the cap, give or take the tip's give
     jog_held_back_ = lag.norm() > 0.5 * def_.max_tracking_error;
-    if (jog_blocked) {
+    if (lag.norm() > def_.max_tracking_error) {
       hold_pose_.translation() = T.translation() + lag * (def_.max_tracking_error / lag.norm());
       jog_ff_ = Twist{};
     }
@@ -374,14 +378,21 @@ void ArmController::tick() {
     cmd.v = def_.position_gain * (hold_pose_.translation() - T.translation());
     cmd.w = def_.orientation_gain * rotationError(hold_pose_.linear(), T.linear());
   }
-  // The force limit on motions: pressing harder than limits.contact_force_n (the wrist sensor's
-  // force on the tool over the last tick), the tip gives way: the command's part into the contact
-  // is dropped and it yields out of it at kYield per newton of excess, so a motion held back ends
-  // on its tracking error. (A jog's push is bounded by its reference's lag, jog_blocked above.)
+  // The force limit (limits.contact_force_n; docs/motion.md §5.3). Within the tick, the physics
+  // steps stop the joints at the step where the wrist sensor's force passes half the limit while
+  // the command pushes into it (below): the sensor's 10 ms mean lags a push that rises within
+  // steps, and a rigid push saturates the motors within a few. At the tick, a running motion
+  // pressing harder than the limit loses its command's part into the contact and yields out of it
+  // at kYield per newton of excess, so a motion held back ends on its tracking error. (A jog's
+  // push is also bounded by its reference's lag, jog_blocked above.)
+  const bool force_limited = (running || jogging) && L.contact_force_n > 0.0 && sensor_frame_ >= 0;
+  const auto sensed_force = [&] {
+    return Eigen::Vector3d(world_.linkPose(robot_, sensor_frame_).linear() * world_.sensedWrench(robot_).force);
+  };
   std::string force_limit;
-  if (running && L.contact_force_n > 0.0 && sensor_frame_ >= 0) {
+  if (force_limited && running) {
     constexpr double kYield = 0.002;  // m/s per N over the limit
-    const Eigen::Vector3d f = world_.linkPose(robot_, sensor_frame_).linear() * world_.sensedWrench(robot_).force;
+    const Eigen::Vector3d f = sensed_force();
     const double excess = f.norm() - L.contact_force_n;
     if (excess > 0.0) {
       const Eigen::Vector3d out = f.normalized();  // the contacts push the tool this way
@@ -425,11 +436,26 @@ void ArmController::tick() {
   world_.setJointVelocityTargets(robot_, qd);
   const int steps = static_cast<int>(std::lround(dt / def_.physics_dt));
   bool braked = false;
+  bool yielded = false;
   for (int k = 0; k < steps; ++k) {
     world_.step(def_.physics_dt);
     if (!braked && step_watch_ && step_watch_()) {
       brake("protective stop");
       braked = true;
+    }
+    if (!braked && !yielded && force_limited && k + 1 < steps) {
+      const Eigen::Vector3d f = sensed_force();
+      if (f.norm() > kForceYieldShare * L.contact_force_n && last_cmd_.v.dot(f) < 0.0) {
+        // Pushing into a contact past the share of the limit: the joints stop for the rest of
+        // the tick, and the next tick's command ramps up again from rest.
+        world_.setJointVelocityTargets(robot_, Eigen::VectorXd::Zero(model_.nq));
+        yielded = true;
+        last_cmd_ = Twist{};
+        if (jogging) jog_ff_ = Twist{};
+        if (reason.empty())
+          last_limit_ = "force limit: " + num(f.norm(), "%.0f") + " N on the tool, the push stopped at half the " +
+                        num(L.contact_force_n, "%.0f") + " N limit";
+      }
     }
   }
   t_ += dt;
