@@ -73,6 +73,9 @@ local function touching(r, tool, body)
   return false
 end
 
+local give_up_at_singularity = false  -- set by attempt(..., true): see there
+local trail = nil  -- within an attempt: the poses its moves reached, in order (attempt backs out along them)
+
 -- Servo loop over the jog groups `groups` (each { names, error_of(r) -> world vector, tol, accel_of(sc) }):
 -- all groups move at once; done when every error is within its tolerance and the arm is still,
 -- or (with `touch` = { tool, body }) as soon as that tool touches that body. With `touch[3]` (a
@@ -107,6 +110,10 @@ local function servo(groups, timeout, what, touch)
     if done then
       release_all()
       return
+    end
+    if give_up_at_singularity and r.scale < 0.5 and r.limit:find("near a singularity", 1, true) then
+      release_all()
+      error(string.format("%s: the arm slows at a singularity (%s)", what, r.limit), 3)
     end
     if now() >= t_end then
       release_all()
@@ -217,9 +224,10 @@ function user.move_along(tool, xyz, dir, up, tol, timeout, steps)
     local u = k / steps
     local p = { p0[1] + (xyz[1] - p0[1]) * u, p0[2] + (xyz[2] - p0[2]) * u, p0[3] + (xyz[3] - p0[3]) * u }
     local last = k == steps
-    servo({ position_group(p, tool, last and tol or 0.003),
-            orientation_group(tool, turned(f0, { w[1] * u, w[2] * u, w[3] * u }), last and 0.01 or 0.03) },
+    local turn = turned(f0, { w[1] * u, w[2] * u, w[3] * u })
+    servo({ position_group(p, tool, last and tol or 0.003), orientation_group(tool, turn, last and 0.01 or 0.03) },
           timeout, "move_along")
+    if trail then trail[#trail + 1] = { tool = tool, xyz = p, forward = turn[3], up = turn[2] } end
   end
 end
 
@@ -297,21 +305,42 @@ function user.record_edges(points, height)
   return out
 end
 
+-- The spoon's turns at the mouth (deg about the vertical, user.record_mouth) the user tries in
+-- turn: level across the lips, else twisted a little, when the arm slows at the 60 deg wrist's
+-- singularity on the way (joint 5 through pi, as with the head moved or turned).
+user.MOUTH_TURNS = { 0, -15, 15 }
+
 -- Edge points the default scene's arm reaches without a singularity (docs/feeding-mode.md):
 -- 130 degrees of the edge, each seen with a heading the wrist allows.
 user.DEFAULT_EDGES = { { -40, -10 }, { 20, 20 }, { 90, 60 } }
 
 -- Runs f(...) as an attempt: when a jog stalls (an error: a pose the arm cannot take on that
 -- way), the user jogs back to where the tool was before and tries something else, as a person
--- does. Returns true and f's result, or false and why.
-local function attempt(tool, f, ...)
+-- does. With `careful`, the user gives up as soon as the arm slows to under half its speed at a
+-- singularity, before it stalls there (backing out from the stall itself may not get free).
+-- Returns true and f's result, or false and why.
+local BACK_NEAR = 0.01  -- m
+local function attempt(tool, careful, f, ...)
   local r = robot()
-  local back = { xyz = r[tool].xyz, forward = r[tool].forward, up = r[tool].up }
+  local back = { tool = tool, xyz = r[tool].xyz, forward = r[tool].forward, up = r[tool].up }
+  give_up_at_singularity, trail = careful, {}
   local ok, result = pcall(f, ...)
+  local reached = trail
+  give_up_at_singularity, trail = false, nil
   if ok then return true, result end
   wait(0.05)  -- the keys released on the error reach the arm
-  local ok_back, why_back = pcall(user.move_along, tool, back.xyz, back.forward, back.up, 0.003)
-  if not ok_back then error(tostring(result) .. "; then backing out: " .. tostring(why_back), 0) end
+  -- Back the way the arm came: through the poses its moves reached, the last first, then where
+  -- it started (a straight way back from a stall may lead into the same singularity).
+  -- A pose on the way back needs only to be neared (within BACK_NEAR), as a person retracing
+  -- their moves would; where the arm started must be reached.
+  table.insert(reached, 1, back)
+  for i = #reached, 1, -1 do
+    local pose = reached[i]
+    local ok_back, why_back = pcall(user.move_along, pose.tool, pose.xyz, pose.forward, pose.up, 0.003, nil, 2)
+    if not ok_back and (i == 1 or norm(sub(robot()[pose.tool].xyz, pose.xyz)) > BACK_NEAR) then
+      error(tostring(result) .. "; then backing out: " .. tostring(why_back), 0)
+    end
+  end
   return false, result
 end
 
@@ -338,7 +367,7 @@ function user.initialize()
   end
   local sc = scene()
   local why = {}
-  local ok, centre = attempt("pusher", user.record_plate_centre)
+  local ok, centre = attempt("pusher", true, user.record_plate_centre)
   if ok then add(centre) else why[#why + 1] = "centre: " .. tostring(centre) end
   local edges = 0
   local candidates = {}
@@ -348,7 +377,7 @@ function user.initialize()
   end
   for _, p in ipairs(candidates) do
     if edges == 3 then break end
-    local done, events = attempt("spoon", user.record_edges, { p })
+    local done, events = attempt("spoon", true, user.record_edges, { p })
     if done then
       add(events)
       edges = edges + 1
@@ -364,11 +393,16 @@ function user.initialize()
     function() local p = robot().spoon.xyz; user.jog_to({ p[1], p[2], p[3] + 0.12 }, "spoon", 0.003) end,
     function() user.move_along("spoon", { (c[1] + m[1]) / 2, (c[2] + m[2]) / 2, m[3] }, { 0, 1, 0 }, { 0, 0, 1 }, 0.003) end,
   }
-  local done, mouth = attempt("spoon", user.record_mouth)
+  local done, mouth
+  for _, turn in ipairs(user.MOUTH_TURNS) do
+    done, mouth = attempt("spoon", true, user.record_mouth, nil, turn)
+    if done then break end
+    why[#why + 1] = string.format("mouth turned %g deg: %s", turn, tostring(mouth))
+  end
   for _, via in ipairs(vias) do
     if done then break end
-    why[#why + 1] = "mouth: " .. tostring(mouth)
-    if attempt("spoon", via) then done, mouth = attempt("spoon", user.record_mouth) end
+    if attempt("spoon", false, via) then done, mouth = attempt("spoon", false, user.record_mouth) end
+    if not done then why[#why + 1] = "mouth by a via: " .. tostring(mouth) end
   end
   if not done then error("initialize: the mouth not reached (" .. table.concat(why, "; ") .. ")", 2) end
   add(mouth)
