@@ -84,6 +84,28 @@ TEST_F(LuaArm, MovePauseResumeAndJog) {
   ASSERT_TRUE(feedsim::test::ok(run("arm.jog{}")));  // zero twist: hold
 }
 
+// move_to's via (a first leg) and check_only: the two legs are checked together, and a
+// check queues nothing; a second leg out of reach refuses the whole move before the first moves.
+TEST_F(LuaArm, MoveToChecksItsLegsTogetherAndCheckOnlyQueuesNothing) {
+  ASSERT_TRUE(feedsim::test::ok(run("local t = arm.tip('spoon')\n"
+                   "local up = {t.xyz[1], t.xyz[2], t.xyz[3] + 0.05}\n"
+                   "local ok, why = arm.move_to{xyz = {t.xyz[1], t.xyz[2] + 0.05, t.xyz[3] + 0.05}, via = {xyz = up}, check_only = true}\n"
+                   "assert(ok, why)\n"
+                   "assert(not arm.busy(), 'a check queues nothing')\n"
+                   "ok, why = arm.move_to{xyz = {1.5, 0, 0.9}, via = {xyz = up}, check_only = true}\n"
+                   "assert(ok == false and why:find('out of reach'), why)\n"
+                   "ok, why = arm.move_to{xyz = {1.5, 0, 0.9}, via = {xyz = up, speed = 0.05}}\n"
+                   "assert(ok == false and not arm.busy(), 'refused whole: the first leg does not run either')\n"
+                   "ok, why = arm.move_to{xyz = {t.xyz[1], t.xyz[2] + 0.05, t.xyz[3] + 0.05}, via = {xyz = up, speed = 0.05}}\n"
+                   "assert(ok, why)\n"
+                   "assert(arm.busy())")));
+  runToIdle();
+  Status s = run("arm.move_to{xyz = {0.5, 0, 0.9}, via = {0.5, 0, 0.95}}");
+  ASSERT_FALSE(feedsim::test::ok(s));
+  EXPECT_NE(s.error().message.find("arm.move_to: field 'via' must be {xyz = {x, y, z}, speed = m/s (optional)}"), std::string::npos)
+      << s.error().message;
+}
+
 TEST_F(LuaArm, RecordClassifiesMouthPlateAndEdgeByConfiguration) {
   // Synthetic tips: a high spoon is the mouth; a pusher pointing down is the plate; else an edge.
   ASSERT_TRUE(feedsim::test::ok(run(

@@ -414,6 +414,35 @@ TEST(Motion, OutOfReachIsRefusedBeforeAnythingMoves) {
   EXPECT_LT((b.arm.tipPose().translation() - before.translation()).norm(), 1e-4) << "no motion";
 }
 
+// Keep-out regions (ArmController::setKeepOut, the user's head in a session): a straight move
+// whose tools pass through one is refused before anything moves, saying which point and where;
+// the same move is accepted without the region, and a move whose spoon tip ends inside it (the
+// mouth) is accepted with it.
+TEST(Motion, AMoveThroughAKeepOutRegionIsRefusedAndOneEndingInsideIsNot) {
+  Bench b;
+  const Eigen::Isometry3d from = b.arm.tipPose();
+  Eigen::Isometry3d goal = from;
+  goal.translation() += Eigen::Vector3d(0.0, 0.20, 0.0);
+  ArmController::KeepOut region;
+  region.name = "test region";
+  region.T_world_region = Eigen::Translation3d(from.translation() + Eigen::Vector3d(0.0, 0.10, 0.0)) * Eigen::Isometry3d::Identity();
+  region.semi_axes = Eigen::Vector3d::Constant(0.03);
+  auto through = b.arm.planMove("move", goal, 0.1);
+  ASSERT_TRUE(through);
+  ASSERT_TRUE(b.arm.follow({through.value()}, b.arm.jointPositions())) << "without the region the move can be followed";
+  b.arm.setKeepOut({region});
+  const Status refused = b.arm.run({through.value()});
+  ASSERT_FALSE(refused.ok()) << "the spoon tip would pass through the region";
+  EXPECT_NE(refused.error().message.find("spoon_tip would come into the test region"), std::string::npos) << refused.error().message;
+  EXPECT_FALSE(b.arm.busy());
+  // The region around the goal instead: the spoon tip ends inside it, the rest of the tools
+  // stay outside; accepted.
+  region.T_world_region = Eigen::Translation3d(goal.translation()) * Eigen::Isometry3d::Identity();
+  region.semi_axes = Eigen::Vector3d::Constant(0.015);
+  b.arm.setKeepOut({region});
+  EXPECT_TRUE(test::ok(b.arm.run({through.value()}))) << "the active tip may end inside (the spoon into the mouth)";
+}
+
 TEST(Motion, SingularConfigurationIsRefusedWithNoMotion) {
   Bench b;
   Eigen::VectorXd straight(6);

@@ -17,7 +17,8 @@ namespace {
 // An arm that moves nowhere and counts pause() and jog() (the host's way to stop it).
 class CountingArm final : public ArmInterface {
  public:
-  Status moveTo(const std::string&, const Eigen::Isometry3d&, double) override { return {}; }
+  Status moveTo(const std::string&, const std::vector<MoveLeg>&) override { return {}; }
+  Status checkMove(const std::string&, const std::vector<MoveLeg>&) const override { return {}; }
   Status scoop(const ScoopPlan&) override { return {}; }
   Status regroup(const RegroupPlan&) override { return {}; }
   void pause() override { ++pauses; }

@@ -77,16 +77,43 @@ local function approach_next_target(seq)
   return false, string.format("all %d targets of the pattern refused (the first: %s)", #targets, first)
 end
 
+-- At the mouth, when no scoop target can be reached from there (every way there would take a
+-- tool into the user's head, say): the spoon straight back out, its orientation kept, by
+-- mouth_slow_radius towards the plate centre, else straight up (a via pose, event "via"). False
+-- when the spoon is not at the mouth, or both ways are refused too.
+local function back_from_mouth(seq)
+  local m, cfg = seq.mouth, seq.config
+  local tip = arm.tip("spoon").xyz
+  if not m or vec.dist(tip, m.xyz) > cfg.mouth_slow_radius + 0.01 then return false end
+  for _, way in ipairs({ vec.sub(seq.plate.centre, tip), { 0, 0, 1 } }) do
+    local d = vec.norm(way)
+    if d > 1e-6 then
+      local planned, why = arm.move_to{ tool = "spoon", xyz = vec.add(tip, vec.scale(way, cfg.mouth_slow_radius / d)),
+                                        speed = cfg.mouth_slow_speed }
+      if planned then
+        host.emit("via", string.format("%.0f cm straight back from the mouth", cfg.mouth_slow_radius * 100))
+        return follow(seq, planned, why)
+      end
+    end
+  end
+  return false
+end
+
 -- Step 1 of the eating cycle (and Gather's "go back"): the spoon to the next target of the
 -- sideways pattern that it can reach, ready to scoop. First, a tool tip low over the plate
 -- lifts clear of it; when no target can be reached from where the arm is (the straight move
--- would flip its configuration or leave its reach), it goes through its home pose (a via pose,
--- event "via") and tries again from there.
+-- would flip its configuration, leave its reach or take a tool into the user's head), from the
+-- mouth it first backs straight out (back_from_mouth), and else it goes through its home pose
+-- (a via pose, event "via"), and tries again from there.
 function steps.to_plate(seq)
   local ok, why = lift_clear(seq)
   if not ok then return false, why end
   local found, none = approach_next_target(seq)
   if found then return follow(seq, true) end
+  if back_from_mouth(seq) then
+    found, none = approach_next_target(seq)
+    if found then return follow(seq, true) end
+  end
   local home = seq.home
   if home and vec.dist(arm.tip("spoon").xyz, home.xyz) > 0.01 then
     host.emit("via", "home pose: no scoop target within reach from here")
@@ -107,13 +134,16 @@ function steps.scoop(seq)
                                 approach_speed = seq.config.move_speed })
 end
 
--- Step 3: to the recorded mouth; the last mouth_slow_radius at mouth_slow_speed.
+-- Step 3: to the recorded mouth; the last mouth_slow_radius at mouth_slow_speed. Both legs are
+-- checked together before the first moves (check_only), so that the step is refused whole.
 function steps.to_mouth(seq)
   local m, cfg = seq.mouth, seq.config
   local tip = arm.tip("spoon").xyz
   local d = vec.dist(tip, m.xyz)
   if d > cfg.mouth_slow_radius + 0.005 then
     local entry = vec.add(m.xyz, vec.scale(vec.sub(tip, m.xyz), cfg.mouth_slow_radius / d))
+    local can, why_not = arm.move_to{ tool = "spoon", xyz = m.xyz, rpy = m.rpy, via = { xyz = entry }, check_only = true }
+    if not can then return false, why_not end
     local ok, why = follow(seq, arm.move_to{ tool = "spoon", xyz = entry, rpy = m.rpy, speed = cfg.move_speed })
     if not ok then return false, why end
   end

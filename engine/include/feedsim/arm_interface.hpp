@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -14,12 +15,21 @@
 
 namespace feedsim {
 
+// One straight leg of a move: the tool's tip to T_world_tip at `speed` (m/s).
+struct MoveLeg {
+  Eigen::Isometry3d T_world_tip = Eigen::Isometry3d::Identity();
+  double speed = 0.10;
+};
+
 class ArmInterface {
  public:
   virtual ~ArmInterface() = default;
-  // Straight-line move of `tool`'s tip ("spoon" or "pusher") to T_world_tip at `speed` (m/s).
-  // Refused, before anything moves, when out of reach or the arm is busy.
-  virtual Status moveTo(const std::string& tool, const Eigen::Isometry3d& T_world_tip, double speed) = 0;
+  // Straight-line moves of `tool`'s tip ("spoon" or "pusher") through `legs`, one after another.
+  // Refused, before anything moves, when any leg is out of reach (controller.hpp, run()) or the
+  // arm is busy: the legs are checked whole.
+  virtual Status moveTo(const std::string& tool, const std::vector<MoveLeg>& legs) = 0;
+  // The same checks as moveTo, from where the arm is, and nothing moves or is queued.
+  virtual Status checkMove(const std::string& tool, const std::vector<MoveLeg>& legs) const = 0;
   // The scoop (approach, scoop, lift) and the regroup arc (approach, arc, lift): feeding_motions.hpp.
   virtual Status scoop(const ScoopPlan& plan) = 0;
   virtual Status regroup(const RegroupPlan& plan) = 0;
@@ -42,9 +52,13 @@ class ArmInterface {
 
 // The simulated arm: the interface on an ArmController.
 class SimArm : public ArmInterface {
+ private:
+  Result<std::vector<motion::Motion>> legMotions(const std::string& tool, const std::vector<MoveLeg>& legs) const;
+
  public:
   explicit SimArm(ArmController& controller) : c_(controller) {}
-  Status moveTo(const std::string& tool, const Eigen::Isometry3d& T_world_tip, double speed) override;
+  Status moveTo(const std::string& tool, const std::vector<MoveLeg>& legs) override;
+  Status checkMove(const std::string& tool, const std::vector<MoveLeg>& legs) const override;
   Status scoop(const ScoopPlan& plan) override;
   Status regroup(const RegroupPlan& plan) override;
   void pause() override { c_.pause(); }

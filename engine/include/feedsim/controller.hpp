@@ -63,10 +63,26 @@ class ArmController {
   Status setTool(const std::string& tool);
   const std::string& tool() const { return tool_; }
 
+  // Regions the tools must keep out of (the user's head): an ellipsoid with semi-axes
+  // `semi_axes` (m) along the axes of frame T_world_region. A planned motion is refused when a
+  // point along the tools (the utensils' tips, the origins of their links and of the holder)
+  // would go deeper into one somewhere along the path than at both of the motion's ends (depth:
+  // keepOutDepth; outside at both ends, when it would come in at all), as a swing of the pusher
+  // into the face would; the spoon may still end inside, at the mouth. None by default.
+  struct KeepOut {
+    std::string name;
+    Eigen::Isometry3d T_world_region = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d semi_axes = Eigen::Vector3d::Ones();
+  };
+  void setKeepOut(std::vector<KeepOut> regions) { keep_out_ = std::move(regions); }
+  // A point's scaled radius in region k: sqrt(sum (p_i / a_i)^2) in its frame (< 1 inside).
+  double keepOutDepth(const KeepOut& region, const Eigen::Vector3d& p_world) const;
+
   // Queues motions to run one after another. Refused, before anything moves, when the path of
   // any of them leaves the reachable workspace (IK followed along it), needs a configuration
-  // flip, passes through a singularity (smallest singular value < singular_stop) or the arm is
-  // busy; the message says which motion and why.
+  // flip, passes through a singularity (smallest singular value < singular_stop), takes a tool
+  // tip into a keep-out region (setKeepOut) or the arm is busy; the message says which motion
+  // and why.
   Status run(std::vector<motion::Motion> motions);
   // A point-to-point move of the tool's tip to T_world_goal (straight line, slerp), as `state`.
   Result<motion::Motion> planMove(const std::string& state, const Eigen::Isometry3d& T_world_goal, double speed) const;
@@ -170,6 +186,7 @@ class ArmController {
   Eigen::Isometry3d hold_pose_ = Eigen::Isometry3d::Identity();  // held when nothing runs
   std::optional<std::string> stop_reason_;
   std::string hold_ = "hold";
+  std::vector<KeepOut> keep_out_;
   mutable KinematicsData kin_;
   mutable KinematicsData probe_kin_;  // jointCommand's look one tick ahead
 };

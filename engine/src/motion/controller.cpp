@@ -124,10 +124,38 @@ Result<motion::Motion> ArmController::planMove(const std::string& state, const E
   return motion::makeMotion(state, tool, motion::linePath(plannedEndPose(), goal), speed, lim);
 }
 
+double ArmController::keepOutDepth(const KeepOut& region, const Eigen::Vector3d& p_world) const {
+  return (region.T_world_region.inverse() * p_world).cwiseQuotient(region.semi_axes).norm();
+}
+
 Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) const {
   const int link = tipLink(m.tool);
   if (link < 0) return Error{"motion '" + m.state + "': unknown tool '" + m.tool + "'"};
   const double U = m.path->length();
+  // Keep-out regions: points along the tools (the utensils' tips, the origins of their links and
+  // of the holder), each region's scaled radius (< 1 inside) recorded at every IK sample; after
+  // the loop, the path is refused where a point goes deeper than at both of its ends (or, already
+  // outside at both, comes in at all), as a swing into the face would.
+  struct KeptOut {
+    int link;
+    const char* what;
+    std::size_t region;
+    std::vector<double> depth;  // at the start, then at every sample
+  };
+  std::vector<KeptOut> kept;
+  const auto record_depths = [&] {
+    for (KeptOut& k : kept)
+      k.depth.push_back(keepOutDepth(keep_out_[k.region], T_world_root_ * kin_.T_root_link[static_cast<size_t>(k.link)].translation()));
+  };
+  if (!keep_out_.empty()) {
+    for (const char* name : {"spoon_tip", "pusher_tip", "spoon", "pusher", "tool_holder"}) {
+      const int l = model_.linkIndex(name);
+      if (l < 0) continue;
+      for (std::size_t r = 0; r < keep_out_.size(); ++r) kept.push_back({l, name, r, {}});
+    }
+    forwardKinematics(model_, q, kin_);
+    record_depths();
+  }
   // Follow the path with IK every few millimetres (or degrees), from where the arm will be.
   double span = 0.0;
   for (int k = 0; k < 8; ++k) {
@@ -167,12 +195,21 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
                    num((sol.value() - q).cwiseAbs().maxCoeff(), "%.2f") + " rad)"};
     q = sol.value();
     forwardKinematics(model_, q, kin_);
+    record_depths();
     const double smin = Eigen::JacobiSVD<Eigen::MatrixXd>(jacobian(model_, kin_, link)).singularValues().minCoeff();
     // Between singular_slow and singular_stop the arm slows down (and the path may bend a little
     // under the damping); at singular_stop it would stop: refuse such a path.
     if (smin < def_.limits.singular_stop)
       return Error{"motion '" + m.state + "' refused: it passes through a singularity at " + num(100.0 * frac, "%.0f") +
                    " % of its path (smallest singular value " + num(smin) + " < " + num(def_.limits.singular_stop) + ")"};
+  }
+  for (const KeptOut& k : kept) {
+    const double floor = std::min({1.0, k.depth.front(), k.depth.back()}) - 0.01;
+    for (std::size_t i = 1; i + 1 < k.depth.size(); ++i)
+      if (k.depth[i] < floor)
+        return Error{"motion '" + m.state + "' refused: at " + num(100.0 * static_cast<double>(i) / static_cast<double>(n), "%.0f") +
+                     " % of its path the arm's " + k.what + " would come into the " + keep_out_[k.region].name +
+                     " (deeper than at either end of the motion)"};
   }
   return {};
 }

@@ -94,7 +94,31 @@ Result<int> moveTo(lua_State* L) {
     if (!rpy) return rpy.error();
     goal.linear() = rotationFromRpy(rpy.value());
   }
-  return pushStatus(L, armOf(L).moveTo(tool.value(), goal, speed.value()));
+  std::vector<MoveLeg> legs;
+  // via = {xyz = {x, y, z}, speed = m/s?}: a first leg to that point, its orientation already
+  // the goal's; the two legs are checked together, before anything moves.
+  const int vt = rawField(L, 1, "via");
+  if (vt != LUA_TNIL) {
+    const std::string bad = std::string(fn) + ": field 'via' must be {xyz = {x, y, z}, speed = m/s (optional)}";
+    if (vt != LUA_TTABLE) return Error{bad};
+    const int vi = lua_gettop(L);  // the via table
+    const int xt = rawField(L, vi, "xyz");
+    const std::optional<Eigen::Vector3d> via_xyz = toVec3(L, -1);
+    lua_pop(L, 1);
+    const int st = rawField(L, vi, "speed");
+    const double via_speed = st == LUA_TNIL ? speed.value() : lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    if (xt == LUA_TNIL || !via_xyz || (st != LUA_TNIL && st != LUA_TNUMBER) || !std::isfinite(via_speed)) return Error{bad};
+    Eigen::Isometry3d via = goal;
+    via.translation() = *via_xyz;
+    legs.push_back({via, via_speed});
+  }
+  lua_pop(L, 1);
+  legs.push_back({goal, speed.value()});
+  auto check_only = flag(L, fn, "check_only");
+  if (!check_only) return check_only.error();
+  if (check_only.value()) return pushStatus(L, armOf(L).checkMove(tool.value(), legs));
+  return pushStatus(L, armOf(L).moveTo(tool.value(), legs));
 }
 
 Result<int> scoop(lua_State* L) {

@@ -3,7 +3,9 @@
 // trace (trace_recorder.hpp) and the safety monitor (safety_monitor.hpp); tick() is their order.
 #include "feedsim/session.hpp"
 
+#include <algorithm>
 #include <array>
+#include <optional>
 
 #include "feedsim/arm_interface.hpp"
 #include "feedsim/meal_recorder.hpp"
@@ -15,6 +17,30 @@
 namespace feedsim {
 
 constexpr std::size_t kKeyCount = std::size(kAllKeys);
+
+namespace {
+
+// The user's head as a region the tools keep out of (ArmController::setKeepOut): the smallest
+// ellipsoid with the proportions of the box of the head mesh's vertices (head frame) that holds
+// every vertex, widened by kHeadMargin; none without a head mesh.
+std::optional<ArmController::KeepOut> headKeepOut(const SceneModel& scene) {
+  constexpr double kHeadMargin = 0.01;  // m
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+  for (const geom::TriMesh& region : scene.head_regions)
+    for (const Eigen::Vector3d& v : region.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  if (!(lo.array() < hi.array()).all()) return std::nullopt;
+  ArmController::KeepOut head;
+  head.name = "user's head";
+  const Eigen::Vector3d centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+  double scale = 0.0;
+  for (const geom::TriMesh& region : scene.head_regions)
+    for (const Eigen::Vector3d& v : region.vertices) scale = std::max(scale, (v - centre).cwiseQuotient(half).norm());
+  head.T_world_region = scene.def.head.pose.transform() * Eigen::Translation3d(centre);
+  head.semi_axes = scale * half + Eigen::Vector3d::Constant(kHeadMargin);
+  return head;
+}
+
+}  // namespace
 
 StepCounts countSteps(const std::vector<SessionEvent>& events) {
   StepCounts n;
@@ -138,6 +164,7 @@ Result<std::unique_ptr<Session>> Session::create(const SceneModel& scene, const 
   s.bodies = bodies.value();
   s.controller = std::make_unique<ArmController>(*s.world, s.bodies.robot, s.scene.arm, s.scene.def.arm.mount.transform(),
                                                  controllerDef(s.scene.def));
+  if (auto head = headKeepOut(s.scene)) s.controller->setKeepOut({*head});
   s.arm = std::make_unique<SimArm>(*s.controller);
   MealRecorderDef meal;
   for (const Link& l : s.scene.arm.links) meal.robot_links.insert(l.name);
