@@ -84,6 +84,8 @@ class ArmController {
   // tip into a keep-out region (setKeepOut) or the arm is busy; the message says which motion
   // and why.
   Status run(std::vector<motion::Motion> motions);
+  // The limits motions are planned with: def().limits' tip speeds (m/s, rad/s) and accelerations.
+  motion::MotionLimits motionLimits() const;
   // A point-to-point move of the tool's tip to T_world_goal (straight line, slerp), as `state`.
   Result<motion::Motion> planMove(const std::string& state, const Eigen::Isometry3d& T_world_goal, double speed) const;
   // Planned start pose of the next motion: where the queue ends, or the current tip pose.

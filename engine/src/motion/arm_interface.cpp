@@ -9,8 +9,7 @@ Result<std::vector<motion::Motion>> SimArm::legMotions(const std::string& tool, 
   if (legs.empty()) return Error{"move: no leg"};
   const Result<Eigen::Isometry3d> now = c_.toolTipPose(tool);
   if (!now) return now.error();
-  const ControlLimits& l = c_.def().limits;
-  const motion::MotionLimits lim{l.linear_speed, l.angular_speed, l.linear_accel, l.angular_accel};
+  const motion::MotionLimits lim = c_.motionLimits();
   std::vector<motion::Motion> motions;
   Eigen::Isometry3d from = now.value();
   for (const MoveLeg& leg : legs) {

@@ -118,10 +118,13 @@ Eigen::Isometry3d ArmController::plannedEndPose() const {
 
 Result<motion::Motion> ArmController::planMove(const std::string& state, const Eigen::Isometry3d& goal, double speed) const {
   if (!(speed > 0.0)) return Error{"move '" + state + "': speed must be > 0 (got " + num(speed) + ")"};
-  motion::MotionLimits lim{def_.limits.linear_speed, def_.limits.angular_speed, def_.limits.linear_accel,
-                           def_.limits.angular_accel};
   const std::string tool = queue_.empty() ? tool_ : queue_.back().tool;
-  return motion::makeMotion(state, tool, motion::linePath(plannedEndPose(), goal), speed, lim);
+  return motion::makeMotion(state, tool, motion::linePath(plannedEndPose(), goal), speed, motionLimits());
+}
+
+motion::MotionLimits ArmController::motionLimits() const {
+  const ControlLimits& l = def_.limits;
+  return {l.linear_speed, l.angular_speed, l.linear_accel, l.angular_accel};
 }
 
 double ArmController::keepOutDepth(const KeepOut& region, const Eigen::Vector3d& p_world) const {

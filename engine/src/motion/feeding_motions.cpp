@@ -24,11 +24,6 @@ bool near(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.translation() - b.translation()).norm() < 0.002 && angle < 2.0 * M_PI / 180.0;
 }
 
-motion::MotionLimits limitsOf(const ArmController& arm) {
-  const ControlLimits& l = arm.def().limits;
-  return {l.linear_speed, l.angular_speed, l.linear_accel, l.angular_accel};
-}
-
 }  // namespace
 
 Eigen::Isometry3d scoopFrame(const ScoopPlan& plan) {
@@ -53,7 +48,7 @@ Eigen::Vector3d defaultScoopHeading(const Eigen::Vector3d& at, const Eigen::Vect
 Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const ScoopPlan& plan) {
   if (Status s = motion::validate(plan.scoop, "scoop"); !s.ok()) return s.error();
   if (!plan.at.allFinite()) return Error{"scoop.at must be finite"};
-  const motion::MotionLimits lim = limitsOf(arm);
+  const motion::MotionLimits lim = arm.motionLimits();
   auto path = std::shared_ptr<const motion::Path>(
       motion::curvePath(motion::scoopCurve(plan.scoop), scoopFrame(plan), Eigen::Matrix3d::Identity()));
   const Eigen::Isometry3d start = path->at(0.0).T, end = path->at(path->length()).T;
@@ -97,7 +92,7 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
     return Error{"regroup.sweep_to must be < regroup.sweep_from (m)"};
   if (!std::isfinite(plan.sweep_lead)) return Error{"regroup.sweep_lead must be finite (m)"};
   if (!(std::abs(plan.blade_angle) < M_PI / 3.0)) return Error{"regroup.blade_angle must be in (-60, 60) deg"};
-  const motion::MotionLimits lim = limitsOf(arm);
+  const motion::MotionLimits lim = arm.motionLimits();
   auto arc = std::shared_ptr<const motion::Path>(
       motion::arcPath(plan.centre, plan.regroup.radius, plan.phi0, plan.regroup.direction, plan.blade_angle));
   const Eigen::Isometry3d start = arc->at(0.0).T, end = arc->at(arc->length()).T;
