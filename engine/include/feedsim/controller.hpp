@@ -67,16 +67,18 @@ class ArmController {
   // `semi_axes` (m) along the axes of frame T_world_region. A planned motion is refused when a
   // point along the tools (the utensils' tips, the origins of their links and of the holder)
   // would go deeper into one somewhere along the path than at both of the motion's ends (depth:
-  // keepOutDepth; outside at both ends, when it would come in at all), as a swing of the pusher
+  // KeepOut::depth; outside at both ends, when it would come in at all), as a swing of the pusher
   // into the face would; the spoon may still end inside, at the mouth. None by default.
   struct KeepOut {
     std::string name;
     Eigen::Isometry3d T_world_region = Eigen::Isometry3d::Identity();
     Eigen::Vector3d semi_axes = Eigen::Vector3d::Ones();
+    // A world point's scaled radius: sqrt(sum (p_i / a_i)^2) in the region's frame (< 1 inside).
+    double depth(const Eigen::Vector3d& p_world) const {
+      return (T_world_region.inverse() * p_world).cwiseQuotient(semi_axes).norm();
+    }
   };
   void setKeepOut(std::vector<KeepOut> regions) { keep_out_ = std::move(regions); }
-  // A point's scaled radius in region k: sqrt(sum (p_i / a_i)^2) in its frame (< 1 inside).
-  double keepOutDepth(const KeepOut& region, const Eigen::Vector3d& p_world) const;
 
   // Queues motions to run one after another. Refused, before anything moves, when the path of
   // any of them leaves the reachable workspace (IK followed along it), needs a configuration

@@ -127,10 +127,6 @@ motion::MotionLimits ArmController::motionLimits() const {
   return {l.linear_speed, l.angular_speed, l.linear_accel, l.angular_accel};
 }
 
-double ArmController::keepOutDepth(const KeepOut& region, const Eigen::Vector3d& p_world) const {
-  return (region.T_world_region.inverse() * p_world).cwiseQuotient(region.semi_axes).norm();
-}
-
 Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) const {
   const int link = tipLink(m.tool);
   if (link < 0) return Error{"motion '" + m.state + "': unknown tool '" + m.tool + "'"};
@@ -148,7 +144,7 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
   std::vector<KeptOut> kept;
   const auto record_depths = [&] {
     for (KeptOut& k : kept)
-      k.depth.push_back(keepOutDepth(keep_out_[k.region], T_world_root_ * kin_.T_root_link[static_cast<size_t>(k.link)].translation()));
+      k.depth.push_back(keep_out_[k.region].depth(T_world_root_ * kin_.T_root_link[static_cast<size_t>(k.link)].translation()));
   };
   if (!keep_out_.empty()) {
     for (const char* name : {"spoon_tip", "pusher_tip", "spoon", "pusher", "tool_holder"}) {
