@@ -3,6 +3,9 @@
 // and broken meshes. Each is an error naming the file and line, never a crash.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
+#include "feedsim/mesh_io.hpp"
 #include "feedsim/urdf.hpp"
 #include "test_util.hpp"
 
@@ -187,6 +190,23 @@ TEST(UrdfLimits, APlyHeaderWithoutItsEndIsRefusedBeforeAssimp) {
             std::string::npos);
   test::writeFile(dir + "/no.ply", "solid x\n");
   EXPECT_NE(errorOf(meshLink("no.ply"), dir).find("no.ply: not a PLY file"), std::string::npos);
+}
+
+// A file assimp's reader does not return from, where no check of ours looks first: a PLY header
+// without its end behind an extension assimp does not know (it reads the file as PLY from its
+// first bytes). The import runs in a worker process, stopped at its deadline (5 s for a small file).
+TEST(UrdfLimits, AMeshFileAssimpDoesNotReturnFromIsStoppedAtItsDeadline) {
+  const std::string dir = test::tempDir();
+  test::writeFile(dir + "/cut.dat", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_e\n0 0 0\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(errorOf(meshLink("cut.dat"), dir),
+            "r.urdf:2: <link name=\"a\">: mesh 'cut.dat': " + dir + "/cut.dat: mesh import: did not finish within 5.0 s (stopped)");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
+  // and the next file imports as before (a new worker)
+  test::writeFile(dir + "/ok.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  auto m = loadMeshFile(dir + "/ok.obj");
+  ASSERT_TRUE(m) << m.error().message;
+  EXPECT_EQ(m.value().triangles.size(), 1u);
 }
 
 TEST(UrdfLimits, NonFiniteMeshVerticesAndHugeScaledMeshesAreRefused) {

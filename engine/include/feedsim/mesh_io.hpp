@@ -34,7 +34,9 @@ Result<ResolvedUri> resolveMeshUri(const std::string& uri, const std::string& ba
 
 // Loads every sub-mesh of a mesh file into one TriMesh with node transforms applied (file units,
 // normally metres; COLLADA up-axis is ignored so Z-up files stay as authored, as in ROS).
-// Errors name the file: "x.dae: unsupported or unreadable mesh: <assimp's reason>".
+// Errors name the file: "x.dae: unsupported or unreadable mesh: <assimp's reason>". assimp runs
+// in a worker process (forked at the first import, kept for the later ones) under a deadline of
+// 5 s + 20 s per MiB: "x.dae: mesh import: did not finish within 5.0 s (stopped)".
 Result<geom::TriMesh> loadMeshFile(const std::string& path);
 
 // Loads a mesh file keeping each sub-mesh separate, named after its node or mesh (regions,

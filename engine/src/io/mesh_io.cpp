@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <cstdlib>
 #include <fstream>
 #include <filesystem>
@@ -16,6 +18,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/config.h>
+
+#include "io/child_call.hpp"
 
 namespace fs = std::filesystem;
 
@@ -205,15 +209,60 @@ void keepReadBuffersInTheHeap() {
   });
 }
 
-Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) {
-  if (!isFile(path)) return fail(path, "mesh file not found");
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".off")
-    if (Status s = checkOffIndices(path); !s.ok()) return s.error();
-  if (ext == ".ply")
-    if (Status s = checkPlyHeader(path); !s.ok()) return s.error();
-  keepReadBuffersInTheHeap();
+// The meshes as the bytes of the importing child's result: per mesh its name, its vertices
+// (x, y, z doubles) and its triangles (3 ints), each list after its count; the native layout,
+// as both ends are the same executable.
+template <typename T>
+void put(std::string& out, const T* v, size_t n) {
+  out.append(reinterpret_cast<const char*>(v), n * sizeof(T));
+}
+
+std::string encode(const std::vector<geom::TriMesh>& meshes) {
+  std::string out;
+  const uint64_t count = meshes.size();
+  put(out, &count, 1);
+  for (const auto& m : meshes) {
+    const uint64_t sizes[3] = {m.name.size(), m.vertices.size(), m.triangles.size()};
+    put(out, sizes, 3);
+    put(out, m.name.data(), m.name.size());
+    for (const auto& v : m.vertices) put(out, v.data(), 3);
+    for (const auto& t : m.triangles) put(out, t.data(), 3);
+  }
+  return out;
+}
+
+// encode's inverse; an Error naming `path` when the bytes are not a whole result.
+Result<std::vector<geom::TriMesh>> decode(const std::string& bytes, const std::string& path) {
+  size_t at = 0;
+  auto take = [&](void* dst, size_t n) {
+    if (n > bytes.size() - at) return false;
+    std::memcpy(dst, bytes.data() + at, n);
+    at += n;
+    return true;
+  };
+  const Error broken = fail(path, "the mesh importer's result is incomplete");
+  uint64_t count = 0;
+  if (!take(&count, sizeof count) || count > bytes.size()) return broken;
+  std::vector<geom::TriMesh> out(count);
+  for (auto& m : out) {
+    uint64_t sizes[3];
+    if (!take(sizes, sizeof sizes) || sizes[0] > bytes.size() || sizes[1] > bytes.size() || sizes[2] > bytes.size())
+      return broken;
+    m.name.resize(sizes[0]);
+    m.vertices.resize(sizes[1]);
+    m.triangles.resize(sizes[2]);
+    if (!take(m.name.data(), sizes[0])) return broken;
+    for (auto& v : m.vertices)
+      if (!take(v.data(), 3 * sizeof(double))) return broken;
+    for (auto& t : m.triangles)
+      if (!take(t.data(), 3 * sizeof(int))) return broken;
+  }
+  if (at != bytes.size()) return broken;
+  return out;
+}
+
+// assimp's reading, checking and post-processing of one file, in this process.
+Result<std::vector<geom::TriMesh>> import(const std::string& path, bool separate) {
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -233,8 +282,43 @@ Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) 
     return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
   std::vector<geom::TriMesh> out;
   collect(scene, scene->mRootNode, aiMatrix4x4(), separate, out);
+  return out;
+}
+
+// How long an import may take (s, wall clock): 5 s and 20 s per MiB of the file, rounded down to
+// 0.1 s. Kinova's
+// COLLADA meshes (≤ 3 MiB) import in under 0.5 s; assimp's readers do not return from some
+// malformed files (timeouts open upstream for its OBJ, COLLADA and OFF readers), whatever
+// checks come first.
+double importDeadline(const std::string& path) {
+  std::error_code ec;
+  const auto bytes = fs::file_size(path, ec);
+  return std::floor(10.0 * (5.0 + 20.0 * (ec ? 0.0 : static_cast<double>(bytes) / (1 << 20)))) / 10.0;
+}
+
+Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) {
+  if (!isFile(path)) return fail(path, "mesh file not found");
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".off")
+    if (Status s = checkOffIndices(path); !s.ok()) return s.error();
+  if (ext == ".ply")
+    if (Status s = checkPlyHeader(path); !s.ok()) return s.error();
+  // Imported in a worker process under a deadline: a file assimp hangs or crashes on is an Error.
+  // The worker is forked on the first import and serves the process's later ones (its pages,
+  // e.g. assimp's 16 MB OBJ read buffer, stay faulted in; keepReadBuffersInTheHeap).
+  keepReadBuffersInTheHeap();  // before the fork: the worker has it too
+  static io::ChildWorker* const importer = new io::ChildWorker([](const std::string& request) -> Result<std::string> {
+    auto r = import(request.substr(1), request[0] == 'S');
+    if (!r) return r.error();
+    return encode(r.value());
+  });  // never freed: the worker ends when this process does (its socket closes)
+  auto bytes = importer->call((separate ? "S" : "W") + fs::absolute(path).string(), importDeadline(path), path + ": mesh import");
+  if (!bytes) return bytes.error();
+  auto out = decode(bytes.value(), path);
+  if (!out) return out.error();
   size_t tris = 0;
-  for (const auto& m : out) tris += m.triangles.size();
+  for (const auto& m : out.value()) tris += m.triangles.size();
   if (tris == 0) return fail(path, "mesh has no triangles");
   return out;
 }
