@@ -49,8 +49,9 @@ TEST(BenchKit, TheFloorReplaysATimedRunBitForBitPhaseByPhase) {
   auto run = runTimed(FEEDSIM_SOURCE_DIR "/bench/scenarios/bite.lua", o);
   ASSERT_TRUE(run->result.errors.empty()) << run->result.errors.front();
   EXPECT_EQ(run->result.meal.food.initial, 100);
-  EXPECT_EQ(run->log.steps(), 2500);
-  EXPECT_EQ(run->phases.get("idle").steps, 1000);  // the bite's first second
+  const long per_s = std::lround(1.0 / ControllerDef{}.physics_dt);  // physics steps a simulated second
+  EXPECT_EQ(run->log.steps(), 5 * per_s / 2);
+  EXPECT_EQ(run->phases.get("idle").steps, per_s);  // the bite's first second
   EXPECT_GT(run->phases.get("to_plate").steps, 0);
   EXPECT_EQ(run->phases.total().steps, run->log.steps());
   EXPECT_GT(run->tick_wall_s, 0.0);
@@ -81,7 +82,7 @@ TEST(BenchCommand, QuickWritesEveryFigure) {
   for (const char* k : {"meal_rtf", "floor_rtf", "overhead_ratio", "scaling_exponent", "load_ms", "contacts_idle_us",
                         "contacts_scoop_us", "physics_step_s", "meal_rtf_cpu", "overhead_ratio_cpu"})
     EXPECT_TRUE(std::regex_match(value(text, k), number)) << k << ": " << value(text, k);
-  EXPECT_EQ(value(text, "physics_step_s"), "0.001,");
+  EXPECT_EQ(value(text, "physics_step_s"), "0.0025,");
   EXPECT_EQ(value(text, "step_us"), "{");
   for (const char* n : {"0", "100", "300"})
     EXPECT_TRUE(std::regex_search(text, std::regex("\"step_us\": \\{[^}]*\"" + std::string(n) + "\": -?[0-9]"))) << n;

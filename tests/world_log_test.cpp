@@ -118,7 +118,7 @@ TEST(WorldLog, ASessionRecordsItsWorldToTheEnd) {
   EXPECT_NEAR(r.sim_time, 0.2, 1e-9);
   EXPECT_GT(r.setup_time, 0.0);
   EXPECT_LT(r.setup_time, r.wall_time);
-  EXPECT_EQ(log.steps(), 200);
+  EXPECT_EQ(log.steps(), 20 * std::lround(ControllerDef{}.control_dt / ControllerDef{}.physics_dt));
   EXPECT_FALSE(log.endDigest().empty());
   FoodDef food;
   food.volume_ml = 5;

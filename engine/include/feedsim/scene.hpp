@@ -103,8 +103,8 @@ struct SafetyDef {
 // The physics simulation of the scene (docs/performance.md §2).
 struct PhysicsSceneDef {
   // s: one physics step; the 10 ms control tick must be a whole number of steps. Forces are
-  // sensor-style (contacts.hpp), so they do not depend on it.
-  double step_s = 0.001;
+  // sensor-style (contacts.hpp), so they do not depend on it. 2.5 ms: docs/performance.md §2.
+  double step_s = 0.0025;
 };
 constexpr double kControlTick = 0.01;  // s: the controller's tick (100 Hz, as Kinova's Cartesian velocity interface)
 

@@ -438,11 +438,14 @@ void ArmController::tick() {
       force_limit = "force limit: " + num(f.norm(), "%.0f") + " N on the tool > " + num(L.contact_force_n, "%.0f") + " N";
     }
   }
-  // Speed, then acceleration limits on the commanded tip twist.
+  // Speed, then acceleration limits on the commanded tip twist; the accelerations at 98 % of the
+  // limits, as the arm's joints follow a change of their velocity targets with a little
+  // overshoot (a command at the full 0.64 m/s² was executed at 0.643 m/s² with 2.5 ms steps).
+  constexpr double kCommandedAccelShare = 0.98;
   cmd.v = clampNorm(cmd.v, L.linear_speed);
   cmd.w = clampNorm(cmd.w, L.angular_speed);
-  cmd.v = last_cmd_.v + clampNorm(cmd.v - last_cmd_.v, L.linear_accel * dt);
-  cmd.w = last_cmd_.w + clampNorm(cmd.w - last_cmd_.w, L.angular_accel * dt);
+  cmd.v = last_cmd_.v + clampNorm(cmd.v - last_cmd_.v, kCommandedAccelShare * L.linear_accel * dt);
+  cmd.w = last_cmd_.w + clampNorm(cmd.w - last_cmd_.w, kCommandedAccelShare * L.angular_accel * dt);
 
   double scale = 1.0;
   std::string reason;
