@@ -1,6 +1,7 @@
 // io::ChildWorker: replies, errors, a deadline, a child that dies, and the worker after each.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -19,6 +20,7 @@ io::ChildWorker::Serve serve() {
       for (;;) ::pause();
     if (r == "die") ::raise(SIGKILL);
     if (r == "pid") return std::to_string(::getpid());
+    if (r.rfind("fd ", 0) == 0) return ::fcntl(std::stoi(r.substr(3)), F_GETFD) < 0 ? std::string("closed") : std::string("open");
     return "echo " + r;
   };
 }
@@ -68,6 +70,16 @@ TEST(ChildWorker, AChildThatDiesIsAnErrorNamingTheSignal) {
   r = w.call("c", 5, "t");
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r.value(), "echo c");
+}
+
+TEST(ChildWorker, TheChildKeepsNoneOfTheParentsOtherFiles) {
+  int p[2];
+  ASSERT_EQ(::pipe(p), 0);  // e.g. an output file or another worker's socket
+  io::ChildWorker w(serve());
+  EXPECT_EQ(w.call("fd " + std::to_string(p[1]), 5, "t").value(), "closed");
+  EXPECT_EQ(w.call("fd 2", 5, "t").value(), "open") << "the standard streams stay";
+  ::close(p[0]);
+  ::close(p[1]);
 }
 
 TEST(ChildWorker, CallsFromThreadsAreServedOneAtATime) {

@@ -90,8 +90,14 @@ Status ChildWorker::start(const std::string& what) {
     return Error{what + ": cannot start a child process: " + why};
   }
   if (pid == 0) {
+    // The child keeps its socket and the standard streams only: no other worker's socket, output
+    // file or pipe of the parent's stays open for as long as it runs.
     ::close(fds[0]);
-    serveLoop(fds[1], serve_);  // no exit handlers run in the child: the parent's state is not its to tear down
+    const int fd = fds[1] == 3 ? 3 : ::dup2(fds[1], 3);
+    if (fd != 3) _exit(4);
+    if (fds[1] != 3) ::close(fds[1]);
+    ::close_range(4, ~0U, 0);
+    serveLoop(fd, serve_);  // no exit handlers run in the child: the parent's state is not its to tear down
   }
   ::close(fds[1]);
   pid_ = pid;
