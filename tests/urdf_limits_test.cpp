@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 
 #include "feedsim/mesh_io.hpp"
 #include "feedsim/urdf.hpp"
@@ -207,6 +208,13 @@ TEST(UrdfLimits, AMeshFileAssimpDoesNotReturnFromIsStoppedAtItsDeadline) {
   auto m = loadMeshFile(dir + "/ok.obj");
   ASSERT_TRUE(m) << m.error().message;
   EXPECT_EQ(m.value().triangles.size(), 1u);
+  // the worker's errors name the file as it was given, relative or not
+  test::writeFile(dir + "/nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
+  const std::string rel = std::filesystem::relative(dir + "/nan.obj").string();
+  ASSERT_NE(rel.front(), '/');
+  auto bad = loadMeshFile(rel);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, rel + ": vertex 2 is not finite");
 }
 
 TEST(UrdfLimits, NonFiniteMeshVerticesAndHugeScaledMeshesAreRefused) {

@@ -261,15 +261,16 @@ Result<std::vector<geom::TriMesh>> decode(const std::string& bytes, const std::s
   return out;
 }
 
-// assimp's reading, checking and post-processing of one file, in this process.
-Result<std::vector<geom::TriMesh>> import(const std::string& path, bool separate) {
+// assimp's reading, checking and post-processing of the file at `file`, in this process;
+// errors name it as `path`.
+Result<std::vector<geom::TriMesh>> import(const std::string& file, const std::string& path, bool separate) {
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_SortByPType | aiProcess_FindDegenerates;
   // Read bare, checked, then post-processed: assimp's steps trust the indices they are given.
-  const aiScene* scene = importer.ReadFile(path, 0);
+  const aiScene* scene = importer.ReadFile(file, 0);
   if (!scene || !scene->mRootNode)
     return fail(path, std::string("unsupported or unreadable mesh: ") + importer.GetErrorString());
   if (Status s = checkRaw(*scene, path); !s.ok()) return s.error();
@@ -286,10 +287,9 @@ Result<std::vector<geom::TriMesh>> import(const std::string& path, bool separate
 }
 
 // How long an import may take (s, wall clock): 5 s and 20 s per MiB of the file, rounded down to
-// 0.1 s. Kinova's
-// COLLADA meshes (≤ 3 MiB) import in under 0.5 s; assimp's readers do not return from some
-// malformed files (timeouts open upstream for its OBJ, COLLADA and OFF readers), whatever
-// checks come first.
+// 0.1 s. Kinova's COLLADA meshes (≤ 3 MiB) import in under 0.5 s; assimp's readers do not return
+// from some malformed files (timeouts open upstream for its OBJ, COLLADA and OFF readers),
+// whatever checks come first.
 double importDeadline(const std::string& path) {
   std::error_code ec;
   const auto bytes = fs::file_size(path, ec);
@@ -308,12 +308,17 @@ Result<std::vector<geom::TriMesh>> load(const std::string& path, bool separate) 
   // The worker is forked on the first import and serves the process's later ones (its pages,
   // e.g. assimp's 16 MB OBJ read buffer, stay faulted in; keepReadBuffersInTheHeap).
   keepReadBuffersInTheHeap();  // before the fork: the worker has it too
+  // A request: 'S' (regions kept separate) or 'W' (whole), the file's absolute path, '\0', the
+  // path as given (for the messages).
   static io::ChildWorker* const importer = new io::ChildWorker([](const std::string& request) -> Result<std::string> {
-    auto r = import(request.substr(1), request[0] == 'S');
+    const size_t nul = request.find('\0');
+    if (request.size() < 2 || nul == std::string::npos) return Error{"mesh import: a malformed request"};
+    auto r = import(request.substr(1, nul - 1), request.substr(nul + 1), request[0] == 'S');
     if (!r) return r.error();
     return encode(r.value());
   });  // never freed: the worker ends when this process does (its socket closes)
-  auto bytes = importer->call((separate ? "S" : "W") + fs::absolute(path).string(), importDeadline(path), path + ": mesh import");
+  const std::string request = (separate ? "S" : "W") + fs::absolute(path).string() + '\0' + path;
+  auto bytes = importer->call(request, importDeadline(path), path + ": mesh import");
   if (!bytes) return bytes.error();
   auto out = decode(bytes.value(), path);
   if (!out) return out.error();
