@@ -632,18 +632,18 @@ TEST(Motion, TheForceLimitBoundsAJogIntoTheTable) {
     return out;
   };
   const Jog off = jog(0.0);
+  double low_peak = 0.0;  // the peak under the lower limit, below the motors' saturation at any step
   for (double limit : {40.0, 15.0}) {
     const Jog on = jog(limit);
+    low_peak = on.peak;
     EXPECT_LT(on.peak, limit) << "the jog's push stays within the limit of " << limit << " N";
     EXPECT_GT(on.peak, 0.2 * limit) << "and it does press: the table holds the jog back";
     EXPECT_TRUE(on.said) << "lastLimit() names the force limit";
     EXPECT_GT(on.lowest, -0.002) << "on the table, not through it (m below its top)";
     EXPECT_LT(on.after, 2.0) << "released, the arm no longer presses (N)";
-    if (limit < off.peak) {
-      EXPECT_GT(off.peak, 1.3 * on.peak) << "without the limit the jog pushes at the motors' saturation (N)";
-    }
     std::printf("jog onto the table: off peak %.1f N; limit %.0f N: peak %.1f N\n", off.peak, limit, on.peak);
   }
+  EXPECT_GT(off.peak, 1.3 * low_peak) << "without the limit the jog pushes at the motors' saturation (N)";
 }
 
 // A jog held back (here by the table) leaves its reference max_tracking_error ahead of the tip:

@@ -105,18 +105,18 @@ Status ChildWorker::start(const std::string& what) {
   return {};
 }
 
-void ChildWorker::kill() {
-  ::kill(pid_, SIGKILL);
-  lost("");
-}
-
-Error ChildWorker::lost(const std::string& what) {
+int ChildWorker::reap() {
   int status = 0;
   while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
   ::close(fd_);
   pid_ = -1;
   fd_ = -1;
+  return status;
+}
+
+Error ChildWorker::lost(const std::string& what) {
+  const int status = reap();
   if (WIFSIGNALED(status))
     return Error{what + ": ended by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"};
   return Error{what + ": ended with exit code " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
@@ -138,7 +138,8 @@ Result<std::string> ChildWorker::call(const std::string& request, double deadlin
     if (sized && got.size() == want) break;
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count();
     if (left <= 0) {
-      kill();
+      ::kill(pid_, SIGKILL);
+      reap();
       char secs[32];
       std::snprintf(secs, sizeof secs, "%.1f", deadline_s);
       return Error{what + ": did not finish within " + secs + " s (stopped)"};

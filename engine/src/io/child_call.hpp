@@ -36,8 +36,8 @@ class ChildWorker {
 
  private:
   Status start(const std::string& what);
+  int reap();                           // waits for the child and closes its socket: its wait status
   Error lost(const std::string& what);  // the child gone: reaped, and why as an Error
-  void kill();
 
   Serve serve_;
   int pid_ = -1;  // the child's process id
