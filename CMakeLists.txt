@@ -8,6 +8,15 @@ option(FEEDSIM_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(FEEDSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FEEDSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(FEEDSIM_FUZZ "Build only the engine and the libFuzzer targets (clang; ASan + UBSan)" OFF)
+# Each library listed in feedsim_unity() is compiled as a few unity translation units (up to 8
+# sources each): about a minute less of a clean build on 2 cores; OFF checks that every source
+# compiles on its own (docs/testing.md).
+option(FEEDSIM_UNITY_BUILD "Compile the engine layers, the bench kit and the viewer core as unity builds" ON)
+function(feedsim_unity target)
+  if(FEEDSIM_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

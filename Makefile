@@ -51,7 +51,8 @@ asan: setup
 
 # libFuzzer targets (clang, ASan + UBSan) in build-fuzz/, each run for FUZZ_TIME seconds from its
 # seed corpus (tests/fuzz/corpus/TARGET/ and the project's own URDFs, scenes and scripts; new
-# inputs kept in build-fuzz/corpus/TARGET/); a crash
+# inputs kept in build-fuzz/corpus/TARGET/; built without unity batches, so CI also compiles every
+# engine source on its own); a crash
 # stops it and leaves build-fuzz/crash-TARGET-*: copy it into tests/fuzz/regressions/TARGET/,
 # where fuzz_regressions_test replays it (docs/reliability.md).
 FUZZ_TIME ?= 600
@@ -61,7 +62,7 @@ FUZZ_TARGETS ?= urdf scene keys lua
 # build-fuzz/smoke/TARGET/, emptied first), as on a fresh clone.
 fuzz:
 	@tools/setup.sh --fuzz
-	@test -f build-fuzz/CMakeCache.txt || cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DFEEDSIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@test -f build-fuzz/CMakeCache.txt || cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DFEEDSIM_FUZZ=ON -DFEEDSIM_UNITY_BUILD=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	@cmake --build build-fuzz -j $(JOBS)
 	@for t in $(FUZZ_TARGETS); do \
 	  out=build-fuzz/corpus/$$t; \

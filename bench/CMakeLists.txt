@@ -3,6 +3,7 @@
 # micro-benchmarks (feedsim-microbench) are built with FEEDSIM_BENCH.
 file(GLOB FEEDSIM_BENCHKIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kit/*.cpp)
 add_library(feedsim_benchkit STATIC ${FEEDSIM_BENCHKIT_SOURCES})
+feedsim_unity(feedsim_benchkit)
 target_include_directories(feedsim_benchkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(feedsim_benchkit PUBLIC feedsim_engine)
 

@@ -44,6 +44,7 @@ foreach(_line IN LISTS _layer_lines)
   set(_target feedsim_${_name})
   add_library(${_target} STATIC ${_sources})
   add_library(feedsim::${_name} ALIAS ${_target})
+  feedsim_unity(${_target})
   set_target_properties(${_target} PROPERTIES EXPORT_NAME ${_name})
   target_include_directories(${_target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

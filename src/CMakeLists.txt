@@ -4,6 +4,10 @@ add_library(feedsim_cli STATIC ${FEEDSIM_CLI_SOURCES})
 target_include_directories(feedsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(feedsim_cli PUBLIC feedsim_engine feedsim_benchkit PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(feedsim_cli PRIVATE FEEDSIM_VERSION="${PROJECT_VERSION}")
+# Unity batches of cli/ only: every command file has its own kSpec and helpers in an anonymous namespace.
+feedsim_unity(feedsim_cli)
+file(GLOB _command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+set_source_files_properties(${_command_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_subdirectory(viewer)
 # `feedsim view` comes from the viewer when it is built, else it says that it is not.
 if(FEEDSIM_HAVE_VIEWER)

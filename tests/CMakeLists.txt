@@ -8,6 +8,12 @@ include(GoogleTest)
 # test without one of them.
 set(FEEDSIM_TEST_LABELS unit scenario meal viewer install)
 
+# The tests' shared helpers (test_util.{hpp,cpp}), compiled once for every test executable.
+add_library(feedsim_test_util STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test_util.cpp)
+target_link_libraries(feedsim_test_util PUBLIC feedsim_engine GTest::gtest)
+target_include_directories(feedsim_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(feedsim_test_util PUBLIC FEEDSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin" FEEDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # feedsim_add_test(NAME LABEL TIER SOURCES... [INCLUDES dirs...] [LONG Suite.Case...]): one
 # GoogleTest executable, its tests registered individually with CTest under label TIER (the LONG
 # ones under `meal`); they run with the project root as working directory.
@@ -16,10 +22,9 @@ function(feedsim_add_test name)
   if(NOT T_LABEL IN_LIST FEEDSIM_TEST_LABELS)
     message(FATAL_ERROR "feedsim_add_test(${name}): LABEL must be one of ${FEEDSIM_TEST_LABELS} (got '${T_LABEL}')")
   endif()
-  add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_util.cpp)
-  target_link_libraries(${name} PRIVATE feedsim_engine GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${T_INCLUDES})
-  target_compile_definitions(${name} PRIVATE FEEDSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin" FEEDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE feedsim_test_util feedsim_engine GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${T_INCLUDES})
   if(T_LONG)
     list(JOIN T_LONG ":" long)
     gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${long}"

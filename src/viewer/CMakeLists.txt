@@ -3,6 +3,7 @@
 # part (GLFW, OpenGL 3.3, Dear ImGui, libpng) is built when FEEDSIM_VIEWER is on and they are found.
 file(GLOB FEEDSIM_VIEWER_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(feedsim_viewer_core STATIC ${FEEDSIM_VIEWER_CORE_SOURCES})
+feedsim_unity(feedsim_viewer_core)
 target_include_directories(feedsim_viewer_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(feedsim_viewer_core PUBLIC feedsim_engine)
 
