@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "feedsim/arm_interface.hpp"
 #include "feedsim/controller.hpp"
 #include "feedsim/feeding_motions.hpp"
 #include "feedsim/kinematics.hpp"
@@ -225,6 +226,56 @@ TEST(Motion, RegroupArcFollowsTheCircleAndLastsPiROverV) {
     EXPECT_LT(arc.front()->tip.linear().col(0).dot(arc.back()->tip.linear().col(0)), -0.99);
     expectWithinLimits(b.trace, b.arm.def().limits, left ? "regroup left" : "regroup right");
   }
+}
+
+// Gather's regrouping sequence is planned whole (issue 16 §1): the second arc is planned from the
+// configuration the first ends in, and when it cannot be followed the sequence is refused before
+// anything moves. Before, each arc was planned when the one before it had run, so an arc refused
+// after the first had run left the regroup neither done nor refused.
+TEST(Motion, RegroupArcsArePlannedWholeBeforeAnythingMoves) {
+  Bench b;
+  auto arcOn = [&](bool left, const Eigen::Vector3d& centre) {
+    RegroupPlan plan;
+    plan.regroup.radius = 0.07;
+    plan.centre = centre;
+    plan.phi0 = plateBottomAngle(plan.centre, b.mouth());
+    plan.regroup.direction = regroupDirection(plan.centre, b.mouth(), left);
+    return plan;
+  };
+  const Eigen::Vector3d centre = b.plate() + Eigen::Vector3d(0, 0, 0.002);
+  const RegroupPlan left = arcOn(true, centre), right = arcOn(false, centre);
+  // The pair: the first arc's motions, then the second's planned from where the first ends.
+  auto first = planRegroup(b.arm, left);
+  ASSERT_TRUE(first) << first.error().message;
+  auto first_end = b.arm.follow(first.value(), b.arm.jointPositions());
+  ASSERT_TRUE(first_end) << first_end.error().message;
+  auto second = planRegroup(b.arm, right, first_end.value());
+  ASSERT_TRUE(second) << second.error().message;
+  auto both = planRegroups(b.arm, {left, right});
+  ASSERT_TRUE(both) << both.error().message;
+  ASSERT_EQ(both.value().size(), first.value().size() + second.value().size());
+  // The second arc's approach starts where the first arc's lift ends.
+  const motion::Motion& lift = both.value()[first.value().size() - 1];
+  const motion::Motion& next = both.value()[first.value().size()];
+  EXPECT_EQ(lift.state, "lift");
+  EXPECT_LT((lift.path->at(lift.path->length()).T.translation() - next.path->at(0.0).T.translation()).norm(), 1e-4);
+  SimArm sim(b.arm);
+  ASSERT_TRUE(test::ok(sim.regroup({left, right})));
+  b.runToEnd();
+  ASSERT_FALSE(b.arm.stopReason()) << *b.arm.stopReason();
+  EXPECT_GT(b.rows("regroup").size(), 200u) << "both arcs ran";
+
+  // A second arc out of the arm's reach (its centre 1.5 m away): refused whole, naming the arc,
+  // and nothing is queued; the first alone still plans.
+  Bench c;
+  const RegroupPlan far = arcOn(false, centre + Eigen::Vector3d(1.5, 0, 0));
+  SimArm arm(c.arm);
+  const Status refused = arm.regroup({left, far});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("arc 2 of 2: "), std::string::npos) << refused.error().message;
+  EXPECT_FALSE(c.arm.busy()) << "nothing moves";
+  EXPECT_TRUE(planRegroups(c.arm, {left}).ok());
+  EXPECT_FALSE(planRegroups(c.arm, {}).ok());
 }
 
 // user.regroup_sweep_to: after the arc the pusher lifts, comes down behind the pile past the

@@ -20,7 +20,7 @@ class CountingArm final : public ArmInterface {
   Status moveTo(const std::string&, const std::vector<MoveLeg>&) override { return {}; }
   Status checkMove(const std::string&, const std::vector<MoveLeg>&) const override { return {}; }
   Status scoop(const ScoopPlan&) override { return {}; }
-  Status regroup(const RegroupPlan&) override { return {}; }
+  Status regroup(const std::vector<RegroupPlan>&) override { return {}; }
   void pause() override { ++pauses; }
   void resume() override {}
   void stop(const std::string&) override {}

@@ -3,11 +3,12 @@
 --   arm.move_to{tool = "spoon"|"pusher", xyz = {x, y, z}, rpy = {r, p, y}?, speed = m/s?}
 --   arm.scoop{at = {x, y, z}, heading_deg = deg, speed = m/s?, approach_speed = m/s?, approach_only = bool?}
 --                                                                     -- eq. 9, then a straight lift
---   arm.regroup{centre = {x, y, z}, radius = m, start_deg = deg, direction = "ccw"|"cw", speed = m/s?,
---               approach_speed = m/s?, approach_only = bool?, sweep_to = m?, sweep_from = m?}
+--   arm.regroup({centre = {x, y, z}, radius = m, start_deg = deg, direction = "ccw"|"cw", speed = m/s?,
+--               approach_speed = m/s?, approach_only = bool?, sweep_to = m?, sweep_from = m?}, ...)
 --                                    -- eqs. 10-11 (no approach when already at the start); with sweep_to, then the
 --                                    -- pile past the arc's end pushed in, the blade facing the centre, from
---                                    -- sweep_from (0.095) to sweep_to m from the centre
+--                                    -- sweep_from (0.095) to sweep_to m from the centre; several arcs (one table
+--                                    -- each) run one after another and are checked whole before the first moves
 --   arm.jog{v = {..}?, w = {..}?, frame = "tool"|"world"?}            -- zero twist: hold
 --   arm.pause(), arm.resume(), arm.stop(reason?)
 --   arm.busy(), arm.paused(), arm.state()                              -- "approach", "scoop", ..., "hold"

@@ -165,12 +165,13 @@ end
 local SWEEP_WALL_GAP = 0.01  -- m: the inward push starts this far inside the inner radius
 local MIN_REGROUP_RADIUS = 0.02  -- m: no regroup arc on a smaller radius
 
--- One regroup arc of pass `pass` (1 = along the inner edge) on the user's left or right half;
--- `sweep`: then the inward push (user.regroup_sweep_to).
+-- One regroup arc's fields (arm.regroup) for pass `pass` (1 = along the inner edge) on the user's
+-- left or right half; `sweep`: then the inward push (user.regroup_sweep_to). Nil and why when the
+-- pass's radius is too small.
 local function arc(seq, pass, left, approach_only, sweep)
   local cfg, plate = seq.config, seq.plate
   local radius = plate.radius - cfg.regroup_clearance - (pass - 1) * cfg.regroup_pass_step
-  if radius < MIN_REGROUP_RADIUS then return false, string.format("regroup radius %.3f m is too small", radius) end
+  if radius < MIN_REGROUP_RADIUS then return nil, string.format("regroup radius %.3f m is too small", radius) end
   local centre = { plate.centre[1], plate.centre[2], plate.floor_z + cfg.regroup_height }
   -- The arc lasts pi R / v (eq. 10) and turns the pusher by pi: on a small radius, slower than
   -- regroup_speed where the turning rate and acceleration limits need it (motions use the share
@@ -181,15 +182,17 @@ local function arc(seq, pass, left, approach_only, sweep)
   local v, av = share * cfg.linear_speed, share * cfg.linear_accel
   local t_min = math.max(math.pi / w + w / aw, math.pi * radius / v + v / av)
   local speed = math.min(cfg.regroup_speed, math.pi * radius / (1.01 * t_min))
-  return arm.regroup{ centre = centre, radius = radius, start_deg = host.bottom_angle(centre, seq.mouth.xyz),
-                      direction = host.regroup_direction(centre, seq.mouth.xyz, left), speed = speed,
-                      approach_speed = cfg.move_speed, approach_only = approach_only, blade_angle_deg = cfg.regroup_blade_angle_deg,
-                      sweep_to = sweep and cfg.regroup_sweep_to or nil, sweep_from = plate.radius - SWEEP_WALL_GAP }
+  return { centre = centre, radius = radius, start_deg = host.bottom_angle(centre, seq.mouth.xyz),
+           direction = host.regroup_direction(centre, seq.mouth.xyz, left), speed = speed,
+           approach_speed = cfg.move_speed, approach_only = approach_only, blade_angle_deg = cfg.regroup_blade_angle_deg,
+           sweep_to = sweep and cfg.regroup_sweep_to or nil, sweep_from = plate.radius - SWEEP_WALL_GAP }
 end
 
 -- Gather's second press: the pusher to the bottom of the plate, facing left (Section III.C, 1).
 function steps.to_bottom(seq)
-  return follow(seq, arc(seq, 1, true, true))
+  local first, why = arc(seq, 1, true, true)
+  if not first then return false, why end
+  return follow(seq, arm.regroup(first))
 end
 
 -- Gather's third press: the regrouping sequence (Section III.C): the arc along the inner edge
@@ -200,18 +203,21 @@ end
 function steps.regroup(seq)
   local cfg = seq.config
   local smallest = seq.plate.radius - cfg.regroup_clearance - (cfg.regroup_passes - 1) * cfg.regroup_pass_step
-  if smallest < MIN_REGROUP_RADIUS then  -- the whole plan is checked before anything moves
+  if smallest < MIN_REGROUP_RADIUS then  -- said before any arc is planned
     return false, string.format("%d regroup passes need an inner radius of at least %.3f m (the plate's is %.3f m): "
                                 .. "lower user.regroup_passes or user.regroup_pass_step", cfg.regroup_passes,
                                 seq.plate.radius - smallest + MIN_REGROUP_RADIUS, seq.plate.radius)
   end
-  for pass = 1, seq.config.regroup_passes do
+  -- Every arc is planned from where the one before it ends, before the first moves (arm.regroup).
+  local arcs = {}
+  for pass = 1, cfg.regroup_passes do
     for _, left in ipairs({ true, false }) do
-      local last = pass == seq.config.regroup_passes and not left
-      local ok, why = follow(seq, arc(seq, pass, left, false, last and seq.config.regroup_sweep_to >= 0))
-      if not ok then return false, why end
+      local last = pass == cfg.regroup_passes and not left
+      arcs[#arcs + 1] = assert(arc(seq, pass, left, false, last and cfg.regroup_sweep_to >= 0))
     end
   end
+  local ok, why = follow(seq, arm.regroup(table.unpack(arcs)))
+  if not ok then return false, why end
   -- The inward push left the food at the centre: the scoop pattern starts again there.
   if seq.config.regroup_sweep_to >= 0 then seq.cycle_target = 0 end
   return true

@@ -30,9 +30,10 @@ class ArmInterface {
   virtual Status moveTo(const std::string& tool, const std::vector<MoveLeg>& legs) = 0;
   // The same checks as moveTo, from where the arm is, and nothing moves or is queued.
   virtual Status checkMove(const std::string& tool, const std::vector<MoveLeg>& legs) const = 0;
-  // The scoop (approach, scoop, lift) and the regroup arc (approach, arc, lift): feeding_motions.hpp.
+  // The scoop (approach, scoop, lift) and regroup arcs (each: approach, arc, lift), the arcs one
+  // after another and checked whole before anything moves: feeding_motions.hpp.
   virtual Status scoop(const ScoopPlan& plan) = 0;
-  virtual Status regroup(const RegroupPlan& plan) = 0;
+  virtual Status regroup(const std::vector<RegroupPlan>& arcs) = 0;
   // Decelerate within the acceleration limit and hold / go on along the same path.
   virtual void pause() = 0;
   virtual void resume() = 0;
@@ -60,7 +61,7 @@ class SimArm : public ArmInterface {
   Status moveTo(const std::string& tool, const std::vector<MoveLeg>& legs) override;
   Status checkMove(const std::string& tool, const std::vector<MoveLeg>& legs) const override;
   Status scoop(const ScoopPlan& plan) override;
-  Status regroup(const RegroupPlan& plan) override;
+  Status regroup(const std::vector<RegroupPlan>& arcs) override;
   void pause() override { c_.pause(); }
   void resume() override { c_.resume(); }
   void stop(const std::string& reason) override { c_.stop(reason); }

@@ -67,9 +67,16 @@ struct RegroupPlan {
 // already there),
 // "regroup" (the arc, lasting pi R / v), "lift" (straight up); with sweep_to >= 0 then "over"
 // (above the sweep's start, turning the blade to face the centre), "down", "sweep" (straight in
-// at the arc's speed) and "lift"; for the pusher. Checked whole from where the arm is; where the
-// straight approach cannot lead into the arc, through another configuration as planScoop's.
-Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan);
+// at the arc's speed) and "lift"; for the pusher. Checked whole from where the arm is (or from
+// the joint positions q_from, rad, when given); where the straight approach cannot lead into the
+// arc, through another configuration as planScoop's.
+Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan,
+                                                const Eigen::VectorXd& q_from = Eigen::VectorXd());
+
+// Several arcs one after another (Gather's regrouping sequence): each planned as planRegroup from
+// the configuration the one before it ends in, so that the whole sequence is refused, before
+// anything moves, when any arc of it cannot be followed; the refusal names the arc ("arc 2 of 4: ...").
+Result<std::vector<motion::Motion>> planRegroups(const ArmController& arm, const std::vector<RegroupPlan>& arcs);
 
 // The regroup direction (+1 counter-clockwise seen from above) that sweeps the user's left half
 // of the plate (left = true) or right half, starting from the bottom (the side towards the user).

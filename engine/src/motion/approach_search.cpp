@@ -10,6 +10,11 @@
 namespace feedsim {
 namespace {
 
+// The joint positions a request's plan starts from.
+Eigen::VectorXd startOf(const ArmController& arm, const ApproachRequest& r) {
+  return r.q_from.size() > 0 ? r.q_from : arm.jointPositions();
+}
+
 // configurations()' IK starts for a 6-joint arm: base turns x first wrist joint turns x second
 // wrist joint as is or mirrored x last joint as is or turned half round.
 constexpr int kBaseTurns = 8, kWristTurns = 4;
@@ -113,7 +118,7 @@ Result<std::vector<motion::Motion>> approachInAnotherConfiguration(const ArmCont
   if (link < 0) return Error{"approach: unknown tool '" + r.tool + "'"};
   if (!(r.via_height >= 0.0) || !(r.speed > 0.0) || !(r.down_speed > 0.0))
     return Error{"approach: via_height must be >= 0 and the speeds > 0"};
-  auto after_before = arm.follow(r.before, arm.jointPositions());
+  auto after_before = arm.follow(r.before, startOf(arm, r));
   if (!after_before) return after_before.error();
   const Eigen::VectorXd q_now = after_before.value();  // where the joint-space part starts
   Eigen::Isometry3d above = r.start;
@@ -155,7 +160,7 @@ Result<std::vector<motion::Motion>> approachInAnotherConfiguration(const ArmCont
       plan.push_back(motion::makeMotion("approach", r.tool, motion::linePath(above, r.start), r.down_speed, lim));
       std::vector<motion::Motion> whole = plan;
       whole.insert(whole.end(), r.then.begin(), r.then.end());
-      if (auto end = arm.follow(whole, arm.jointPositions()); !end) {
+      if (auto end = arm.follow(whole, startOf(arm, r)); !end) {
         if (first_way.empty()) first_way = end.error().message;
         continue;
       }
@@ -178,7 +183,7 @@ Result<std::vector<motion::Motion>> planApproach(const ArmController& arm, const
   };
   std::vector<motion::Motion> whole = straight;
   whole.insert(whole.end(), r.then.begin(), r.then.end());
-  auto followed = arm.follow(whole, arm.jointPositions());
+  auto followed = arm.follow(whole, startOf(arm, r));
   if (followed) return finish(std::move(straight));
   if (straight.empty()) return Error{what + followed.error().message};
   auto other = approachInAnotherConfiguration(arm, r, lim);

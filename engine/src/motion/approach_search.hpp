@@ -24,6 +24,7 @@ struct ApproachRequest {
   double via_height = 0.06;               // m: the joint-space part ends this far above start
   double speed = 0.15;                    // m/s: tip speed of the joint-space part
   double down_speed = 0.05;               // m/s: the straight way down
+  Eigen::VectorXd q_from = Eigen::VectorXd();  // rad: the joint positions the plan starts from (empty: the arm's now)
 };
 
 // The approach motions ("approach": one to three joint-space paths, then the straight way down),

@@ -40,8 +40,8 @@ Status SimArm::scoop(const ScoopPlan& plan) {
   return c_.run(motions.value());
 }
 
-Status SimArm::regroup(const RegroupPlan& plan) {
-  auto motions = planRegroup(c_, plan);
+Status SimArm::regroup(const std::vector<RegroupPlan>& arcs) {
+  auto motions = planRegroups(c_, arcs);
   if (!motions) return motions.error();
   return c_.run(motions.value());
 }

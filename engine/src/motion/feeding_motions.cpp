@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "approach_search.hpp"
+#include "feedsim/kinematics.hpp"
 
 namespace feedsim {
 namespace {
@@ -22,6 +23,19 @@ Eigen::Isometry3d raised(Eigen::Isometry3d T, double height) {
 bool near(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   const double angle = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
   return (a.translation() - b.translation()).norm() < 0.002 && angle < 2.0 * M_PI / 180.0;
+}
+
+// The tip of `tool` in the world: where the arm is now (from the physics), or at the joint
+// positions q (forward kinematics) when given.
+Result<Eigen::Isometry3d> tipAt(const ArmController& arm, const std::string& tool, const Eigen::VectorXd& q) {
+  if (q.size() == 0) return arm.toolTipPose(tool);
+  const int link = arm.tipLink(tool);
+  if (link < 0) return Error{"unknown tool '" + tool + "' (expected spoon or pusher)"};
+  if (q.size() != arm.model().nq) return Error{"planning from " + std::to_string(q.size()) + " joint positions (the arm has " +
+                                               std::to_string(arm.model().nq) + ")"};
+  KinematicsData data;
+  forwardKinematics(arm.model(), q, data);
+  return arm.rootPose() * data.T_root_link[static_cast<size_t>(link)];
 }
 
 }  // namespace
@@ -71,20 +85,7 @@ Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const Sc
   return planApproach(arm, request, std::move(straight), plan.approach_only, where, lim);
 }
 
-int regroupDirection(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth, bool left) {
-  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
-  const Eigen::Vector3d users_left = Eigen::Vector3d::UnitZ().cross(-toward_user);
-  const Eigen::Vector3d ccw_start_tangent = Eigen::Vector3d::UnitZ().cross(toward_user);
-  const int ccw_goes_left = ccw_start_tangent.dot(users_left) > 0.0 ? 1 : -1;
-  return left ? ccw_goes_left : -ccw_goes_left;
-}
-
-double plateBottomAngle(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth) {
-  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
-  return std::atan2(toward_user.y(), toward_user.x());
-}
-
-Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan) {
+Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan, const Eigen::VectorXd& q_from) {
   if (Status s = motion::validate(plan.regroup, "regroup"); !s.ok()) return s.error();
   if (!plan.centre.allFinite() || !std::isfinite(plan.phi0)) return Error{"regroup.centre and phi0 must be finite"};
   if (!(plan.approach_height >= 0.0)) return Error{"regroup.approach_height must be >= 0"};
@@ -98,7 +99,9 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   const Eigen::Isometry3d start = arc->at(0.0).T, end = arc->at(arc->length()).T;
   const Eigen::Isometry3d above = raised(start, plan.approach_height);
   if (arm.busy()) return Error{"regroup: plan it while the arm is idle"};
-  const Eigen::Isometry3d from = arm.toolTipPose("pusher").value();
+  const Result<Eigen::Isometry3d> pusher = tipAt(arm, "pusher", q_from);
+  if (!pusher) return pusher.error();
+  const Eigen::Isometry3d from = pusher.value();
   auto timed = motion::makeTimedMotion("regroup", "pusher", arc, motion::regroupDuration(plan.regroup), lim);
   if (!timed) return timed.error();
   std::vector<motion::Motion> straight;    // the approach
@@ -107,7 +110,7 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
     // From low over the plate (the spoon at a scoop target, say), first straight up, so that the
     // turn to the pusher's pose does not swing the spoon through the wall or the rim.
     const double low = start.translation().z() + plan.approach_height;
-    const Result<Eigen::Isometry3d> spoon = arm.toolTipPose("spoon");
+    const Result<Eigen::Isometry3d> spoon = tipAt(arm, "spoon", q_from);
     const double spoon_z = spoon ? spoon.value().translation().z() : low;
     const double rise = low - std::min(from.translation().z(), spoon_z);
     Eigen::Isometry3d lifted = from;
@@ -150,7 +153,39 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   request.via_height = plan.approach_height;
   request.speed = plan.approach_speed;
   request.down_speed = std::min(plan.approach_speed, 0.05);
+  request.q_from = q_from;
   return planApproach(arm, request, std::move(straight), plan.approach_only, where, lim);
+}
+
+Result<std::vector<motion::Motion>> planRegroups(const ArmController& arm, const std::vector<RegroupPlan>& arcs) {
+  if (arcs.empty()) return Error{"regroup: no arc"};
+  std::vector<motion::Motion> all;
+  Eigen::VectorXd q;  // where the next arc starts: empty for the first (the arm now)
+  for (size_t k = 0; k < arcs.size(); ++k) {
+    const std::string which = arcs.size() > 1 ? "arc " + std::to_string(k + 1) + " of " + std::to_string(arcs.size()) + ": " : "";
+    auto motions = planRegroup(arm, arcs[k], q);
+    if (!motions) return Error{which + motions.error().message};
+    if (k + 1 < arcs.size()) {
+      auto end = arm.follow(motions.value(), q.size() > 0 ? q : arm.jointPositions());
+      if (!end) return Error{which + end.error().message};
+      q = end.value();
+    }
+    all.insert(all.end(), motions.value().begin(), motions.value().end());
+  }
+  return all;
+}
+
+int regroupDirection(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth, bool left) {
+  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d users_left = Eigen::Vector3d::UnitZ().cross(-toward_user);
+  const Eigen::Vector3d ccw_start_tangent = Eigen::Vector3d::UnitZ().cross(toward_user);
+  const int ccw_goes_left = ccw_start_tangent.dot(users_left) > 0.0 ? 1 : -1;
+  return left ? ccw_goes_left : -ccw_goes_left;
+}
+
+double plateBottomAngle(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth) {
+  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
+  return std::atan2(toward_user.y(), toward_user.x());
 }
 
 }  // namespace feedsim

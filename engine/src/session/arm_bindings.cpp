@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "feedsim/rpy.hpp"
 #include "lua/guarded.hpp"
@@ -138,8 +140,8 @@ Result<int> scoop(lua_State* L) {
   return pushStatus(L, armOf(L).scoop(plan));
 }
 
-Result<int> regroup(lua_State* L) {
-  const char* fn = "arm.regroup";
+// One regroup arc's fields, from the table at index 1.
+Result<RegroupPlan> readRegroupArc(lua_State* L, const char* fn) {
   if (Status s = needTable(L, fn); !s.ok()) return s.error();
   RegroupPlan plan;
   auto centre = vec3(L, fn, "centre", std::nullopt);
@@ -169,7 +171,26 @@ Result<int> regroup(lua_State* L) {
   if (!blade) return blade.error();
   plan.blade_angle = blade.value() * M_PI / 180.0;
   if (Status s = readApproach(L, fn, plan); !s.ok()) return s.error();
-  return pushStatus(L, armOf(L).regroup(plan));
+  return plan;
+}
+
+// arm.regroup(arc, ...): one table per arc, planned whole (planRegroups). The field readers read
+// index 1, so each later argument is copied there in turn (the earlier ones are read already).
+Result<int> regroup(lua_State* L) {
+  const int n = lua_gettop(L);
+  if (n == 0) return Error{"arm.regroup: expected a table of fields (one per arc)"};
+  std::vector<RegroupPlan> arcs;
+  for (int k = 1; k <= n; ++k) {
+    const std::string fn = n == 1 ? "arm.regroup" : "arm.regroup (arc " + std::to_string(k) + ")";
+    if (k > 1) {
+      lua_pushvalue(L, k);
+      lua_replace(L, 1);
+    }
+    auto arc = readRegroupArc(L, fn.c_str());
+    if (!arc) return arc.error();
+    arcs.push_back(std::move(arc).value());
+  }
+  return pushStatus(L, armOf(L).regroup(arcs));
 }
 
 Result<int> jog(lua_State* L) {
