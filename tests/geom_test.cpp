@@ -1,4 +1,5 @@
 // Tests for feedsim/geom.hpp: primitive volumes, watertightness and winding, mesh utilities, OBJ text.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -191,3 +192,35 @@ TEST(Geom, ToObjIsByteStable) {
 }
 
 }  // namespace
+
+// The closest point of a triangle: inside (the foot of the perpendicular), beyond an edge (on the
+// edge), beyond a corner (the corner); and the distance to a mesh is the nearest triangle's, the
+// same as the brute force over every triangle without the boxes' culling.
+TEST(Geom, ClosestPointOnATriangleAndDistanceToAMesh) {
+  using namespace feedsim::geom;
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_TRUE(closestPointOnTriangle({0.2, 0.3, 0.5}, a, b, c).isApprox(Eigen::Vector3d(0.2, 0.3, 0)));
+  EXPECT_TRUE(closestPointOnTriangle({0.5, -2, 1}, a, b, c).isApprox(Eigen::Vector3d(0.5, 0, 0)));
+  EXPECT_TRUE(closestPointOnTriangle({1, 1, 0}, a, b, c).isApprox(Eigen::Vector3d(0.5, 0.5, 0)));
+  EXPECT_TRUE(closestPointOnTriangle({-1, 0.5, 0}, a, b, c).isApprox(Eigen::Vector3d(0, 0.5, 0)));
+  EXPECT_TRUE(closestPointOnTriangle({-1, -1, 3}, a, b, c).isApprox(a));
+  EXPECT_TRUE(closestPointOnTriangle({2, -0.5, 0}, a, b, c).isApprox(b));
+  EXPECT_TRUE(closestPointOnTriangle({-0.5, 3, 0}, a, b, c).isApprox(c));
+  // A degenerate triangle: its nearest corner.
+  EXPECT_TRUE(closestPointOnTriangle({3, 0, 0}, a, b, b).isApprox(b));
+
+  const TriMesh s = sphere(Eigen::Vector3d(0.1, 0.2, 0.3), 0.05);
+  const SurfaceDistance d(s);
+  EXPECT_FALSE(d.empty());
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.1, 0.2, 0.3), Eigen::Vector3d(0.3, 0.2, 0.3), Eigen::Vector3d(0.12, 0.21, 0.33),
+                                   Eigen::Vector3d(-1, 2, 0.5)}) {
+    double brute = 1e9;
+    for (const auto& t : s.triangles)
+      brute = std::min(brute, (closestPointOnTriangle(p, s.vertices[t[0]], s.vertices[t[1]], s.vertices[t[2]]) - p).norm());
+    EXPECT_DOUBLE_EQ(d(p), brute);
+  }
+  EXPECT_NEAR(d(Eigen::Vector3d(0.3, 0.2, 0.3)), 0.15, 1e-3) << "0.2 m from the centre of a 5 cm sphere";
+  EXPECT_NEAR(d(Eigen::Vector3d(0.1, 0.2, 0.3)), 0.05, 2e-3) << "the centre: the radius, within the facets";
+  EXPECT_TRUE(std::isinf(SurfaceDistance(TriMesh{})(Eigen::Vector3d::Zero())));
+}
+

@@ -494,6 +494,47 @@ TEST(Motion, AMoveThroughAKeepOutRegionIsRefusedAndOneEndingInsideIsNot) {
   EXPECT_TRUE(test::ok(b.arm.run({through.value()}))) << "the active tip may end inside (the spoon into the mouth)";
 }
 
+// A keep-out region with its surface (the head mesh, in a session): a tool point already inside
+// the ellipsoid may not pass nearer to the surface than 1 cm and than at either end, even where
+// its depth in the ellipsoid never grows (the pusher slid along the face from beside the mouth:
+// 73 N on the face, a safety stop, 2026-12-24 in the workspace sweep). Here the spoon tip moves
+// 20 cm straight towards the ellipsoid's centre (its depth falls all the way) past a small square
+// of surface 3 mm to its side: refused; with the square 3 cm aside: accepted.
+TEST(Motion, AMovePassingNearAKeepOutsSurfaceIsRefused) {
+  Bench b;
+  const Eigen::Isometry3d from = b.arm.tipPose();
+  Eigen::Isometry3d goal = from;
+  goal.translation() += Eigen::Vector3d(0.0, 0.20, 0.0);
+  auto move = b.arm.planMove("move", goal, 0.1);
+  ASSERT_TRUE(move);
+  auto square = [&](double aside) {
+    geom::TriMesh m;
+    const Eigen::Vector3d c = from.translation() + Eigen::Vector3d(aside, 0.10, 0.0);
+    for (const auto& [dy, dz] : {std::pair{-0.01, -0.01}, {0.01, -0.01}, {0.01, 0.01}, {-0.01, 0.01}})
+      m.vertices.push_back(c + Eigen::Vector3d(0.0, dy, dz));
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return std::make_shared<const geom::SurfaceDistance>(m);
+  };
+  ArmController::KeepOut region;
+  region.name = "test region";
+  region.T_world_region = Eigen::Translation3d(from.translation() + Eigen::Vector3d(0.0, 0.5, 0.0)) * Eigen::Isometry3d::Identity();
+  region.semi_axes = Eigen::Vector3d::Constant(0.6);
+  b.arm.setKeepOut({region});
+  ASSERT_TRUE(b.arm.follow({move.value()}, b.arm.jointPositions())) << "the ellipsoid alone: its depth never grows";
+  region.surface = square(0.003);
+  b.arm.setKeepOut({region});
+  const Status refused = b.arm.run({move.value()});
+  ASSERT_FALSE(refused.ok()) << "the spoon tip passes 3 mm from the surface";
+  EXPECT_NE(refused.error().message.find("would come within"), std::string::npos) << refused.error().message;
+  EXPECT_NE(refused.error().message.find("mm of the test region (nearer than at either end of the motion, and than 10 mm)"),
+            std::string::npos)
+      << refused.error().message;
+  EXPECT_FALSE(b.arm.busy());
+  region.surface = square(0.03);
+  b.arm.setKeepOut({region});
+  EXPECT_TRUE(test::ok(b.arm.run({move.value()}))) << "3 cm aside";
+}
+
 TEST(Motion, SingularConfigurationIsRefusedWithNoMotion) {
   Bench b;
   Eigen::VectorXd straight(6);

@@ -146,6 +146,29 @@ TEST(Run, ScenarioErrorWritesTheReportAndExitsNonZero) {
   EXPECT_NE(l.err.find("loop.lua:2: instruction budget of 50000000 exceeded (runaway script?)"), std::string::npos) << l.err;
 }
 
+// The simulated user sets its jog keys twice in one tick (a servo that ends, and the next that
+// starts): the second call sees the first one's keys (is_held), so a key it releases goes up. With
+// is_down (a press seen only from the next tick) the jog+x pressed first stayed down, and a later
+// release of it was an error ("release: 'jog+x' is not down", 2026-12-24 in the workspace sweep).
+TEST(Run, TheUsersJogKeysSetTwiceInOneTickEndAsTheSecondCallSays) {
+  const std::string dir = test::tempDir();
+  const std::string script = test::writeFile(dir + "/keys.lua",
+                                             "local user = require('session.user')\n"
+                                             "wait(0.1)\n"
+                                             "user.set_keys({'x', 'y', 'z'}, {1, 0, -1})\n"
+                                             "assert(is_held('jog+x') and not is_down('jog+x'))\n"
+                                             "user.set_keys({'x', 'y', 'z'}, {0, 1, -1})\n"
+                                             "wait(0.05)\n"
+                                             "assert(not is_down('jog+x'), 'jog+x is still down')\n"
+                                             "assert(is_down('jog+y') and is_down('jog-z'))\n"
+                                             "user.set_keys({'x', 'y', 'z'}, {0, 0, 0})\n"
+                                             "user.set_keys({'x', 'y', 'z'}, {0, 0, 0})\n"
+                                             "wait(0.05)\n"
+                                             "assert(not is_down('jog+y') and not is_down('jog-z'))\n");
+  const auto r = test::run("feedsim", "run " + script + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 TEST(Run, SameSeedSameTraceAndReplayOfItsKeyLogToo) {
   const std::string dir = test::tempDir();
   const std::string script = oneBite(dir, profileFile(dir));

@@ -134,16 +134,37 @@ function steps.scoop(seq)
                                 approach_speed = seq.config.move_speed })
 end
 
--- Step 3: to the recorded mouth; the last mouth_slow_radius at mouth_slow_speed. Both legs are
--- checked together before the first moves (check_only), so that the step is refused whole.
+-- The spoon tip's x axis in the recorded mouth pose: the side of the bowl that faces the lips
+-- (world; rpy as URDF: R = Rz(y) Ry(p) Rx(r)).
+local function into_mouth(m)
+  local p, y = m.rpy[2], m.rpy[3]
+  return { math.cos(y) * math.cos(p), math.sin(y) * math.cos(p), -math.sin(p) }
+end
+
+-- Step 3: to the recorded mouth; the last mouth_slow_radius at mouth_slow_speed, from an entry
+-- point on the straight line from the spoon to the mouth. Both legs are checked together before
+-- the first moves (check_only), so that the step is refused whole. Where that way is refused (it
+-- would pass a tool through the user's head, say: coming in from the side, the pusher passes the
+-- cheek), the entry is straight in front of the mouth instead, the last leg along the bowl's
+-- facing side (event "via"); refused when both are.
 function steps.to_mouth(seq)
   local m, cfg = seq.mouth, seq.config
   local tip = arm.tip("spoon").xyz
   local d = vec.dist(tip, m.xyz)
   if d > cfg.mouth_slow_radius + 0.005 then
-    local entry = vec.add(m.xyz, vec.scale(vec.sub(tip, m.xyz), cfg.mouth_slow_radius / d))
-    local can, why_not = arm.move_to{ tool = "spoon", xyz = m.xyz, rpy = m.rpy, via = { xyz = entry }, check_only = true }
-    if not can then return false, why_not end
+    local line = vec.add(m.xyz, vec.scale(vec.sub(tip, m.xyz), cfg.mouth_slow_radius / d))
+    local front = vec.sub(m.xyz, vec.scale(into_mouth(m), cfg.mouth_slow_radius))
+    local entry, why_not
+    for k, candidate in ipairs({ line, front }) do
+      local can, why = arm.move_to{ tool = "spoon", xyz = m.xyz, rpy = m.rpy, via = { xyz = candidate }, check_only = true }
+      if can then
+        entry = candidate
+        if k == 2 then host.emit("via", string.format("%.0f cm in front of the mouth: the straight way is refused", cfg.mouth_slow_radius * 100)) end
+        break
+      end
+      why_not = why_not or why
+    end
+    if not entry then return false, why_not end
     local ok, why = follow(seq, arm.move_to{ tool = "spoon", xyz = entry, rpy = m.rpy, speed = cfg.move_speed })
     if not ok then return false, why end
   end

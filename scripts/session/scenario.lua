@@ -35,6 +35,8 @@ global("state", function() ensure() return sim_state() end)
 global("recorded", function() ensure() return sim_recorded() end)
 global("scene", function() ensure() return sim_scene() end)
 global("is_down", function(key) ensure() return sim_is_down(key) end)
+-- is_held(key): down as this scenario last set it, a hold or release of this tick included
+global("is_held", function(key) ensure() return sim_is_held(key) end)
 global("events", function(first) ensure() return sim_events(first) end)
 global("log", function(...) sim_log(...) end)
 

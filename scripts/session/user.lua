@@ -28,10 +28,11 @@ end
 
 -- Sets the jog keys of one group (names "x","y","z" or "rx","ry","rz") to want[i] in {-1, 0, 1}:
 -- jog+NAME held for 1, jog-NAME for -1, both up for 0. `down(key)` says whether a key is down
--- (default is_down, which sees a press at the next tick) and `press(key, down)` holds or releases
--- it (default hold / release).
+-- (default is_held: as last set, this tick's presses included; is_down would see them only at the
+-- next tick, and a second release in the same tick was an error) and `press(key, down)` holds or
+-- releases it (default hold / release).
 function user.set_keys(names, want, down, press)
-  down = down or is_down
+  down = down or is_held
   for i, n in ipairs(names) do
     for _, sign in ipairs({ 1, -1 }) do
       local key = (sign > 0 and "jog+" or "jog-") .. n
@@ -310,6 +311,10 @@ end
 -- singularity on the way (joint 5 through pi, as with the head moved or turned).
 user.MOUTH_TURNS = { 0, -15, 15 }
 
+-- A candidate edge point this close (deg about the plate centre) to one already recorded is
+-- passed over: a point recorded twice says nothing new, and the fit refuses nearly collinear points.
+user.EDGE_SPACING_DEG = 25
+
 -- Edge points the default scene's arm reaches without a singularity (docs/feeding-mode.md):
 -- 130 degrees of the edge, each seen with a heading the wrist allows.
 user.DEFAULT_EDGES = { { -40, -10 }, { 20, 20 }, { 90, 60 } }
@@ -375,14 +380,24 @@ function user.initialize()
   if sc.arm_base then
     for _, p in ipairs(turned_edges(sc)) do candidates[#candidates + 1] = p end
   end
+  local recorded_at = {}  -- the angles (deg) of the edge points recorded
+  local function near_recorded(angle)
+    for _, a in ipairs(recorded_at) do
+      if math.abs((angle - a + 180) % 360 - 180) < user.EDGE_SPACING_DEG then return true end
+    end
+    return false
+  end
   for _, p in ipairs(candidates) do
     if edges == 3 then break end
-    local done, events = attempt("spoon", true, user.record_edges, { p })
-    if done then
-      add(events)
-      edges = edges + 1
-    else
-      why[#why + 1] = string.format("edge %.0f/%.0f: %s", p[1], p[2], tostring(events))
+    if not near_recorded(p[1]) then
+      local done, events = attempt("spoon", true, user.record_edges, { p })
+      if done then
+        add(events)
+        edges = edges + 1
+        recorded_at[#recorded_at + 1] = p[1]
+      else
+        why[#why + 1] = string.format("edge %.0f/%.0f: %s", p[1], p[2], tostring(events))
+      end
     end
   end
   if edges < 3 then error("initialize: only " .. edges .. " edge points reached (" .. table.concat(why, "; ") .. ")", 2) end

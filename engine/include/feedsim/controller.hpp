@@ -6,6 +6,7 @@
 // joint limits. Frames: world (z up) unless named; m, rad, s.
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -16,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "feedsim/error.hpp"
+#include "feedsim/geom.hpp"
 #include "feedsim/kinematics.hpp"
 #include "feedsim/limits.hpp"
 #include "feedsim/model.hpp"
@@ -68,14 +70,25 @@ class ArmController {
   // point along the tools (the utensils' tips, the origins of their links and of the holder)
   // would go deeper into one somewhere along the path than at both of the motion's ends (depth:
   // KeepOut::depth; outside at both ends, when it would come in at all), as a swing of the pusher
-  // into the face would; the spoon may still end inside, at the mouth. None by default.
+  // into the face would; the spoon may still end inside, at the mouth. With a `surface` (the head
+  // mesh in the world), also when such a point inside the ellipsoid would come nearer to the
+  // surface than `clearance` and than at both ends (gap: KeepOut::gap), as the pusher slid along
+  // the face from beside the mouth would, where the ellipsoid's depth need not grow. None by default.
   struct KeepOut {
     std::string name;
     Eigen::Isometry3d T_world_region = Eigen::Isometry3d::Identity();
     Eigen::Vector3d semi_axes = Eigen::Vector3d::Ones();
+    std::shared_ptr<const geom::SurfaceDistance> surface;  // world frame; null: the ellipsoid alone
+    double clearance = 0.01;                              // m
     // A world point's scaled radius: sqrt(sum (p_i / a_i)^2) in the region's frame (< 1 inside).
     double depth(const Eigen::Vector3d& p_world) const {
       return (T_world_region.inverse() * p_world).cwiseQuotient(semi_axes).norm();
+    }
+    // A world point's distance to the surface (m), at most `clearance`; `clearance` outside the
+    // ellipsoid (which holds the surface with a margin) or without a surface.
+    double gap(const Eigen::Vector3d& p_world) const {
+      if (!surface || depth(p_world) >= 1.0) return clearance;
+      return std::min(clearance, (*surface)(p_world));
     }
   };
   void setKeepOut(std::vector<KeepOut> regions) { keep_out_ = std::move(regions); }

@@ -50,6 +50,25 @@ TriMesh sphere(const Eigen::Vector3d& c, double r, int segments = 24, int rings 
 TriMesh ellipsoid(const Eigen::Vector3d& radii, const Eigen::Isometry3d& pose, int segments = 32,
                   int rings = 16);
 
+// A mesh's surface prepared for distance queries: the triangles with their bounding boxes, in
+// the mesh's frame (transform the mesh first for another).
+class SurfaceDistance {
+ public:
+  explicit SurfaceDistance(const TriMesh& m);
+  // Unsigned distance (m) from p to the closest point of any triangle; +inf for no triangles.
+  double operator()(const Eigen::Vector3d& p) const;
+  bool empty() const { return tris_.empty(); }
+
+ private:
+  struct Tri {
+    Eigen::Vector3d a, b, c, lo, hi;
+  };
+  std::vector<Tri> tris_;
+};
+// The point of triangle (a, b, c) closest to p (its inside, an edge or a corner).
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                       const Eigen::Vector3d& c);
+
 // Writes meshes as one Wavefront OBJ text, one `o NAME` object per mesh (its region name);
 // `header` lines are written as `# ` comments first. Numbers printed with fixed precision (1e-6 m)
 // so the output is byte-stable across runs.

@@ -92,6 +92,7 @@ class Session {
 
   double time() const;                            // simulated time (s)
   bool isDown(Key key) const;                     // the key's state as the sequencer saw it
+  bool isHeld(Key key) const;                     // as key() last set it, this tick's calls included (isDown sees them next tick)
   const std::vector<KeyEvent>& keyEvents() const; // every key event delivered, with its time
   const std::vector<SessionEvent>& events() const;
   // The sequencer's states in the order they were first entered ("idle", "to_plate", ...).

@@ -88,6 +88,15 @@ Result<int> isDown(lua_State* L) {
   return 1;
 }
 
+Result<int> isHeld(lua_State* L) {
+  auto k = keyArg(L, "is_held");
+  if (!k) return k.error();
+  auto s = sessionOf(L, "is_held");
+  if (!s) return s.error();
+  lua_pushboolean(L, s.value()->isHeld(k.value()));
+  return 1;
+}
+
 Result<int> now(lua_State* L) {
   auto s = sessionOf(L, "now");
   if (!s) return s.error();
@@ -330,7 +339,8 @@ Status bindScenario(LuaState& lua, ScenarioHost& host) {
   const std::pair<const char*, lua_CFunction> fns[] = {
       {"sim_use_scene", guarded<&useScene>}, {"sim_set_scene", guarded<&setScene>},
       {"sim_start", guarded<&start>},        {"sim_key", guarded<&key>},
-      {"sim_is_down", guarded<&isDown>},     {"sim_now", guarded<&now>},
+      {"sim_is_down", guarded<&isDown>},     {"sim_is_held", guarded<&isHeld>},
+      {"sim_now", guarded<&now>},
       {"sim_state", guarded<&state>},        {"sim_robot", guarded<&robot>},
       {"sim_event_count", guarded<&eventCount>}, {"sim_events", guarded<&events>},
       {"sim_recorded", guarded<&recorded>},  {"sim_scene", guarded<&scene>},

@@ -37,6 +37,10 @@ std::optional<ArmController::KeepOut> headKeepOut(const SceneModel& scene) {
     for (const Eigen::Vector3d& v : region.vertices) scale = std::max(scale, (v - centre).cwiseQuotient(half).norm());
   head.T_world_region = scene.def.head.pose.transform() * Eigen::Translation3d(centre);
   head.semi_axes = scale * half + Eigen::Vector3d::Constant(kHeadMargin);
+  geom::TriMesh surface;  // the head's regions in the world
+  for (const geom::TriMesh& region : scene.head_regions) geom::append(surface, geom::transformed(region, scene.def.head.pose.transform()));
+  head.surface = std::make_shared<const geom::SurfaceDistance>(surface);
+  head.clearance = kHeadMargin;
   return head;
 }
 
@@ -225,6 +229,7 @@ void Session::tick() {
 
 double Session::time() const { return impl_->controller->time(); }
 bool Session::isDown(Key key) const { return impl_->down[static_cast<std::size_t>(key)]; }
+bool Session::isHeld(Key key) const { return impl_->queued[static_cast<std::size_t>(key)]; }
 const std::vector<KeyEvent>& Session::keyEvents() const { return impl_->delivered; }
 const std::vector<SessionEvent>& Session::events() const { return impl_->sequencer->events(); }
 const std::vector<std::string>& Session::statesVisited() const { return impl_->sequencer->visited(); }
