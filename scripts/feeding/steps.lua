@@ -153,9 +153,10 @@ function steps.to_mouth(seq)
   local d = vec.dist(tip, m.xyz)
   if d > cfg.mouth_slow_radius + 0.005 then
     local line = vec.add(m.xyz, vec.scale(vec.sub(tip, m.xyz), cfg.mouth_slow_radius / d))
-    local front = vec.sub(m.xyz, vec.scale(into_mouth(m), cfg.mouth_slow_radius))
+    local candidates = { line }
+    if m.rpy then candidates[2] = vec.sub(m.xyz, vec.scale(into_mouth(m), cfg.mouth_slow_radius)) end
     local entry, why_not
-    for k, candidate in ipairs({ line, front }) do
+    for k, candidate in ipairs(candidates) do
       local can, why = arm.move_to{ tool = "spoon", xyz = m.xyz, rpy = m.rpy, via = { xyz = candidate }, check_only = true }
       if can then
         entry = candidate
