@@ -204,6 +204,16 @@ class ArmController {
   std::optional<std::string> stop_reason_;
   std::string hold_ = "hold";
   std::vector<KeepOut> keep_out_;
+  // The points along the tools that keep-out regions are judged at (checkPath), from the model:
+  // the utensils' tips, the origins of their links and of the holder (depth and surface), and the
+  // corners of the pusher's collision boxes (the surface only: its blade is 5 cm wide).
+  struct ToolPoint {
+    int link;
+    Eigen::Vector3d p_link;  // m, in the link's frame
+    std::string what;        // for messages
+    bool depth_rule;         // the ellipsoid's depth is judged too
+  };
+  std::vector<ToolPoint> tool_points_;
   mutable KinematicsData kin_;
   mutable KinematicsData probe_kin_;  // jointCommand's look one tick ahead
 };

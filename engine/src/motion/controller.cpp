@@ -61,6 +61,21 @@ ArmController::ArmController(PhysicsWorld& world, RobotId robot, const RobotMode
   if (!def_error_.ok()) def_ = ControllerDef{};  // run() refuses; holding still stays safe
   setTool("spoon");
   hold_pose_ = tipPose();
+  for (const char* name : {"spoon_tip", "pusher_tip", "spoon", "pusher", "tool_holder"}) {
+    const int l = model_.linkIndex(name);
+    if (l < 0) continue;
+    tool_points_.push_back({l, Eigen::Vector3d::Zero(), name, true});
+    if (std::string(name) != "pusher") continue;
+    const std::vector<Geometry>& boxes = model_.links[static_cast<size_t>(l)].collisions;
+    for (std::size_t g = 0; g < boxes.size(); ++g) {
+      if (boxes[g].type != ShapeType::Box) continue;
+      for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3d corner(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5);
+        tool_points_.push_back({l, boxes[g].T_link_geom * corner.cwiseProduct(boxes[g].size),
+                                std::string(name) + " (a corner of its collision box " + std::to_string(g + 1) + ")", false});
+      }
+    }
+  }
   if (tip_link_ >= 0) {
     // The wrist sensor: the links held rigidly below the last moving joint on the way to the
     // spoon (on the JACO2: the end effector frame, the tool holder, both utensils and their tips),
@@ -131,17 +146,12 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
   const int link = tipLink(m.tool);
   if (link < 0) return Error{"motion '" + m.state + "': unknown tool '" + m.tool + "'"};
   const double U = m.path->length();
-  // Keep-out regions: points along the tools (the utensils' tips, the origins of their links and
-  // of the holder; for the surface also the corners of the pusher's collision boxes: its blade is
-  // 5 cm wide), each region's scaled radius (< 1 inside) and gap to its surface recorded at every
-  // IK sample; after the loop, the path is refused where a point goes deeper than at both of its
-  // ends (or, already outside at both, comes in at all), as a swing into the face would, or nearer
-  // to the surface.
+  // Keep-out regions: at every IK sample, each tool point's scaled radius in each region (< 1
+  // inside) and gap to its surface; after the loop, the path is refused where a point goes deeper
+  // than at both of its ends (or, already outside at both, comes in at all), as a swing into the
+  // face would, or nearer to the surface.
   struct KeptOut {
-    int link;
-    Eigen::Vector3d p_link;  // the point in the link's frame (m)
-    std::string what;
-    bool depth_rule;  // the ellipsoid's depth is judged too (the corners: the surface only)
+    const ToolPoint* point;
     std::size_t region;
     std::vector<double> depth;  // at the start, then at every sample
     std::vector<double> gap;    // the same, KeepOut::gap (m)
@@ -149,30 +159,14 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
   std::vector<KeptOut> kept;
   const auto record_depths = [&] {
     for (KeptOut& k : kept) {
-      const Eigen::Vector3d p = T_world_root_ * (kin_.T_root_link[static_cast<size_t>(k.link)] * k.p_link);
+      const Eigen::Vector3d p = T_world_root_ * (kin_.T_root_link[static_cast<size_t>(k.point->link)] * k.point->p_link);
       k.depth.push_back(keep_out_[k.region].depth(p));
       k.gap.push_back(keep_out_[k.region].gap(p));
     }
   };
   if (!keep_out_.empty()) {
-    const auto add = [&](int l, const Eigen::Vector3d& p_link, const std::string& what, bool depth_rule) {
-      for (std::size_t r = 0; r < keep_out_.size(); ++r) kept.push_back({l, p_link, what, depth_rule, r, {}, {}});
-    };
-    for (const char* name : {"spoon_tip", "pusher_tip", "spoon", "pusher", "tool_holder"}) {
-      const int l = model_.linkIndex(name);
-      if (l < 0) continue;
-      add(l, Eigen::Vector3d::Zero(), name, true);
-      if (std::string(name) != "pusher") continue;
-      const std::vector<Geometry>& boxes = model_.links[static_cast<size_t>(l)].collisions;
-      for (std::size_t g = 0; g < boxes.size(); ++g) {
-        if (boxes[g].type != ShapeType::Box) continue;
-        for (int c = 0; c < 8; ++c) {
-          const Eigen::Vector3d corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
-          add(l, boxes[g].T_link_geom * corner.cwiseProduct(boxes[g].size),
-              std::string(name) + " (a corner of its collision box " + std::to_string(g + 1) + ")", false);
-        }
-      }
-    }
+    for (const ToolPoint& t : tool_points_)
+      for (std::size_t r = 0; r < keep_out_.size(); ++r) kept.push_back({&t, r, {}, {}});
     forwardKinematics(model_, q, kin_);
     record_depths();
   }
@@ -227,13 +221,15 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
   for (const KeptOut& k : kept) {
     const double floor = std::min({1.0, k.depth.front(), k.depth.back()}) - 0.01;
     const double gap_floor = std::min(k.gap.front(), k.gap.back()) - kGapTolerance;
+    const auto at = [&](std::size_t i) {
+      return "motion '" + m.state + "' refused: at " + num(100.0 * static_cast<double>(i) / static_cast<double>(n), "%.0f") +
+             " % of its path the arm's " + k.point->what;
+    };
     for (std::size_t i = 1; i + 1 < k.depth.size(); ++i) {
-      const std::string at = "motion '" + m.state + "' refused: at " + num(100.0 * static_cast<double>(i) / static_cast<double>(n), "%.0f") +
-                             " % of its path the arm's " + k.what;
-      if (k.depth_rule && k.depth[i] < floor)
-        return Error{at + " would come into the " + keep_out_[k.region].name + " (deeper than at either end of the motion)"};
+      if (k.point->depth_rule && k.depth[i] < floor)
+        return Error{at(i) + " would come into the " + keep_out_[k.region].name + " (deeper than at either end of the motion)"};
       if (k.gap[i] < gap_floor)
-        return Error{at + " would come within " + num(1000.0 * k.gap[i], "%.1f") + " mm of the " + keep_out_[k.region].name +
+        return Error{at(i) + " would come within " + num(1000.0 * k.gap[i], "%.1f") + " mm of the " + keep_out_[k.region].name +
                      " (nearer than at either end of the motion, and than " + num(1000.0 * keep_out_[k.region].clearance, "%.0f") + " mm)"};
     }
   }
