@@ -222,5 +222,8 @@ TEST(Geom, ClosestPointOnATriangleAndDistanceToAMesh) {
   EXPECT_NEAR(d(Eigen::Vector3d(0.3, 0.2, 0.3)), 0.15, 1e-3) << "0.2 m from the centre of a 5 cm sphere";
   EXPECT_NEAR(d(Eigen::Vector3d(0.1, 0.2, 0.3)), 0.05, 2e-3) << "the centre: the radius, within the facets";
   EXPECT_TRUE(std::isinf(SurfaceDistance(TriMesh{})(Eigen::Vector3d::Zero())));
+  // With a cap: the distance where it is nearer, else the cap.
+  EXPECT_DOUBLE_EQ(d(Eigen::Vector3d(0.12, 0.21, 0.33), 1.0), d(Eigen::Vector3d(0.12, 0.21, 0.33)));
+  EXPECT_DOUBLE_EQ(d(Eigen::Vector3d(0.3, 0.2, 0.3), 0.01), 0.01);
 }
 

@@ -88,7 +88,7 @@ class ArmController {
     // ellipsoid (which holds the surface with a margin) or without a surface.
     double gap(const Eigen::Vector3d& p_world) const {
       if (!surface || depth(p_world) >= 1.0) return clearance;
-      return std::min(clearance, (*surface)(p_world));
+      return (*surface)(p_world, clearance);
     }
   };
   void setKeepOut(std::vector<KeepOut> regions) { keep_out_ = std::move(regions); }

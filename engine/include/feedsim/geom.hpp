@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,8 +56,9 @@ TriMesh ellipsoid(const Eigen::Vector3d& radii, const Eigen::Isometry3d& pose, i
 class SurfaceDistance {
  public:
   explicit SurfaceDistance(const TriMesh& m);
-  // Unsigned distance (m) from p to the closest point of any triangle; +inf for no triangles.
-  double operator()(const Eigen::Vector3d& p) const;
+  // Unsigned distance (m) from p to the closest point of any triangle, or `cap` when none is
+  // nearer than it (the triangles farther away are skipped by their boxes); +inf for no triangles.
+  double operator()(const Eigen::Vector3d& p, double cap = std::numeric_limits<double>::infinity()) const;
   bool empty() const { return tris_.empty(); }
 
  private:

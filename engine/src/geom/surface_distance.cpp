@@ -45,8 +45,8 @@ SurfaceDistance::SurfaceDistance(const TriMesh& m) {
   }
 }
 
-double SurfaceDistance::operator()(const Eigen::Vector3d& p) const {
-  double best2 = std::numeric_limits<double>::infinity();
+double SurfaceDistance::operator()(const Eigen::Vector3d& p, double cap) const {
+  double best2 = cap * cap;
   for (const Tri& t : tris_) {
     // The box's distance bounds the triangle's from below: skip triangles that cannot be nearer.
     const Eigen::Vector3d out = (t.lo - p).cwiseMax(p - t.hi).cwiseMax(0.0);
