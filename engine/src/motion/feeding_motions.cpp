@@ -85,6 +85,19 @@ Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const Sc
   return planApproach(arm, request, std::move(straight), plan.approach_only, where, lim);
 }
 
+int regroupDirection(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth, bool left) {
+  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d users_left = Eigen::Vector3d::UnitZ().cross(-toward_user);
+  const Eigen::Vector3d ccw_start_tangent = Eigen::Vector3d::UnitZ().cross(toward_user);
+  const int ccw_goes_left = ccw_start_tangent.dot(users_left) > 0.0 ? 1 : -1;
+  return left ? ccw_goes_left : -ccw_goes_left;
+}
+
+double plateBottomAngle(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth) {
+  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
+  return std::atan2(toward_user.y(), toward_user.x());
+}
+
 Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const RegroupPlan& plan, const Eigen::VectorXd& q_from) {
   if (Status s = motion::validate(plan.regroup, "regroup"); !s.ok()) return s.error();
   if (!plan.centre.allFinite() || !std::isfinite(plan.phi0)) return Error{"regroup.centre and phi0 must be finite"};
@@ -173,19 +186,6 @@ Result<std::vector<motion::Motion>> planRegroups(const ArmController& arm, const
     all.insert(all.end(), motions.value().begin(), motions.value().end());
   }
   return all;
-}
-
-int regroupDirection(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth, bool left) {
-  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
-  const Eigen::Vector3d users_left = Eigen::Vector3d::UnitZ().cross(-toward_user);
-  const Eigen::Vector3d ccw_start_tangent = Eigen::Vector3d::UnitZ().cross(toward_user);
-  const int ccw_goes_left = ccw_start_tangent.dot(users_left) > 0.0 ? 1 : -1;
-  return left ? ccw_goes_left : -ccw_goes_left;
-}
-
-double plateBottomAngle(const Eigen::Vector3d& plate, const Eigen::Vector3d& mouth) {
-  const Eigen::Vector3d toward_user = horizontal(mouth - plate, -Eigen::Vector3d::UnitX());
-  return std::atan2(toward_user.y(), toward_user.x());
 }
 
 }  // namespace feedsim
