@@ -75,6 +75,8 @@ local function touching(r, tool, body)
 end
 
 local give_up_at_singularity = false  -- set by attempt(..., true): see there
+local give_up_when_stalled = false  -- within an attempt and its backing out: a jog held still STALL_S errs at once
+local STALL_S = 2  -- s: a person whose push does not move the arm for this long tries something else
 local trail = nil  -- within an attempt: the poses its moves reached, in order (attempt backs out along them)
 
 -- Servo loop over the jog groups `groups` (each { names, error_of(r) -> world vector, tol, accel_of(sc) }):
@@ -86,6 +88,7 @@ local function servo(groups, timeout, what, touch)
   local sc = scene()
   local t_end = now() + (timeout or 60)
   local prev, prev_t, ticks = {}, nil, 0
+  local still_t, still_at = now(), robot().spoon  -- since when, and where, the tool has not moved
   while true do
     local r = robot()
     local axes = jog_axes(r, sc)
@@ -116,6 +119,12 @@ local function servo(groups, timeout, what, touch)
       release_all()
       error(string.format("%s: the arm slows at a singularity (%s)", what, r.limit), 3)
     end
+    if norm(sub(r.spoon.xyz, still_at.xyz)) > 0.002 or norm(sub(r.spoon.forward, still_at.forward)) > 0.02 then
+      still_t, still_at = now(), r.spoon
+    elseif give_up_when_stalled and r.limit ~= "" and now() - still_t >= STALL_S then
+      release_all()
+      error(string.format("%s: stalled for %g s (the arm held back: %s)", what, STALL_S, r.limit), 3)
+    end
     if now() >= t_end then
       release_all()
       local e = errs[1].err
@@ -126,7 +135,15 @@ local function servo(groups, timeout, what, touch)
     ticks = ticks + 1
     for g, group in ipairs(groups) do
       local want = decide(errs[g].err, errs[g].vel, group.tol, group.accel_of(sc))
-      if tapping and ticks % 3 ~= 0 then want = { 0, 0, 0 } end
+      if tapping and ticks % 3 ~= 0 then
+        want = { 0, 0, 0 }
+      elseif tapping and group.names == LINEAR and (want[1] ~= 0 or want[2] ~= 0 or want[3] ~= 0) then
+        -- a gentle tap: the keys' first tick reaches the acceleration limit along their sum, so
+        -- the idle axes held too, to alternate sides, slow the tap along the one that moves (a
+        -- tap at that tick's full 6 mm/s strikes the floor at up to 25 N)
+        local side = (ticks // 3) % 2 == 0 and 1 or -1
+        for i = 1, 3 do if want[i] == 0 then want[i] = side end end
+      end
       set_keys(group.names, want)
     end
     wait(0.01)
@@ -276,9 +293,12 @@ function user.record_plate_centre()
   local sc = scene()
   local c, e = sc.plate_centre, sc.record_error
   local aim = sc.floor_z + 0.003 + e[3]
+  local taps = aim < sc.floor_z + 0.002 and sc.floor_z + 0.01 or nil
   user.move_along("pusher", { c[1] + e[1], c[2] + e[2], sc.floor_z + 0.03 + e[3] }, { 0, 0, -1 }, nil, 0.002)
-  user.jog_to({ c[1] + e[1], c[2] + e[2], aim }, "pusher", 0.0005, nil, "plate",
-              aim < sc.floor_z + 0.002 and sc.floor_z + 0.01 or nil)
+
+  -- at rest above where the taps begin: jogged there at speed, the tip would reach the floor still fast
+  if taps then user.jog_to({ c[1] + e[1], c[2] + e[2], taps + 0.002 }, "pusher", 0.001) end
+  user.jog_to({ c[1] + e[1], c[2] + e[2], aim }, "pusher", 0.0005, nil, "plate", taps)
   local out = select(2, user.record())
   user.jog_to({ c[1], c[2], sc.floor_z + 0.15 }, "pusher", 0.002)
   return out
@@ -319,33 +339,92 @@ user.EDGE_SPACING_DEG = 25
 -- 130 degrees of the edge, each seen with a heading the wrist allows.
 user.DEFAULT_EDGES = { { -40, -10 }, { 20, 20 }, { 90, 60 } }
 
+-- Frees an arm held at a singularity or a joint limit, as a person does who finds the joystick
+-- pushing in vain: each jog key alone, those leading towards `pose` (tool, xyz, forward, up) first,
+-- held until the arm moves; the one that moves it is held a little longer (half of each key's
+-- directions leads out, the limit's or the singular value's change being linear in the command).
+-- True when one did.
+local function wiggle_free(pose)
+  local r, sc = robot(), scene()
+  local axes = jog_axes(r, sc)
+  local t = r[pose.tool]
+  local ep = sub(pose.xyz, t.xyz)
+  local ew = rotation_vector(frame(t.forward, t.up), frame(pose.forward, pose.up))
+  local keys = {}
+  for i = 1, 3 do
+    for _, sign in ipairs({ 1, -1 }) do
+      keys[#keys + 1] = { "jog" .. (sign > 0 and "+" or "-") .. LINEAR[i], sign * dot(ep, axes[i]) / 0.01 }
+      keys[#keys + 1] = { "jog" .. (sign > 0 and "+" or "-") .. ANGULAR[i], sign * dot(ew, axes[i]) / 0.1 }
+    end
+  end
+  table.sort(keys, function(a, b) return a[2] > b[2] end)
+  release_all()
+  for _, k in ipairs(keys) do
+    local r0 = robot()
+    local moved = function(far, turn)
+      local q = robot()[pose.tool]
+      return norm(sub(q.xyz, r0[pose.tool].xyz)) > far or norm(sub(q.forward, r0[pose.tool].forward)) > turn
+    end
+    hold(k[1])
+    local t_end, freed = now() + 0.5, false
+    while now() < t_end and not freed do
+      wait(0.01)
+      freed = moved(0.003, 0.03)
+    end
+    t_end = now() + 1
+    while freed and now() < t_end and not moved(0.015, 0.1) do wait(0.01) end
+    release(k[1])
+    local t_still = now() + 1
+    while robot().speed > 1e-4 and now() < t_still do wait(0.01) end
+    if freed then return true end
+  end
+  return false
+end
+
+-- Jogs back to `pose` (a trail's, attempt below) within `near` (m), the arm freed by wiggle_free
+-- when it is held on the way: true, or false and why.
+local function back_to(pose, near)
+  local why
+  for _ = 1, 3 do
+    local ok
+    ok, why = pcall(user.move_along, pose.tool, pose.xyz, pose.forward, pose.up, 0.003, 20, 2)
+    if ok or norm(sub(robot()[pose.tool].xyz, pose.xyz)) <= near then return true end
+    if not wiggle_free(pose) then break end
+  end
+  return false, why
+end
+
 -- Runs f(...) as an attempt: when a jog stalls (an error: a pose the arm cannot take on that
 -- way), the user jogs back to where the tool was before and tries something else, as a person
 -- does. With `careful`, the user gives up as soon as the arm slows to under half its speed at a
 -- singularity, before it stalls there (backing out from the stall itself may not get free).
--- Returns true and f's result, or false and why.
+-- A jog held still for STALL_S is given up too. Returns true and f's result, or false and why.
 local BACK_NEAR = 0.01  -- m
 local function attempt(tool, careful, f, ...)
   local r = robot()
   local back = { tool = tool, xyz = r[tool].xyz, forward = r[tool].forward, up = r[tool].up }
-  give_up_at_singularity, trail = careful, {}
+  give_up_at_singularity, give_up_when_stalled, trail = careful, true, {}
   local ok, result = pcall(f, ...)
   local reached = trail
   give_up_at_singularity, trail = false, nil
-  if ok then return true, result end
+  if ok then
+    give_up_when_stalled = false
+    return true, result
+  end
   wait(0.05)  -- the keys released on the error reach the arm
   -- Back the way the arm came: through the poses its moves reached, the last first, then where
   -- it started (a straight way back from a stall may lead into the same singularity).
   -- A pose on the way back needs only to be neared (within BACK_NEAR), as a person retracing
-  -- their moves would; where the arm started must be reached.
+  -- their moves would, where the arm started too; held on the way, the arm is wiggled free.
   table.insert(reached, 1, back)
   for i = #reached, 1, -1 do
-    local pose = reached[i]
-    local ok_back, why_back = pcall(user.move_along, pose.tool, pose.xyz, pose.forward, pose.up, 0.003, nil, 2)
-    if not ok_back and (i == 1 or norm(sub(robot()[pose.tool].xyz, pose.xyz)) > BACK_NEAR) then
+    local ok_back, why_back = back_to(reached[i], BACK_NEAR)
+    if not ok_back and (i == 1 or norm(sub(robot()[reached[i].tool].xyz, reached[i].xyz)) > BACK_NEAR) then
+      give_up_when_stalled = false
       error(tostring(result) .. "; then backing out: " .. tostring(why_back), 0)
     end
   end
+  give_up_when_stalled = false
   return false, result
 end
 
@@ -372,6 +451,8 @@ function user.initialize()
   end
   local sc = scene()
   local why = {}
+  local h = robot().spoon
+  local home = { xyz = h.xyz, forward = h.forward, up = h.up }  -- the arm's home: a via to the mouth
   local ok, centre = attempt("pusher", true, user.record_plate_centre)
   if ok then add(centre) else why[#why + 1] = "centre: " .. tostring(centre) end
   local edges = 0
@@ -402,22 +483,29 @@ function user.initialize()
   end
   if edges < 3 then error("initialize: only " .. edges .. " edge points reached (" .. table.concat(why, "; ") .. ")", 2) end
   -- the mouth: straight from the last edge point; else first up, clear of the plate; else by way
-  -- of the point halfway to the mouth at its height
+  -- of the arm's home (where the session started: a pose the arm takes well), of the point 20 cm
+  -- in front of the mouth, or of the point halfway to it at its height; at each, every turn
   local c, m = sc.plate_centre, sc.mouth.xyz
+  local f = cross(sc.mouth.up, sc.mouth.forward)  -- out of the mouth
   local vias = {
     function() local p = robot().spoon.xyz; user.jog_to({ p[1], p[2], p[3] + 0.12 }, "spoon", 0.003) end,
+    function() user.move_along("spoon", home.xyz, home.forward, home.up, 0.003) end,
+    function() user.move_along("spoon", { m[1] + 0.2 * f[1], m[2] + 0.2 * f[2], m[3] }, { -f[2], f[1], 0 }, { 0, 0, 1 }, 0.003) end,
     function() user.move_along("spoon", { (c[1] + m[1]) / 2, (c[2] + m[2]) / 2, m[3] }, { 0, 1, 0 }, { 0, 0, 1 }, 0.003) end,
   }
   local done, mouth
-  for _, turn in ipairs(user.MOUTH_TURNS) do
-    done, mouth = attempt("spoon", true, user.record_mouth, nil, turn)
-    if done then break end
-    why[#why + 1] = string.format("mouth turned %g deg: %s", turn, tostring(mouth))
+  local function mouth_turns(how)
+    for _, turn in ipairs(user.MOUTH_TURNS) do
+      done, mouth = attempt("spoon", true, user.record_mouth, nil, turn)
+      if done then return end
+      why[#why + 1] = string.format("mouth turned %g deg%s: %s", turn, how, tostring(mouth))
+    end
   end
-  for _, via in ipairs(vias) do
+  mouth_turns("")
+  for n, via in ipairs(vias) do
     if done then break end
-    if attempt("spoon", false, via) then done, mouth = attempt("spoon", false, user.record_mouth) end
-    if not done then why[#why + 1] = "mouth by a via: " .. tostring(mouth) end
+    local there, why_not = attempt("spoon", false, via)
+    if there then mouth_turns(" by via " .. n) else why[#why + 1] = "via " .. n .. ": " .. tostring(why_not) end
   end
   if not done then error("initialize: the mouth not reached (" .. table.concat(why, "; ") .. ")", 2) end
   add(mouth)
