@@ -436,6 +436,9 @@ local function turned_edges(sc)
   local out = {}
   for _, ah in ipairs(user.DEFAULT_EDGES) do out[#out + 1] = { ah[1] + turn, ah[2] + turn } end
   for _, ah in ipairs({ { -10, 5 }, { 55, 40 } }) do out[#out + 1] = { ah[1] + turn, ah[2] + turn } end
+  -- then round the rest of the edge, the heading turned with the angle as the default points' are
+  -- (about 0.6 deg a deg): where the arm cannot reach the far side, the near one
+  for _, a in ipairs({ -80, 130, -110, 160, -140, 180 }) do out[#out + 1] = { a + turn, 0.6 * a + 10 + turn } end
   return out
 end
 
