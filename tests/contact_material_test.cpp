@@ -26,8 +26,8 @@ struct ContactMaterial : ::testing::Test {
     cp.m_combinedSpinningFriction = 4e-6;
     const btTransform I = btTransform::getIdentity();
     btCollisionObjectWrapper f(nullptr, &sphere, &food, I, -1, -1), o(nullptr, &box, other, I, -1, 3);
-    EXPECT_TRUE(food_first ? physics::noSpinningAgainstLinks(cp, &f, -1, -1, &o, -1, 3)
-                           : physics::noSpinningAgainstLinks(cp, &o, -1, 3, &f, -1, -1));
+    EXPECT_TRUE(food_first ? physics::contactMaterial(cp, &f, -1, -1, &o, -1, 3)
+                           : physics::contactMaterial(cp, &o, -1, 3, &f, -1, -1));
     return cp;
   }
 };

@@ -738,6 +738,83 @@ TEST(Motion, TheForceLimitBoundsAJogIntoTheTable) {
   EXPECT_GT(off.peak, 1.3 * low_peak) << "without the limit the jog pushes at the motors' saturation (N)";
 }
 
+// Compliance (limits.press_*, docs/motion.md §5.7, issue 16 §3): a compliant motion planned
+// across the rigid table at a height the spoon misses (a surface recorded too high) reaches down
+// and rides the table to its end, pressing no harder than the force limit; planned into the table
+// (recorded too low) it rides it too instead of ending on its tracking error. A rigid motion
+// passes over in the first case and stops in the second; a compliant one planned farther above
+// than press_reach never gets there; paused, it does not reach down either.
+TEST(Motion, ACompliantMotionReachesForTheSurfaceUnderItAndRidesIt) {
+  struct Ride {
+    double lowest = 1.0;  // the spoon's lowest point over the table top, from the tip's height (m)
+    double peak = 0.0;    // the wrist sensor's largest force (N)
+    double touching = 0.0;  // s with a force over 1 N
+    std::string stop;
+    double travelled = 0.0;  // m along the way
+  };
+  constexpr double kLimit = 20.0;
+  auto ride = [&](double planned_above, bool compliant, bool pause_first = false) {
+    Bench b;
+    const std::unique_ptr<ArmController> owned = armAboveTheTable(b, kLimit);
+    ArmController& arm = *owned;
+    const double table_z = b.scene.def.table.top.xyz.z();
+    // From 2 cm above the table (rigid) down to planned_above at the end of 8 cm (the motion).
+    Eigen::Isometry3d start = arm.tipPose();
+    start.translation().z() = table_z + 0.02;
+    Eigen::Isometry3d end = start;
+    end.translation() += Eigen::Vector3d(0.08, 0.0, planned_above - 0.02);
+    auto down = arm.planMove("approach", start, 0.05);
+    EXPECT_TRUE(test::ok(arm.run({down.value()})));
+    while (arm.busy() && arm.time() < 20) arm.tick();
+    motion::Motion along = arm.planMove("scoop", end, 0.03).value();
+    along.compliant = compliant;
+    EXPECT_TRUE(test::ok(arm.run({along})));
+    Ride out;
+    const double x0 = arm.tipPose().translation().x();
+    if (pause_first) {
+      arm.pause();
+      for (int k = 0; k < 100; ++k) arm.tick();
+      out.lowest = arm.tipPose().translation().z() - table_z;
+      return out;
+    }
+    while (arm.busy() && arm.time() < 40) {
+      arm.tick();
+      const double f = arm.traceRow().wrench.force.norm();
+      out.peak = std::max(out.peak, f);
+      if (f > 1.0) out.touching += arm.def().control_dt;
+      out.lowest = std::min(out.lowest, arm.tipPose().translation().z() - table_z);
+      if (getenv("DBG")) { Eigen::Vector3d e = arm.referencePose().translation() - arm.tipPose().translation(); std::printf("t %.2f f %.1f e %.4f %.4f %.4f z %.4f %s\n", arm.time(), f, e.x(), e.y(), e.z(), arm.tipPose().translation().z() - table_z, arm.lastLimit().c_str()); }
+    }
+    out.stop = arm.stopReason().value_or("");
+    out.travelled = arm.tipPose().translation().x() - x0;
+    return out;
+  };
+  // The spoon level over the table: where its tip is when the bowl rests on the table.
+  const Ride resting = ride(-0.003, false);
+  const Ride over = ride(0.010, false), reached = ride(0.010, true);
+  EXPECT_EQ(over.touching, 0.0) << "rigid, 10 mm up: it passes over";
+  EXPECT_EQ(over.stop, "");
+  EXPECT_EQ(reached.stop, "") << "compliant: to its end";
+  EXPECT_NEAR(reached.travelled, 0.08, 0.002);
+  EXPECT_GT(reached.touching, 1.0) << "riding the table (s in contact)";
+  EXPECT_LT(reached.peak, kLimit) << "within the force limit (N)";
+  EXPECT_LT(reached.lowest, resting.lowest + 0.001) << "the spoon down on the table (its tip's height, m)";
+  if (getenv("DBG")) std::printf("INTO\n");
+  const Ride into = ride(-0.010, true), blocked = ride(-0.010, false);
+  EXPECT_NE(blocked.stop.find("tracking error"), std::string::npos) << "rigid, 10 mm into it: " << blocked.stop;
+  EXPECT_EQ(into.stop, "") << "compliant: rides it to its end";
+  EXPECT_NEAR(into.travelled, 0.08, 0.002);
+  EXPECT_LT(into.peak, kLimit) << "within the force limit (N)";
+  EXPECT_GT(into.lowest, resting.lowest - 0.002) << "on the table, not through it (m)";
+  const Ride far = ride(0.025, true);
+  EXPECT_EQ(far.touching, 0.0) << "25 mm up, beyond press_reach (15 mm): it never gets there";
+  EXPECT_EQ(far.stop, "");
+  const Ride paused = ride(0.010, true, true);
+  EXPECT_NEAR(paused.lowest, 0.020, 0.001) << "paused at its start, it stays where it was (m)";
+  std::printf("compliant ride: 10 mm up %.1f s touching, peak %.1f N; 10 mm into: peak %.1f N, lowest %.1f mm (resting %.1f mm)\n",
+              reached.touching, reached.peak, into.peak, 1000 * into.lowest, 1000 * resting.lowest);
+}
+
 // A jog held back (here by the table) leaves its reference max_tracking_error ahead of the tip:
 // once the keys change the reference starts again from the tip, so that neither holding still
 // nor the next jog goes on pushing the way the blocked jog pushed.

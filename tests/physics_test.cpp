@@ -160,7 +160,7 @@ TEST_F(SpoonWorld, FoodTouchesTheSpoonThroughItsProxy) {
 }
 
 TEST_F(SpoonWorld, FoodSpinsFreelyInTheBowlButNotOnASlab) {
-  // physics::noSpinningAgainstLinks: a sphere with spinning resistance loses it against a robot
+  // physics::contactMaterial: a sphere with spinning resistance loses it against a robot
   // link only, also after being frozen and thawed (the food's sleeping re-adds the body).
   world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
   run(0.2);

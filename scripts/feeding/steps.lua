@@ -130,7 +130,7 @@ end
 function steps.scoop(seq)
   local t = seq.target
   if not t then return false, "no scoop target: go to the plate first" end
-  return follow(seq, arm.scoop{ at = t.at, heading_deg = t.heading_deg, speed = seq.config.scoop_speed,
+  return follow(seq, arm.scoop{ at = t.at, heading_deg = t.heading_deg, speed = seq.config.scoop_speed, compliant = seq.config.scoop_compliant,
                                 approach_speed = seq.config.move_speed })
 end
 

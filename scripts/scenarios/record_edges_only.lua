@@ -14,4 +14,5 @@ assert(math.abs(rec.plate_centre[3] - sc.floor_z) < 0.002,
        string.format("floor recorded %.1f mm from the real floor", (rec.plate_centre[3] - sc.floor_z) * 1000))
 assert(step("eat").detail == "to_plate")
 local dz = robot().spoon.xyz[3] - sc.floor_z
-assert(math.abs(dz - 0.008) < 0.003, string.format("at the scoop's start, 8 mm above the floor (%.1f mm)", dz * 1000))
+-- the scoop's start: its depth (5 mm) + user.scoop_clearance (0) above the floor
+assert(math.abs(dz - 0.005) < 0.003, string.format("at the scoop's start, 5 mm above the floor (%.1f mm)", dz * 1000))

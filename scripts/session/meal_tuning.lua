@@ -2,12 +2,15 @@
 -- every scenario that eats as the default meal does (scripts/scenarios/default_meal.lua, the
 -- soak's bench/scenarios/soak.lua, the sweeps' scripts/sweeps/short_meal.lua):
 --   require("session.meal_tuning")({ passes = 2 })
--- The scoop scrapes the floor (user.scoop_clearance 0.5 mm) to reach the food's bottom layer; the
+-- The scoop ends 0.5 mm above the recorded centre (user.scoop_clearance) to reach the food's bottom layer; the
 -- regroup ploughs the food inwards (the blade's outer end 45 degrees ahead, its corner 3 mm off the
 -- wall) and pushes the pile past the plate's far end into the centre; `passes` regroup passes
 -- (nil: the scene's).
 return function(opts)
   set_scene("user.scoop_clearance", 0.0005)
+  -- The scoop rigid (docs/motion.md §5.7): riding the floor it takes 26.5 particles a bite instead
+  -- of 19 and the default meal spills 6.2 % (seed 1; 5 % is its limit), until it is tuned for it.
+  set_scene("user.scoop_compliant", false)
   set_scene("user.regroup_blade_angle_deg", 45)
   set_scene("user.regroup_clearance", 0.0226)
   if opts and opts.passes then set_scene("user.regroup_passes", opts.passes) end

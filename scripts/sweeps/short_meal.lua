@@ -7,6 +7,8 @@
 -- The scoop and regroup settings are the default meal's (scripts/scenarios/default_meal.lua).
 set_scene("food.volume_ml", 100)
 require("session.meal_tuning")()  -- the default meal's scoop and regroup tuning (one pass)
+-- but the scoop compliant: it reaches down for the floor of a centre recorded too high
+set_scene("user.scoop_compliant", true)
 local user = require("session.user")
 
 -- The force limit (limits.contact_force_n, docs/motion.md §5.3) at 20 N, and no utensil pressing

@@ -164,6 +164,9 @@ class ArmController {
 
  private:
   Status checkPath(const motion::Motion& m, Eigen::VectorXd& q) const;
+  // Updates press_z_ for this tick of motion m (tip pose T, its plan's height plan_z, m); `pressing`:
+  // it rides a surface. Returns how fast (m/s) the reference reaches down below its plan.
+  double pressOffset(const motion::Motion& m, const Eigen::Isometry3d& T, double plan_z, bool& pressing);
   // The arm's state one tick works from: joint positions, tip Jacobian (root frame) and its
   // smallest singular value, computed once per tick.
   struct Sample {
@@ -199,6 +202,8 @@ class ArmController {
   Twist jog_ff_;               // jog twist being executed (world), ramped within the acceleration limits
   bool jog_held_back_ = false; // the last tick's jog reference was over half of max_tracking_error ahead of the tip
   Twist last_cmd_;             // last commanded world twist (for the acceleration limit)
+  bool pressed_in_tick_ = false;  // a compliant motion's push into a surface was stopped within the last tick
+  double press_z_ = 0.0;       // m: how far the reference sits above (> 0) or below its plan, world z (compliance, limits.press_*)
   double t_ = 0.0;
   Eigen::Isometry3d hold_pose_ = Eigen::Isometry3d::Identity();  // held when nothing runs
   std::optional<std::string> stop_reason_;

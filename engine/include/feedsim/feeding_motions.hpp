@@ -21,6 +21,7 @@ struct ScoopPlan {
   double approach_speed = 0.15;                         // m/s, for the move to the start
   bool approach_only = false;                           // plan only the approach (the eating cycle's step 1)
   double via_height = 0.06;                             // m: an approach in another configuration comes down straight from this high above `at`
+  bool compliant = false;                               // the scoop reaches down for the plate floor and rides it (motion::Motion::compliant)
 };
 
 // The scoop's start frame C: origin `at`, z along `heading`, y up.
@@ -60,6 +61,7 @@ struct RegroupPlan {
   double sweep_to = -1.0;   // m, >= 0 to push; < sweep_from
   double sweep_from = 0.095;  // m from the centre (keep the blade's corners off the wall)
   double sweep_lead = 0.025;  // m along the edge past the arc's end (the blade's half width)
+  bool compliant = false;     // the arc and the sweep reach down for the plate floor and ride it (motion::Motion::compliant)
 };
 
 // Motions "approach" (straight up first while the spoon or the pusher is lower than

@@ -21,6 +21,15 @@ struct ControlLimits {
   // out of it in proportion to the excess, so a blocked motion ends on its tracking error
   // instead of pushing on (jogs: bounded by their reference's lag).
   double contact_force_n = 40.0;
+  // Compliance (docs/motion.md §5.7): a compliant motion (motion::Motion::compliant: the
+  // feeding mode's scoop and regroup, meant to touch the plate) reaches down for the surface
+  // under its path, at press_speed (m/s, in (0, 0.05]) and at most press_reach (m, in [0, 0.05])
+  // below it, and rides it: while the wrist sensor's upward force passes press_force_n (N, in
+  // [0, contact_force_n / 2]; any without a force limit) the reference rises to the tip instead
+  // of pushing on. 0 = rigid.
+  double press_force_n = 3.0;
+  double press_reach = 0.015;
+  double press_speed = 0.02;
 };
 Status validate(const ControlLimits& l, const std::string& prefix = "limits");
 

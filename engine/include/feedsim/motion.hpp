@@ -67,6 +67,7 @@ struct Motion {
   Profile profile;
   double peak_linear_speed = 0.0;   // m/s: largest tip speed of the reference (for pausing)
   double peak_angular_speed = 0.0;  // rad/s: largest turning rate of the reference (for pausing)
+  bool compliant = false;           // meant to touch: reaches down for and rides the surface under it (limits.press_*)
 
   // Reference pose and twist at motion time t (s): T_world_tip, v and w (world).
   void reference(double t, Eigen::Isometry3d& T, Eigen::Vector3d& v, Eigen::Vector3d& w) const;

@@ -154,6 +154,12 @@ class PhysicsWorld {
   // instead of a rigid constraint: the force then follows the bodies' motion, not the solver's
   // step (docs/report.md § Forces).
   void setContactCompliance(BodyId body, double stiffness, double damping);
+  // Contacts between the links `links` of `robot` and the static bodies `surfaces` become springs
+  // with dampers in the same way (stiffness > 0, damping >= 0, per contact point: a flexible utensil on
+  // the plate), while those links' other contacts (the food, the head) stay as they are. Error for
+  // an unknown link or one without collision geometry.
+  Status setSoftContacts(RobotId robot, const std::vector<std::string>& links, const std::vector<BodyId>& surfaces,
+                         double stiffness, double damping);
   // Number of static bodies.
   int staticBodyCount() const;
   // Number of bodies (static and dynamic); their ids' indices are 0 .. bodyCount()-1.

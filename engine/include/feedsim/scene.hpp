@@ -25,17 +25,20 @@ struct PoseDef {
   Eigen::Isometry3d transform() const;
 };
 
+// A static body's contact compliance (PhysicsWorld::setContactCompliance), per contact point.
+struct ComplianceDef {
+  double stiffness = 0.0;  // N/m; 0 = rigid
+  double damping = 0.0;    // N s/m
+};
+
 struct ArmDef {
   std::string urdf = "assets/jaco/j2n6s300.urdf";  // model file (scene-relative or project-relative)
   std::vector<std::string> package_paths;          // folders for package:// mesh URIs
   PoseDef mount;                                   // T_world_root: the arm base on the wheelchair
   std::vector<double> home;                        // joint positions at start (rad), size nq; empty = zeros
-};
-
-// A static body's contact compliance (PhysicsWorld::setContactCompliance), per contact point.
-struct ComplianceDef {
-  double stiffness = 0.0;  // N/m; 0 = rigid
-  double damping = 0.0;    // N s/m
+  // The utensils' flexibility against the plate and the table (PhysicsWorld::setSoftContacts), per
+  // contact point: stiffness 0 = rigid (docs/motion.md §5.7).
+  ComplianceDef utensil_contact{5000.0, 100.0};
 };
 
 struct TableDef {
@@ -76,7 +79,8 @@ struct UserDef {
   double move_speed = 0.15;           // m/s cap of the sequencer's moves (to the plate, to the mouth, to the bottom); the limits still apply
   double scoop_spacing = 0.02;        // m between successive scoop targets (the sideways pattern of Fig. 2)
   double scoop_margin = 0.035;        // m: scoop targets stay this far inside the plate's inner radius
-  double scoop_clearance = 0.003;     // m: the spoon tip's height where the scoop curve ends, above the recorded plate centre, in [-0.01, 0.05]
+  bool scoop_compliant = true;        // the scoop reaches down for the floor and rides it (limits.press_*; docs/motion.md §5.7)
+  double scoop_clearance = 0.0;       // m: the spoon tip's height where the scoop curve ends, above the recorded plate centre, in [-0.01, 0.05]
   double regroup_clearance = 0.03;    // m: the regroup arc's radius is the plate's inner radius minus this
   double regroup_speed = 0.05;        // m/s along the regroup arc
   double regroup_height = 0.002;      // m: the pusher tip's height above the recorded plate floor on the regroup arcs, in [-0.005, 0.02]

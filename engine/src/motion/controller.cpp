@@ -298,6 +298,7 @@ void ArmController::resume() { pausing_ = false; }
 
 void ArmController::stop(const std::string& reason) {
   queue_.clear();
+  press_z_ = 0.0;
   motion_time_ = 0.0;
   stop_reason_ = reason;
   hold_pose_ = tipPose();
@@ -376,12 +377,19 @@ void ArmController::tick() {
   const Sample arm = sample();  // q, Jacobian and singular value: the same for both uses below
   Twist cmd;
   bool running = !queue_.empty();
+  bool pressing = false;  // a compliant motion rides a surface this tick
+  const bool compliant = running && queue_.front().compliant && L.press_force_n > 0.0 && L.press_reach > 0.0 && sensor_frame_ >= 0;
   if (running) {
     const motion::Motion& m = queue_.front();
     Eigen::Isometry3d T_ref;
     m.reference(motion_time_, T_ref, cmd.v, cmd.w);
-    // Far off the path (caught on something, pushed): stop and hold rather than fight it.
-    const double err = (T_ref.translation() - T.translation()).norm();
+    const double seek = pressOffset(m, T, T_ref.translation().z(), pressing);
+    T_ref.translation().z() += press_z_;
+    // Far off the path (caught on something, pushed): stop and hold rather than fight it. A
+    // compliant motion held up by a surface it reaches for is not off its path by that much.
+    Eigen::Vector3d off = T_ref.translation() - T.translation();
+    if (compliant && off.z() < 0.0) off.z() = std::min(0.0, off.z() + L.press_reach);
+    const double err = off.norm();
     if (err > def_.max_tracking_error) {
       stop("tracking error " + num(err * 1000.0, "%.1f") + " mm > " + num(def_.max_tracking_error * 1000.0, "%.1f") +
            " mm during '" + m.state + "' (blocked or pushed?)");  // clears the queue: m is gone
@@ -400,6 +408,8 @@ void ArmController::tick() {
       jointCommand(arm, cmd, ff_scale, ff_reason);
       const double rate = sigma_ * ff_scale;
       cmd.v = rate * cmd.v + def_.position_gain * (T_ref.translation() - T.translation());
+      cmd.v.z() -= seek;
+      if (pressing) cmd.v.z() = std::max(cmd.v.z(), 0.0);  // riding the surface: nothing more into it
       cmd.w = rate * cmd.w + def_.orientation_gain * rotationError(T_ref.linear(), T.linear());
       motion_time_ += rate * dt;
     }
@@ -505,6 +515,20 @@ void ArmController::tick() {
       brake("protective stop");
       braked = true;
     }
+    if (!braked && !yielded && !pressing && compliant && !queue_.empty() && k + 1 < steps &&
+        last_cmd_.v.z() < 0.0 && sensed_force().z() > L.press_force_n) {
+      // A compliant motion meeting its surface within the tick: its way along the surface goes
+      // on, its push into it stops (the next tick rides it).
+      Twist along = last_cmd_;
+      along.v.z() = 0.0;
+      double s_along = 1.0;
+      std::string why;
+      world_.setJointVelocityTargets(robot_, jointCommand(arm, along, s_along, why));
+      last_cmd_.v = along.v * s_along;
+      last_cmd_.w = along.w * s_along;
+      pressing = true;
+      pressed_in_tick_ = true;  // the next tick's reference rides the surface (pressOffset)
+    }
     if (!braked && !yielded && force_limited && k + 1 < steps) {
       const Eigen::Vector3d f = sensed_force();
       if (f.norm() > kForceYieldShare * L.contact_force_n && last_cmd_.v.dot(f) < 0.0) {
@@ -512,6 +536,7 @@ void ArmController::tick() {
         // the tick, and the next tick's command ramps up again from rest.
         world_.setJointVelocityTargets(robot_, Eigen::VectorXd::Zero(model_.nq));
         yielded = true;
+        pressed_in_tick_ = compliant;
         last_cmd_ = Twist{};
         if (jogging) jog_ff_ = Twist{};
         if (reason.empty())
@@ -526,6 +551,10 @@ void ArmController::tick() {
     Eigen::Vector3d v, w;
     queue_.front().reference(queue_.front().duration(), hold_pose_, v, w);  // hold where it ends
     queue_.erase(queue_.begin());
+    if (queue_.empty()) {  // held where it ended as it rode the surface, not pressing on into it
+      hold_pose_.translation().z() += press_z_;
+      press_z_ = 0.0;
+    }
     motion_time_ = 0.0;
     if (!queue_.empty()) setTool(queue_.front().tool);
   }
@@ -533,7 +562,41 @@ void ArmController::tick() {
   if (!queue_.empty()) {
     Eigen::Vector3d v, w;
     queue_.front().reference(motion_time_, hold_pose_, v, w);
+    hold_pose_.translation().z() += press_z_;
   }
+}
+
+double ArmController::pressOffset(const motion::Motion& m, const Eigen::Isometry3d& T, double plan_z, bool& pressing) {
+  // Compliance (docs/motion.md §5.7). A compliant motion's reference reaches down below its plan
+  // at press_speed, at most press_reach, until the wrist sensor's upward force passes
+  // press_force_n; then it rises to the tip (and on at kYield per newton over), so the tool rides
+  // the surface where it is, not where it was recorded. Another motion lets the offset it
+  // inherits go back to its plan at press_speed. Returns the reference's downward speed (m/s).
+  const ControlLimits& L = def_.limits;
+  pressing = false;
+  const bool pressed_in_tick = pressed_in_tick_;
+  pressed_in_tick_ = false;
+  if (L.press_force_n <= 0.0 || L.press_reach <= 0.0 || sensor_frame_ < 0 || (!m.compliant && press_z_ == 0.0)) return 0.0;
+  constexpr double kYield = 0.002;  // m/s per N over press_force_n
+  const double dt = def_.control_dt;
+  const double step = L.press_speed * dt * sigma_;  // paused, it does not move either
+  double seek = 0.0;
+  if (!m.compliant) {
+    press_z_ = press_z_ > 0.0 ? std::max(0.0, press_z_ - step) : std::min(0.0, press_z_ + step);
+  } else {
+    const double fz = (world_.linkPose(robot_, sensor_frame_).linear() * world_.sensedWrench(robot_).force).z();
+    if (fz > L.press_force_n || pressed_in_tick) {
+      pressing = true;
+      // Rising at kYield per newton over press_force_n; a push stopped within the tick whose mean
+      // force ends below it settles back towards the surface at the same rate per newton under.
+      press_z_ = std::max(press_z_, T.translation().z() - plan_z) + kYield * (fz - L.press_force_n) * dt;
+    } else if (press_z_ > -L.press_reach) {
+      press_z_ -= step;
+      seek = L.press_speed * sigma_;
+    }
+    press_z_ = std::clamp(press_z_, -L.press_reach, L.press_reach);
+  }
+  return seek;
 }
 
 }  // namespace feedsim

@@ -70,6 +70,7 @@ Result<std::vector<motion::Motion>> planScoop(const ArmController& arm, const Sc
   const Eigen::Isometry3d from = arm.toolTipPose("spoon").value();
   std::vector<motion::Motion> body;  // the scoop and the lift: every approach must lead into them
   body.push_back(motion::makeMotion("scoop", "spoon", path, plan.scoop.speed, lim));
+  body.back().compliant = plan.compliant;
   body.push_back(motion::makeMotion("lift", "spoon", motion::linePath(end, raised(end, plan.scoop.lift)), 0.05, lim));
   std::vector<motion::Motion> straight;
   if (!near(from, start))
@@ -137,6 +138,7 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
   }
   std::vector<motion::Motion> body;  // the arc, its lift and the sweep: every approach must lead into them
   body.push_back(timed.value());
+  body.back().compliant = plan.compliant;
   body.push_back(motion::makeMotion("lift", "pusher", motion::linePath(end, raised(end, plan.approach_height)), 0.05, lim));
   if (plan.sweep_to >= 0.0) {
     // On the arc the blade normal (tip x) lies along the motion; at the sweep's angle, a quarter
@@ -157,6 +159,7 @@ Result<std::vector<motion::Motion>> planRegroup(const ArmController& arm, const 
     body.push_back(motion::makeMotion("down", "pusher", motion::linePath(raised(from_pose, plan.approach_height), from_pose),
                                       0.05, lim));
     body.push_back(motion::makeMotion("sweep", "pusher", motion::linePath(from_pose, to_pose), plan.regroup.speed, lim));
+    body.back().compliant = plan.compliant;
     body.push_back(motion::makeMotion("lift", "pusher", motion::linePath(to_pose, raised(to_pose, plan.approach_height)), 0.05, lim));
   }
   char where[160];

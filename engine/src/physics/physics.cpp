@@ -39,7 +39,7 @@ BodyId PhysicsWorld::addDynamicSphere(const std::string& name, const SphereDef& 
   if (!d.contact_group.empty() && !d.proxy_links.empty()) {  // before the first of the group: its ids stay contiguous
     impl_->addProxies(impl_->group(d.contact_group)->second, d.proxy_links);
   }
-  if (d.spinning_friction > 0.0)  // physics::noSpinningAgainstLinks
+  if (d.spinning_friction > 0.0)  // physics::contactMaterial
     body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
   return BodyId(impl_->addBody(name, std::move(body), false, d.contact_group, d.cohesion_n, d.cohesive_links), impl_->stamp);
 }
@@ -242,6 +242,25 @@ void PhysicsWorld::setContactCompliance(BodyId body, double stiffness, double da
   // Bullet combines the two sides' stiffness in series (the rigid side's is huge) and adds the
   // dampings; the solver turns them into the contact rows' ERP and CFM.
   impl_->bodies[impl_->index(body, "setContactCompliance")]->setContactStiffnessAndDamping(stiffness, damping);
+}
+
+Status PhysicsWorld::setSoftContacts(RobotId robot, const std::vector<std::string>& links, const std::vector<BodyId>& surfaces,
+                                     double stiffness, double damping) {
+  if (!(stiffness > 0.0) || !(damping >= 0.0)) return Error{"setSoftContacts: stiffness must be > 0 and damping >= 0"};
+  Impl::Robot& r = impl_->robot(robot, "setSoftContacts");
+  auto soft = std::make_unique<physics::SoftContact>();
+  soft->stiffness = stiffness;
+  soft->damping = damping;
+  for (BodyId b : surfaces) soft->surfaces.push_back(impl_->bodies[impl_->index(b, "setSoftContacts")].get());
+  for (const std::string& name : links) {
+    const int l = r.model->linkIndex(name);
+    btMultiBodyLinkCollider* c = l > 0 ? r.body->getLink(l - 1).m_collider : nullptr;
+    if (!c) return Error{"setSoftContacts: no link '" + name + "' with collision geometry"};
+    c->setUserPointer(soft.get());  // physics::contactMaterial
+    c->setCollisionFlags(c->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  }
+  r.soft.push_back(std::move(soft));
+  return {};
 }
 
 }  // namespace feedsim

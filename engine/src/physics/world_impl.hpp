@@ -100,6 +100,7 @@ struct PhysicsWorld::Impl {
     const RobotModel* model = nullptr;
     std::unique_ptr<btMultiBody> body;
     std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+    std::vector<std::unique_ptr<physics::SoftContact>> soft;  // the user pointers of its soft links (setSoftContacts)
     std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
     std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per q index
     std::vector<double> motor_force;                              // max force per q index (N m or N)
@@ -277,7 +278,7 @@ struct PhysicsWorld::Impl {
     gContactBreakingThreshold = d.contact_breaking_threshold;
     dispatcher.setDispatcherFlags(dispatcher.getDispatcherFlags() &
                                   ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
-    gContactAddedCallback = physics::noSpinningAgainstLinks;  // for bodies with CF_CUSTOM_MATERIAL_CALLBACK
+    gContactAddedCallback = physics::contactMaterial;  // for bodies with CF_CUSTOM_MATERIAL_CALLBACK
     world.setGravity(bt(d.gravity));
     world.getSolverInfo().m_numIterations = d.solver_iterations;
     world.setForceUpdateAllAabbs(false);  // static bodies never move: only active bodies' AABBs are updated

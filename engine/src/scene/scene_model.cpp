@@ -81,7 +81,11 @@ Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
     std::vector<geom::TriMesh> rest;
     for (const geom::TriMesh& r : s.plate_regions)
       if (r.name != "floor") rest.push_back(r);
-    const double t = s.def.plate.shape.thickness;
+    // The floor's solid reaches kFloorBelow below its thickness (into the table, which it does not
+    // touch): a particle the utensil pinches on the floor is pushed back out of the top, never
+    // through a thin floor and out below it.
+    constexpr double kFloorBelow = 0.02;  // m
+    const double t = s.def.plate.shape.thickness + kFloorBelow;
     b.plate_floor = world.addStaticCylinder("plate/floor", s.def.plate.shape.inner_radius, t,
                                             T_plate * Eigen::Translation3d(0, 0, -t / 2));
     b.plate = world.addStaticMesh("plate", rest, T_plate);
@@ -89,6 +93,14 @@ Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
     b.plate = world.addStaticMesh("plate", s.plate_regions, T_plate);
   }
   b.head = world.addStaticMesh("head", s.head_regions, s.def.head.pose.transform());
+  if (s.def.arm.utensil_contact.stiffness > 0) {  // the flexible utensils on the plate and the table
+    std::vector<BodyId> surfaces{b.table, b.plate};
+    if (b.plate_floor.valid()) surfaces.push_back(b.plate_floor);
+    if (Status st = world.setSoftContacts(b.robot, {"spoon", "pusher"}, surfaces, s.def.arm.utensil_contact.stiffness,
+                                          s.def.arm.utensil_contact.damping);
+        !st.ok())
+      return fail(s.def.source, "arm.utensil_stiffness: " + st.error().message);
+  }
   if (s.def.head.contact.stiffness > 0) world.setContactCompliance(b.head, s.def.head.contact.stiffness, s.def.head.contact.damping);
   return b;
 }

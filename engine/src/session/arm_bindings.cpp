@@ -55,9 +55,9 @@ Result<Eigen::Vector3d> vec3(lua_State* L, const char* fn, const char* key, std:
   return *v;
 }
 
-Result<bool> flag(lua_State* L, const char* fn, const char* key) {
+Result<bool> flag(lua_State* L, const char* fn, const char* key, bool fallback = false) {
   const int t = rawField(L, 1, key);
-  const bool v = lua_toboolean(L, -1);
+  const bool v = t == LUA_TNIL ? fallback : lua_toboolean(L, -1);
   lua_pop(L, 1);
   if (t != LUA_TNIL && t != LUA_TBOOLEAN) return Error{std::string(fn) + ": field '" + key + "' must be true or false"};
   return v;
@@ -136,6 +136,9 @@ Result<int> scoop(lua_State* L) {
   plan.at = at.value();
   plan.heading = Eigen::Vector3d(std::cos(heading.value() * M_PI / 180.0), std::sin(heading.value() * M_PI / 180.0), 0.0);
   plan.scoop.speed = speed.value();
+  auto compliant = flag(L, fn, "compliant", true);
+  if (!compliant) return compliant.error();
+  plan.compliant = compliant.value();
   if (Status s = readApproach(L, fn, plan); !s.ok()) return s.error();
   return pushStatus(L, armOf(L).scoop(plan));
 }
@@ -170,6 +173,9 @@ Result<RegroupPlan> readRegroupArc(lua_State* L, const char* fn) {
   auto blade = number(L, fn, "blade_angle_deg", 0.0);
   if (!blade) return blade.error();
   plan.blade_angle = blade.value() * M_PI / 180.0;
+  auto compliant = flag(L, fn, "compliant", true);
+  if (!compliant) return compliant.error();
+  plan.compliant = compliant.value();
   if (Status s = readApproach(L, fn, plan); !s.ok()) return s.error();
   return plan;
 }
