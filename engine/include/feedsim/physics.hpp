@@ -157,7 +157,7 @@ class PhysicsWorld {
   // Contacts between the links `links` of `robot` and the static bodies `surfaces` become springs
   // with dampers in the same way (stiffness > 0, damping >= 0, per contact point: a flexible utensil on
   // the plate), while those links' other contacts (the food, the head) stay as they are. Error for
-  // an unknown link or one without collision geometry.
+  // an unknown link; a link without collision geometry touches nothing and is passed over.
   Status setSoftContacts(RobotId robot, const std::vector<std::string>& links, const std::vector<BodyId>& surfaces,
                          double stiffness, double damping);
   // Number of static bodies.

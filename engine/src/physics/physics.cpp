@@ -254,8 +254,9 @@ Status PhysicsWorld::setSoftContacts(RobotId robot, const std::vector<std::strin
   for (BodyId b : surfaces) soft->surfaces.push_back(impl_->bodies[impl_->index(b, "setSoftContacts")].get());
   for (const std::string& name : links) {
     const int l = r.model->linkIndex(name);
-    btMultiBodyLinkCollider* c = l > 0 ? r.body->getLink(l - 1).m_collider : nullptr;
-    if (!c) return Error{"setSoftContacts: no link '" + name + "' with collision geometry"};
+    if (l <= 0) return Error{"setSoftContacts: the arm has no link '" + name + "'"};
+    btMultiBodyLinkCollider* c = r.body->getLink(l - 1).m_collider;
+    if (!c) continue;  // no collision geometry: it touches nothing
     c->setUserPointer(soft.get());  // physics::contactMaterial
     c->setCollisionFlags(c->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
   }

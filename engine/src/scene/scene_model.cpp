@@ -96,7 +96,10 @@ Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
   if (s.def.arm.utensil_contact.stiffness > 0) {  // the flexible utensils on the plate and the table
     std::vector<BodyId> surfaces{b.table, b.plate};
     if (b.plate_floor.valid()) surfaces.push_back(b.plate_floor);
-    if (Status st = world.setSoftContacts(b.robot, {"spoon", "pusher"}, surfaces, s.def.arm.utensil_contact.stiffness,
+    std::vector<std::string> utensils;  // those the arm's model has (another URDF may have none)
+    for (const char* name : {"spoon", "pusher"})
+      if (s.arm.linkIndex(name) > 0) utensils.push_back(name);
+    if (Status st = world.setSoftContacts(b.robot, utensils, surfaces, s.def.arm.utensil_contact.stiffness,
                                           s.def.arm.utensil_contact.damping);
         !st.ok())
       return fail(s.def.source, "arm.utensil_stiffness: " + st.error().message);
