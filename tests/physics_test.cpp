@@ -266,6 +266,41 @@ TEST_F(SpoonWorld, AContactEndsWhenTheArmLeaves) {
   EXPECT_TRUE(ended);
 }
 
+// Soft utensil contacts (PhysicsWorld::setSoftContacts, docs/motion.md §5.7): the spoon driven down
+// onto a slab at 2 cm/s. Rigid, the slab stops the velocity-driven arm within a step; with the
+// spoon's contacts with the slab soft, the load rises over the millimetres the spoon sinks in
+// (9.4 N against 4.0 N in the first 5 ms of contact).
+TEST_F(SpoonWorld, SoftUtensilContactsLoadOverMillimetres) {
+  world.trackContacts(true);
+  const Eigen::VectorXd above = levelSpoonAt({0.5, 0.0, 0.1});
+  const BodyId rigid = world.addStaticBox("slab", {0.3, 0.3, 0.02}, Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.0, 0.1 - 0.003 - 0.01)));
+  auto press = [&](int steps) {  // the spoon from 3 mm above the slab, driven down: the largest
+    // normal force (N) in the first 5 ms after it meets the slab
+    world.setJointPositions(robot, above);
+    double peak = 0.0;
+    int touched = -1;
+    for (int k = 0; k < steps && (touched < 0 || k < touched + 5); ++k) {
+      driveTip({0, 0, -0.02});
+      world.step(0.001);
+      for (const Contact& c : world.contacts())
+        if (c.b == "spoon" || c.a == "spoon") {
+          peak = std::max(peak, c.force);
+          if (touched < 0) touched = k;
+        }
+    }
+    world.setJointVelocityTargets(robot, Eigen::VectorXd::Zero(model.nq));
+    return peak;
+  };
+  const double rigid_peak = press(250);
+  ASSERT_TRUE(test::ok(world.setSoftContacts(robot, {"spoon"}, {rigid}, 5000.0, 100.0)));
+  const double soft_peak = press(250);
+  EXPECT_GT(rigid_peak, 5.0) << "rigid: the slab stops the arm within a step (N)";
+  EXPECT_LT(soft_peak, 0.6 * rigid_peak) << "soft: the load rises over the spoon's travel (N)";
+  EXPECT_FALSE(world.setSoftContacts(robot, {"no_such_link"}, {rigid}, 5000.0, 100.0).ok());
+  EXPECT_FALSE(world.setSoftContacts(robot, {"spoon"}, {rigid}, 0.0, 100.0).ok());
+  std::printf("spoon driven onto a slab at 2 cm/s, the first 5 ms of contact: rigid %.1f N, soft %.1f N\n", rigid_peak, soft_peak);
+}
+
 // A force sensor's reading: the impulses over its period / the period. A sphere at rest weighs
 // its weight at any step; an impact's peak does not depend on the step (the old per-step force,
 // impulse / dt, doubled when the step halved).
