@@ -1,6 +1,8 @@
 // The Bullet world built from our model: the arm holds its pose (gravity compensation and
 // velocity motors, as on the real arm), and the spoon's concave bowl really holds food-sized
 // spheres (while a sphere dropped beside it falls).
+#include <algorithm>
+#include <cstdio>
 #include <type_traits>
 
 #include <gtest/gtest.h>
