@@ -164,9 +164,12 @@ class ArmController {
 
  private:
   Status checkPath(const motion::Motion& m, Eigen::VectorXd& q) const;
-  // Updates press_z_ for this tick of motion m (tip pose T, its plan's height plan_z, m); `pressing`:
-  // it rides a surface. Returns how fast (m/s) the reference reaches down below its plan.
-  double pressOffset(const motion::Motion& m, const Eigen::Isometry3d& T, double plan_z, bool& pressing);
+  // Updates press_z_ for this tick of the running motion (`compliant`: it is, and compliance is on;
+  // tip pose T, its plan's height plan_z, m); `pressing`: it rides a surface. Returns how fast
+  // (m/s) the reference reaches down below its plan.
+  double pressOffset(bool compliant, const Eigen::Isometry3d& T, double plan_z, bool& pressing);
+  // The wrist sensor's force on the tool over its last period, in the world (N); sensor_frame_ >= 0.
+  Eigen::Vector3d sensedForce() const;
   // The arm's state one tick works from: joint positions, tip Jacobian (root frame) and its
   // smallest singular value, computed once per tick.
   struct Sample {

@@ -383,7 +383,7 @@ void ArmController::tick() {
     const motion::Motion& m = queue_.front();
     Eigen::Isometry3d T_ref;
     m.reference(motion_time_, T_ref, cmd.v, cmd.w);
-    const double seek = pressOffset(m, T, T_ref.translation().z(), pressing);
+    const double seek = pressOffset(compliant, T, T_ref.translation().z(), pressing);
     T_ref.translation().z() += press_z_;
     // Far off the path (caught on something, pushed): stop and hold rather than fight it. A
     // compliant motion held up by a surface it reaches for is not off its path by that much.
@@ -455,13 +455,10 @@ void ArmController::tick() {
   // at kYield per newton of excess, so a motion held back ends on its tracking error. (A jog's
   // push is also bounded by its reference's lag, jog_blocked above.)
   const bool force_limited = (running || jogging) && L.contact_force_n > 0.0 && sensor_frame_ >= 0;
-  const auto sensed_force = [&] {
-    return Eigen::Vector3d(world_.linkPose(robot_, sensor_frame_).linear() * world_.sensedWrench(robot_).force);
-  };
   std::string force_limit;
   if (force_limited && running) {
     constexpr double kYield = 0.002;  // m/s per N over the limit
-    const Eigen::Vector3d f = sensed_force();
+    const Eigen::Vector3d f = sensedForce();
     const double excess = f.norm() - L.contact_force_n;
     if (excess > 0.0) {
       const Eigen::Vector3d out = f.normalized();  // the contacts push the tool this way
@@ -516,7 +513,7 @@ void ArmController::tick() {
       braked = true;
     }
     if (!braked && !yielded && !pressing && compliant && !queue_.empty() && k + 1 < steps &&
-        last_cmd_.v.z() < 0.0 && sensed_force().z() > L.press_force_n) {
+        last_cmd_.v.z() < 0.0 && sensedForce().z() > L.press_force_n) {
       // A compliant motion meeting its surface within the tick: its way along the surface goes
       // on, its push into it stops (the next tick rides it).
       Twist along = last_cmd_;
@@ -530,7 +527,7 @@ void ArmController::tick() {
       pressed_in_tick_ = true;  // the next tick's reference rides the surface (pressOffset)
     }
     if (!braked && !yielded && force_limited && k + 1 < steps) {
-      const Eigen::Vector3d f = sensed_force();
+      const Eigen::Vector3d f = sensedForce();
       if (f.norm() > kForceYieldShare * L.contact_force_n && last_cmd_.v.dot(f) < 0.0) {
         // Pushing into a contact past the share of the limit: the joints stop for the rest of
         // the tick, and the next tick's command ramps up again from rest.
@@ -566,7 +563,11 @@ void ArmController::tick() {
   }
 }
 
-double ArmController::pressOffset(const motion::Motion& m, const Eigen::Isometry3d& T, double plan_z, bool& pressing) {
+Eigen::Vector3d ArmController::sensedForce() const {
+  return world_.linkPose(robot_, sensor_frame_).linear() * world_.sensedWrench(robot_).force;
+}
+
+double ArmController::pressOffset(bool compliant, const Eigen::Isometry3d& T, double plan_z, bool& pressing) {
   // Compliance (docs/motion.md §5.7). A compliant motion's reference reaches down below its plan
   // at press_speed, at most press_reach, until the wrist sensor's upward force passes
   // press_force_n; then it rises to the tip (and on at kYield per newton over), so the tool rides
@@ -576,15 +577,15 @@ double ArmController::pressOffset(const motion::Motion& m, const Eigen::Isometry
   pressing = false;
   const bool pressed_in_tick = pressed_in_tick_;
   pressed_in_tick_ = false;
-  if (L.press_force_n <= 0.0 || L.press_reach <= 0.0 || sensor_frame_ < 0 || (!m.compliant && press_z_ == 0.0)) return 0.0;
+  if (!compliant && press_z_ == 0.0) return 0.0;
   constexpr double kYield = 0.002;  // m/s per N over press_force_n
   const double dt = def_.control_dt;
   const double step = L.press_speed * dt * sigma_;  // paused, it does not move either
   double seek = 0.0;
-  if (!m.compliant) {
+  if (!compliant) {
     press_z_ = press_z_ > 0.0 ? std::max(0.0, press_z_ - step) : std::min(0.0, press_z_ + step);
   } else {
-    const double fz = (world_.linkPose(robot_, sensor_frame_).linear() * world_.sensedWrench(robot_).force).z();
+    const double fz = sensedForce().z();
     if (fz > L.press_force_n || pressed_in_tick) {
       pressing = true;
       // Rising at kYield per newton over press_force_n; a push stopped within the tick whose mean
