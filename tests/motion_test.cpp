@@ -47,6 +47,14 @@ struct Bench {
     }
     trace.push_back(arm.traceRow());
   }
+  // Moves the tip to p (world, m) keeping its orientation, and returns its pose there.
+  Eigen::Isometry3d tipTo(const Eigen::Vector3d& p) {
+    Eigen::Isometry3d T = arm.tipPose();
+    T.translation() = p;
+    EXPECT_TRUE(test::ok(arm.run({arm.planMove("approach", T, 0.10).value()})));
+    while (arm.busy() && arm.time() < 20) arm.tick();
+    return T;
+  }
   std::vector<const TraceRow*> rows(const std::string& state) const {
     std::vector<const TraceRow*> out;
     for (const auto& r : trace)
@@ -783,7 +791,6 @@ TEST(Motion, ACompliantMotionReachesForTheSurfaceUnderItAndRidesIt) {
       out.peak = std::max(out.peak, f);
       if (f > 1.0) out.touching += arm.def().control_dt;
       out.lowest = std::min(out.lowest, arm.tipPose().translation().z() - table_z);
-      if (getenv("DBG")) { Eigen::Vector3d e = arm.referencePose().translation() - arm.tipPose().translation(); std::printf("t %.2f f %.1f e %.4f %.4f %.4f z %.4f %s\n", arm.time(), f, e.x(), e.y(), e.z(), arm.tipPose().translation().z() - table_z, arm.lastLimit().c_str()); }
     }
     out.stop = arm.stopReason().value_or("");
     out.travelled = arm.tipPose().translation().x() - x0;
@@ -799,7 +806,6 @@ TEST(Motion, ACompliantMotionReachesForTheSurfaceUnderItAndRidesIt) {
   EXPECT_GT(reached.touching, 1.0) << "riding the table (s in contact)";
   EXPECT_LT(reached.peak, kLimit) << "within the force limit (N)";
   EXPECT_LT(reached.lowest, resting.lowest + 0.001) << "the spoon down on the table (its tip's height, m)";
-  if (getenv("DBG")) std::printf("INTO\n");
   const Ride into = ride(-0.010, true), blocked = ride(-0.010, false);
   EXPECT_NE(blocked.stop.find("tracking error"), std::string::npos) << "rigid, 10 mm into it: " << blocked.stop;
   EXPECT_EQ(into.stop, "") << "compliant: rides it to its end";
@@ -813,6 +819,89 @@ TEST(Motion, ACompliantMotionReachesForTheSurfaceUnderItAndRidesIt) {
   EXPECT_NEAR(paused.lowest, 0.020, 0.001) << "paused at its start, it stays where it was (m)";
   std::printf("compliant ride: 10 mm up %.1f s touching, peak %.1f N; 10 mm into: peak %.1f N, lowest %.1f mm (resting %.1f mm)\n",
               reached.touching, reached.peak, into.peak, 1000 * into.lowest, 1000 * resting.lowest);
+}
+
+// The arm's own limits holding the tip back (issue 16's sweep: on the way to the mouth joint 3
+// inside its position limit's margin, then joints 2 and 6 at their velocity limits, the tip 10 mm
+// behind at 13.5 cm/s): the reference waits for the tip rather than the motion ending on its
+// tracking error. Here the tip sweeps round the base near the speed limit with joint 1 given a
+// position limit just past the path's end, inside joint_limit_margin, or a low velocity limit.
+TEST(Motion, AMotionTheArmsOwnLimitsHoldBackWaitsForTheTip) {
+  enum class Held { Room, Speed };
+  auto sweep = [](Held held, double value) {
+    Bench b;
+    Joint& j1 = b.scene.arm.joints[static_cast<size_t>(b.scene.arm.actuatedJoints()[0])];
+    Eigen::Isometry3d end = b.tipTo({0.45, -0.25, 0.90});
+    end.translation() = Eigen::Vector3d(0.45, 0.25, 0.90);
+    const motion::Motion move = b.arm.planMove("move", end, 0.14).value();
+    const double q0 = b.arm.jointPositions()[0], q1 = b.arm.follow({move}, b.arm.jointPositions()).value()[0];
+    if (held == Held::Room) {  // the model's limit `value` rad past the path's end
+      j1.limited = true;
+      j1.lower = std::min(q0, q1) - (q1 < q0 ? value : 1.0);
+      j1.upper = std::max(q0, q1) + (q1 > q0 ? value : 1.0);
+    } else {
+      j1.velocity = value;
+    }
+    EXPECT_TRUE(test::ok(b.arm.run({move})));
+    double worst = 0.0;
+    std::string limit;
+    while (b.arm.busy() && b.arm.time() < 60) {
+      b.arm.tick();
+      worst = std::max(worst, (b.arm.referencePose().translation() - b.arm.tipPose().translation()).norm());
+      if (limit.empty() && b.arm.lastLimit().find(j1.name) != std::string::npos) limit = b.arm.lastLimit();
+    }
+    const double ended = b.arm.time();
+    for (int k = 0; k < 100; ++k) b.arm.tick();  // and holds its end for a second
+    const double left = (b.arm.tipPose().translation() - end.translation()).norm();
+    std::printf("joint 1 %s %.2f: largest lag %.1f mm, %s, stop '%s', %.1f mm from the end, %.1f s\n",
+                held == Held::Room ? "room" : "speed", value, 1000 * worst, limit.c_str(),
+                b.arm.stopReason().value_or("").c_str(), 1000 * left, ended);
+    EXPECT_FALSE(limit.empty()) << "joint 1 held the tip back";
+    EXPECT_EQ(b.arm.stopReason().value_or(""), "") << value;
+    EXPECT_LT(worst, 0.8 * b.arm.def().max_tracking_error + 0.001) << value;
+    EXPECT_LT(left, 0.001) << value << ": a second after its end (m)";
+  };
+  for (double room : {0.03, 0.02}) sweep(Held::Room, room);
+  for (double speed : {0.3, 0.12}) sweep(Held::Speed, speed);
+}
+
+// A path that needs a joint at its position limit is refused before anything moves: inside
+// joint_limit_margin the controller slows a command towards the limit to a crawl. A motion the
+// arm stops following anyway (here its model's limit moved after the check) ends after a second,
+// saying why, rather than waiting for ever or pushing on.
+TEST(Motion, APathToAJointsPositionLimitIsRefusedAndAStalledMotionStops) {
+  Bench b;
+  Eigen::Isometry3d end = b.tipTo({0.45, -0.10, 0.90});
+  end.translation() = Eigen::Vector3d(0.45, 0.15, 0.90);
+  const motion::Motion move = b.arm.planMove("move", end, 0.10).value();
+  auto q_end = b.arm.follow({move}, b.arm.jointPositions());
+  ASSERT_TRUE(q_end) << q_end.error().message;
+  // Joint 1's limit just past where the path needs it.
+  Joint& j1 = b.scene.arm.joints[static_cast<size_t>(b.scene.arm.actuatedJoints()[0])];
+  const double q0 = b.arm.jointPositions()[0], q1 = q_end.value()[0];
+  ASSERT_GT(std::abs(q1 - q0), 0.2);
+  const Joint saved = j1;
+  j1.limited = true;
+  j1.lower = std::min(q0, q1) - 0.002;
+  j1.upper = std::max(q0, q1) + 0.002;
+  const Status refused = b.arm.run({move});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find(j1.name + " would be at its position limit"), std::string::npos) << refused.error().message;
+  EXPECT_FALSE(b.arm.busy());
+  // Accepted with the limit away, then the limit moved to halfway: held there, it stops.
+  j1 = saved;
+  ASSERT_TRUE(test::ok(b.arm.run({move})));
+  j1.limited = true;
+  j1.lower = -10.0;
+  j1.upper = 10.0;
+  (q1 > q0 ? j1.upper : j1.lower) = 0.5 * (q0 + q1);
+  const double t0 = b.arm.time();
+  while (b.arm.busy() && b.arm.time() < t0 + 20) b.arm.tick();
+  const std::string stop = b.arm.stopReason().value_or("");
+  EXPECT_NE(stop.find("'move' cannot follow its path"), std::string::npos) << stop;
+  EXPECT_NE(stop.find(j1.name + " at its position limit"), std::string::npos) << stop;
+  EXPECT_LT(b.arm.time() - t0, 10.0) << "it stopped soon after it stalled (s)";
+  std::printf("stalled after %.1f s: %s\n", b.arm.time() - t0, stop.c_str());
 }
 
 // A jog held back (here by the table) leaves its reference max_tracking_error ahead of the tip:

@@ -205,6 +205,8 @@ class ArmController {
   Twist jog_ff_;               // jog twist being executed (world), ramped within the acceleration limits
   bool jog_held_back_ = false; // the last tick's jog reference was over half of max_tracking_error ahead of the tip
   Twist last_cmd_;             // last commanded world twist (for the acceleration limit)
+  double stalled_s_ = 0.0;     // s: how long the running motion's reference has all but stood still (not paused)
+  Eigen::Vector3d last_tip_ = Eigen::Vector3d::Zero();  // the tip's position at the last tick (world, m)
   bool pressed_in_tick_ = false;  // a compliant motion's push into a surface was stopped within the last tick
   double press_z_ = 0.0;       // m: how far the reference sits above (> 0) or below its plan, world z (compliance, limits.press_*)
   double t_ = 0.0;

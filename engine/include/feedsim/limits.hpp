@@ -30,6 +30,10 @@ struct ControlLimits {
   double press_force_n = 3.0;
   double press_reach = 0.015;
   double press_speed = 0.02;
+  // Riding a surface, the horizontal force up to press_friction times the upward one is taken for
+  // the surface's sliding friction (in [0, 2]): it holds the tool back, it is not a push into
+  // something, so the within-tick force stop does not count it (docs/motion.md §5.7).
+  double press_friction = 0.5;
 };
 Status validate(const ControlLimits& l, const std::string& prefix = "limits");
 

@@ -8,12 +8,25 @@
 
 #include <Eigen/SVD>
 
+#include "motion/contact_push.hpp"
+
 namespace feedsim {
 namespace {
 
 // Within a tick the push into a contact stops at this share of limits.contact_force_n (the
 // sensor's mean over its period lags the steps; docs/motion.md §5.3).
 constexpr double kForceYieldShare = 0.5;
+// A running motion's reference slows from this share of max_tracking_error behind the tip and
+// waits at the second, while the arm's own limits hold the tip back (ArmController::tick).
+constexpr double kLagSlow = 0.3;
+constexpr double kLagWait = 0.8;
+// A path is refused where a joint would come within this share of joint_limit_margin of its limit
+// moving towards it (the command there is slowed to that share; checkPath).
+constexpr double kLimitRoomShare = 0.1;
+// A running motion whose reference advances at under kStallRate of its speed for kStallS, not
+// paused, stops (ArmController::tick).
+constexpr double kStallRate = 0.02;
+constexpr double kStallS = 1.0;
 
 std::string num(double v, const char* fmt = "%.4g") {
   char buf[48];
@@ -61,6 +74,7 @@ ArmController::ArmController(PhysicsWorld& world, RobotId robot, const RobotMode
   if (!def_error_.ok()) def_ = ControllerDef{};  // run() refuses; holding still stays safe
   setTool("spoon");
   hold_pose_ = tipPose();
+  last_tip_ = hold_pose_.translation();
   for (const char* name : {"spoon_tip", "pusher_tip", "spoon", "pusher", "tool_holder"}) {
     const int l = model_.linkIndex(name);
     if (l < 0) continue;
@@ -207,6 +221,21 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
       return Error{"motion '" + m.state + "' refused: at " + num(100.0 * frac, "%.0f") +
                    " % of its path the arm would have to flip its configuration (joint jump of " +
                    num((sol.value() - q).cwiseAbs().maxCoeff(), "%.2f") + " rad)"};
+    // Inside joint_limit_margin the controller slows a command towards the limit in proportion to
+    // the room left: a path that needs a joint all but at its limit would stop there.
+    {
+      const std::vector<int> actuated = model_.actuatedJoints();
+      const double min_room = kLimitRoomShare * def_.limits.joint_limit_margin;
+      for (int j = 0; j < model_.nq; ++j) {
+        const Joint& jt = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(j)])];
+        const double dq = sol.value()[j] - q[j];
+        if (!jt.limited || dq == 0.0) continue;
+        const double room = dq > 0.0 ? jt.upper - sol.value()[j] : sol.value()[j] - jt.lower;
+        if (room < min_room)
+          return Error{"motion '" + m.state + "' refused: at " + num(100.0 * frac, "%.0f") + " % of its path " + jt.name +
+                       " would be at its position limit (" + num(room, "%.3f") + " rad from it), where the arm stops"};
+      }
+    }
     q = sol.value();
     forwardKinematics(model_, q, kin_);
     record_depths();
@@ -299,6 +328,7 @@ void ArmController::resume() { pausing_ = false; }
 void ArmController::stop(const std::string& reason) {
   queue_.clear();
   press_z_ = 0.0;
+  stalled_s_ = 0.0;
   motion_time_ = 0.0;
   stop_reason_ = reason;
   hold_pose_ = tipPose();
@@ -375,6 +405,12 @@ void ArmController::tick() {
   const ControlLimits& L = def_.limits;
   const Eigen::Isometry3d T = tipPose();
   const Sample arm = sample();  // q, Jacobian and singular value: the same for both uses below
+  // Did the tip follow the last tick's executed (scaled-down) command? At least half its speed
+  // along it, while the arm's own limits scaled it down.
+  const Eigen::Vector3d moved = (T.translation() - last_tip_) / dt;
+  const double executed = last_cmd_.v.norm();
+  const bool self_limited = last_scale_ < 1.0 && executed > 0.0 && moved.dot(last_cmd_.v) >= 0.5 * executed * executed;
+  last_tip_ = T.translation();
   Twist cmd;
   bool running = !queue_.empty();
   bool pressing = false;  // a compliant motion rides a surface this tick
@@ -406,12 +442,30 @@ void ArmController::tick() {
       double ff_scale = 1.0;
       std::string ff_reason;
       jointCommand(arm, cmd, ff_scale, ff_reason);
-      const double rate = sigma_ * ff_scale;
+      // And it waits for the tip when the arm's own limits hold it back: the last tick's command
+      // was scaled down (a joint at its velocity or position limit, a singularity) and the tip
+      // followed what was executed, so the lag is the arm's, not a block's (which still stops the
+      // motion on its tracking error). From 30 % of max_tracking_error it slows, at 80 % it waits.
+      const double lag_share = err / def_.max_tracking_error;
+      const double wait = self_limited && lag_share > kLagSlow
+                              ? std::clamp((kLagWait - lag_share) / (kLagWait - kLagSlow), 0.0, 1.0)
+                              : 1.0;
+      const double rate = sigma_ * ff_scale * wait;
+      // Not paused, yet its reference all but stands still for kStallS: the arm cannot follow the
+      // path there (a joint held at its position limit, a singularity): stop, saying why, rather
+      // than wait for ever.
+      stalled_s_ = !pausing_ && rate < kStallRate ? stalled_s_ + dt : 0.0;
       cmd.v = rate * cmd.v + def_.position_gain * (T_ref.translation() - T.translation());
       cmd.v.z() -= seek;
       if (pressing) cmd.v.z() = std::max(cmd.v.z(), 0.0);  // riding the surface: nothing more into it
       cmd.w = rate * cmd.w + def_.orientation_gain * rotationError(T_ref.linear(), T.linear());
       motion_time_ += rate * dt;
+      if (stalled_s_ > kStallS) {
+        const std::string why = last_limit_.empty() ? "held back" : last_limit_;
+        stop("'" + m.state + "' cannot follow its path: for " + num(kStallS, "%.0f") + " s the arm could not go on (" + why + ")");
+        running = false;
+        cmd = Twist{};
+      }
     }
   }
   bool jog_blocked = false;
@@ -528,7 +582,8 @@ void ArmController::tick() {
     }
     if (!braked && !yielded && force_limited && k + 1 < steps) {
       const Eigen::Vector3d f = sensedForce();
-      if (f.norm() > kForceYieldShare * L.contact_force_n && last_cmd_.v.dot(f) < 0.0) {
+      // (Riding a surface, its sliding friction holding the tool back is not a push into it.)
+      if (f.norm() > kForceYieldShare * L.contact_force_n && pushesInto(f, last_cmd_.v, pressing, L.press_friction)) {
         // Pushing into a contact past the share of the limit: the joints stop for the rest of
         // the tick, and the next tick's command ramps up again from rest.
         world_.setJointVelocityTargets(robot_, Eigen::VectorXd::Zero(model_.nq));

@@ -18,6 +18,7 @@ Status validate(const ControlLimits& l, const std::string& p) {
     return s;
   if (Status s = checkRange(p + ".press_reach", l.press_reach, 0.0, 0.05); !s.ok()) return s;
   if (Status s = checkRange(p + ".press_speed", l.press_speed, 0.0, 0.05, true); !s.ok()) return s;
+  if (Status s = checkRange(p + ".press_friction", l.press_friction, 0.0, 2.0); !s.ok()) return s;
   return {};
 }
 
