@@ -2,7 +2,7 @@
 // written here: the same inputs give the same bytes, the expected elements are where the inputs
 // put them (the max window's band, one line a report, the threshold's y), and bad inputs (a
 // missing key, a wrong type, an unreadable file, an empty trace) are refused naming the file and
-// the key, exit 1, no plot written.
+// the key, exit 1, no plot written; and `feedsim plot headings` on the default scene.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -261,6 +261,22 @@ TEST(PlotTable1, BadTablesRefused) {
   refused(dir, "table1 " + missing, missing + ": conditions.manual: missing");
   const std::string paper = writeFile(dir + "/p.json", replaced(table1(), "\"healthy\": [5, 10]", "\"healthy\": [10, 5]"));
   refused(dir, "table1 " + paper, paper + ": paper.healthy: expected [low, high] with low <= high");
+}
+
+// `feedsim plot headings`: the scoop headings the arm plans from home in the default scene, a
+// rose of wedges at each start point; at the plate centre, by 45 deg from -180: through another
+// configuration at -90 and -45, straight at 0 and 45 (docs/motion.md §3.4), the rest refused.
+TEST(PlotHeadings, AWedgeAHeadingAtEachStartPointAndTheTable) {
+  const std::string dir = test::tempDir();
+  const std::string args = "headings --step 45 --rings 0.05 --spokes 4";
+  const std::string s = plotTwice(dir, args);
+  EXPECT_EQ(count(s, "<polyline"), 5 * 8) << "(1 + 4 points) x 8 headings";
+  const auto r = run("feedsim", "plot " + args + " --svg " + dir + "/c.svg");
+  EXPECT_NE(r.out.find("(0.500, -0.050) ..JJSS..\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("of 40 (5 points x 8 headings)"), std::string::npos) << r.out;
+  refused(dir, "headings --step 7", "--step: expected one number of degrees in [1, 90]");
+  refused(dir, "headings --rings 0.04,0.9", "--rings: each radius in (0, 0.5) m");
+  refused(dir, "headings " + dir + "/none.lua", dir + "/none.lua: cannot open scene");
 }
 
 }  // namespace

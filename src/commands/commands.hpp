@@ -16,6 +16,7 @@ int cmdPlotFood(int argc, const char* const* argv, int first);
 int cmdPlotForces(int argc, const char* const* argv, int first);
 int cmdPlotJoints(int argc, const char* const* argv, int first);
 int cmdPlotTable1(int argc, const char* const* argv, int first);
+int cmdPlotHeadings(int argc, const char* const* argv, int first);
 int cmdMotion(int argc, const char* const* argv, int first);
 int cmdRun(int argc, const char* const* argv, int first);
 int cmdReplay(int argc, const char* const* argv, int first);

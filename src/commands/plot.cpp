@@ -26,7 +26,8 @@ namespace {
 
 const CommandSpec kSpec{
     "plot", "KIND --svg FILE.svg [--trace FILE.csv]",
-    "Writes a plot as SVG. KIND is 'scoop' (below), 'sweep' (a sweep's heat map), or, from run reports,\n"
+    "Writes a plot as SVG. KIND is 'scoop' (below), 'sweep' (a sweep's heat map), 'headings' (the scoop\n"
+    "headings the arm can plan over the plate), or, from run reports,\n"
     "traces and table1.json (docs/plots.md), 'bites', 'food', 'forces', 'joints' or 'table1'; each has\n"
     "its own --help: `feedsim plot bites --help`.\n"
     "'scoop': the eq. (9) scoop polynomial y(z) for z in [0, 2] cm\n"
@@ -38,7 +39,7 @@ const CommandSpec kSpec{
      {"trace", "FILE.csv", "executed trace to overlay (columns by name: state, tip_x..tip_z, tip_qx..tip_qw)"}},
     1, 1};
 
-constexpr const char* kKinds = "scoop, sweep, bites, food, forces, joints, table1";
+constexpr const char* kKinds = "scoop, sweep, bites, food, forces, joints, table1, headings";
 constexpr const char* kStateScoop = "scoop";
 constexpr const char* kStateLift = "lift";
 
@@ -208,7 +209,8 @@ std::string plotSvg(const motion::ToolCurve& curve, const std::vector<Scoop>& tr
 int cmdPlot(int argc, const char* const* argv, int first) {
   using Kind = int (*)(int, const char* const*, int);
   const std::pair<const char*, Kind> kinds[] = {{"sweep", cmdPlotSweep},   {"bites", cmdPlotBites},   {"food", cmdPlotFood},
-                                                {"forces", cmdPlotForces}, {"joints", cmdPlotJoints}, {"table1", cmdPlotTable1}};
+                                                {"forces", cmdPlotForces}, {"joints", cmdPlotJoints}, {"table1", cmdPlotTable1},
+                                                {"headings", cmdPlotHeadings}};
   for (const auto& [name, command] : kinds)
     if (first < argc && std::string(argv[first]) == name) return command(argc, argv, first + 1);
   ParsedArgs args;
