@@ -181,10 +181,8 @@ class ArmController {
   // The joint velocities for a world twist within the limits (docs/motion.md §5.3, steps 4-6);
   // `leaving`: near a singularity a command that leads away from it (the smallest singular value
   // grows along it) is not slowed, only damped, so a jog can always back out of one.
-  // `speed_scale`: the part of `scale` the joints' velocity limits make (scale / it does not
-  // depend on the twist's size).
   Eigen::VectorXd jointCommand(const Sample& s, const Twist& twist_world, double& scale, std::string& limit_reason,
-                               bool leaving = false, double* speed_scale = nullptr) const;
+                               bool leaving = false) const;
 
   PhysicsWorld& world_;
   RobotId robot_;
@@ -206,8 +204,7 @@ class ArmController {
   TwistFrame jog_frame_ = TwistFrame::World;
   Twist jog_ff_;               // jog twist being executed (world), ramped within the acceleration limits
   bool jog_held_back_ = false; // the last tick's jog reference was over half of max_tracking_error ahead of the tip
-  Twist last_cmd_;             // last executed world twist: the command as the arm's limits scaled it
-  Twist ramp_cmd_;             // the same as only the joints' velocity limits scaled it: the acceleration ramp's start
+  Twist last_cmd_;             // last commanded world twist (for the acceleration limit)
   double stalled_s_ = 0.0;     // s: how long the running motion's reference has all but stood still (not paused)
   Eigen::Vector3d last_tip_ = Eigen::Vector3d::Zero();  // the tip's position at the last tick (world, m)
   bool pressed_in_tick_ = false;  // a compliant motion's push into a surface was stopped within the last tick

@@ -339,7 +339,6 @@ void ArmController::brake(const std::string& reason) {
   jog_ = Twist{};
   jog_ff_ = Twist{};
   last_cmd_ = Twist{};
-  ramp_cmd_ = Twist{};
   world_.setJointVelocityTargets(robot_, Eigen::VectorXd::Zero(model_.nq));
 }
 
@@ -353,7 +352,7 @@ ArmController::Sample ArmController::sample() const {
 }
 
 Eigen::VectorXd ArmController::jointCommand(const Sample& arm, const Twist& tw, double& scale, std::string& reason,
-                                            bool leaving, double* speed_scale) const {
+                                            bool leaving) const {
   const Eigen::VectorXd& q = arm.q;
   const Eigen::MatrixXd& J = arm.J;
   const double smin = arm.smin;
@@ -384,7 +383,6 @@ Eigen::VectorXd ArmController::jointCommand(const Sample& arm, const Twist& tw, 
       reason = j.name + " at its velocity limit";
     }
   }
-  const double s_speed = s;
   // Position limits: slow down inside the margin, stop at the limit.
   for (int k = 0; k < model_.nq; ++k) {
     const Joint& j = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(k)])];
@@ -399,7 +397,6 @@ Eigen::VectorXd ArmController::jointCommand(const Sample& arm, const Twist& tw, 
     }
   }
   scale *= s;
-  if (speed_scale) *speed_scale = s_speed;
   return qd * s;
 }
 
@@ -531,33 +528,14 @@ void ArmController::tick() {
   constexpr double kCommandedAccelShare = 0.98;
   cmd.v = clampNorm(cmd.v, L.linear_speed);
   cmd.w = clampNorm(cmd.w, L.angular_speed);
-  // The ramp goes on from the last command as the joints' velocity limits let it through, not as
-  // the slow-downs that do not depend on its size (inside a position limit's margin, near a
-  // singularity) did: applied again tick after tick to a command ramped on from its slowed value,
-  // they would sink it towards rest (to s a dt / (1 - s), 2.6 cm/s at s = 0.8). As such a
-  // slow-down lets go, what is executed speeds up no faster than the acceleration limits.
-  const double dv = kCommandedAccelShare * L.linear_accel * dt, dw = kCommandedAccelShare * L.angular_accel * dt;
-  cmd.v = ramp_cmd_.v + clampNorm(cmd.v - ramp_cmd_.v, dv);
-  cmd.w = ramp_cmd_.w + clampNorm(cmd.w - ramp_cmd_.w, dw);
+  cmd.v = last_cmd_.v + clampNorm(cmd.v - last_cmd_.v, kCommandedAccelShare * L.linear_accel * dt);
+  cmd.w = last_cmd_.w + clampNorm(cmd.w - last_cmd_.w, kCommandedAccelShare * L.angular_accel * dt);
 
-  double scale = 1.0, speed_scale = 1.0;
+  double scale = 1.0;
   std::string reason;
-  Eigen::VectorXd qd = jointCommand(arm, cmd, scale, reason, jogging, &speed_scale);
-  double rise = 1.0;
-  constexpr double kRounding = 1e-9;  // a ramp at its full step is not speeding up faster
-  const double v_room = last_cmd_.v.norm() + dv, w_room = last_cmd_.w.norm() + dw;
-  const double v_exec = scale * cmd.v.norm(), w_exec = scale * cmd.w.norm();
-  if (v_exec > v_room * (1.0 + kRounding)) rise = std::min(rise, v_room / v_exec);
-  if (w_exec > w_room * (1.0 + kRounding)) rise = std::min(rise, w_room / w_exec);
-  if (rise < 1.0) {
-    qd *= rise;
-    scale *= rise;
-    speed_scale *= rise;
-  }
+  const Eigen::VectorXd qd = jointCommand(arm, cmd, scale, reason, jogging);
   last_cmd_.v = cmd.v * scale;
   last_cmd_.w = cmd.w * scale;
-  ramp_cmd_.v = cmd.v * speed_scale;
-  ramp_cmd_.w = cmd.w * speed_scale;
   last_scale_ = scale;
   last_limit_ = jog_blocked ? "jog blocked: the tip is held back " + num(def_.max_tracking_error * 1000.0, "%.0f") +
                                   " mm behind its reference (contact?)"
@@ -574,8 +552,8 @@ void ArmController::tick() {
     const Eigen::Vector3d w = jog_ff_.w * scale;
     hold_pose_.translation() += jog_ff_.v * scale * dt;
     if (w.norm() > 0.0) hold_pose_.linear() = (Eigen::AngleAxisd(w.norm() * dt, w.normalized()) * hold_pose_.linear()).eval();
-    jog_ff_.v *= speed_scale;  // as the ramp: the next tick ramps on from there
-    jog_ff_.w *= speed_scale;
+    jog_ff_.v *= scale;  // what was executed: the next tick ramps on from there
+    jog_ff_.w *= scale;
   }
 
   world_.setJointVelocityTargets(robot_, qd);
@@ -599,7 +577,6 @@ void ArmController::tick() {
       world_.setJointVelocityTargets(robot_, jointCommand(arm, along, s_along, why));
       last_cmd_.v = along.v * s_along;
       last_cmd_.w = along.w * s_along;
-      ramp_cmd_ = last_cmd_;
       pressing = true;
       pressed_in_tick_ = true;  // the next tick's reference rides the surface (pressOffset)
     }
@@ -613,7 +590,6 @@ void ArmController::tick() {
         yielded = true;
         pressed_in_tick_ = compliant;
         last_cmd_ = Twist{};
-        ramp_cmd_ = Twist{};
         if (jogging) jog_ff_ = Twist{};
         if (reason.empty())
           last_limit_ = "force limit: " + num(f.norm(), "%.0f") + " N on the tool, the push stopped at half the " +
