@@ -28,6 +28,9 @@ constexpr double kLimitRoomShare = 0.1;
 constexpr double kStallRate = 0.02;
 constexpr double kStallS = 1.0;
 
+// How far a limited joint at q (rad) moving at the sign of dq has to go to its position limit.
+double limitRoom(const Joint& j, double q, double dq) { return dq > 0.0 ? j.upper - q : q - j.lower; }
+
 std::string num(double v, const char* fmt = "%.4g") {
   char buf[48];
   std::snprintf(buf, sizeof buf, fmt, v);
@@ -191,6 +194,7 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
     span += (b.T.translation() - a.T.translation()).norm() + 0.05 * Eigen::AngleAxisd(a.T.linear().transpose() * b.T.linear()).angle();
   }
   const int n = std::max(4, static_cast<int>(std::ceil(span / 0.004)));
+  const std::vector<int> actuated = model_.actuatedJoints();
   IkOptions opt;
   opt.position_tolerance = 1e-4;
   opt.orientation_tolerance = 1e-3;
@@ -202,7 +206,6 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
     if (!sol) {
       const Eigen::Vector3d p = m.path->at(U * frac).T.translation();
       std::string at_limit;
-      const std::vector<int> actuated = model_.actuatedJoints();
       for (int j = 0; j < model_.nq; ++j) {
         const Joint& jt = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(j)])];
         if (jt.limited && (q[j] - jt.lower < 0.02 || jt.upper - q[j] < 0.02)) at_limit += (at_limit.empty() ? "" : ", ") + jt.name;
@@ -223,18 +226,14 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
                    num((sol.value() - q).cwiseAbs().maxCoeff(), "%.2f") + " rad)"};
     // Inside joint_limit_margin the controller slows a command towards the limit in proportion to
     // the room left: a path that needs a joint all but at its limit would stop there.
-    {
-      const std::vector<int> actuated = model_.actuatedJoints();
-      const double min_room = kLimitRoomShare * def_.limits.joint_limit_margin;
-      for (int j = 0; j < model_.nq; ++j) {
-        const Joint& jt = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(j)])];
-        const double dq = sol.value()[j] - q[j];
-        if (!jt.limited || dq == 0.0) continue;
-        const double room = dq > 0.0 ? jt.upper - sol.value()[j] : sol.value()[j] - jt.lower;
-        if (room < min_room)
-          return Error{"motion '" + m.state + "' refused: at " + num(100.0 * frac, "%.0f") + " % of its path " + jt.name +
-                       " would be at its position limit (" + num(room, "%.3f") + " rad from it), where the arm stops"};
-      }
+    for (int j = 0; j < model_.nq; ++j) {
+      const Joint& jt = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(j)])];
+      const double dq = sol.value()[j] - q[j];
+      if (!jt.limited || dq == 0.0) continue;
+      const double room = limitRoom(jt, sol.value()[j], dq);
+      if (room < kLimitRoomShare * def_.limits.joint_limit_margin)
+        return Error{"motion '" + m.state + "' refused: at " + num(100.0 * frac, "%.0f") + " % of its path " + jt.name +
+                     " would be at its position limit (" + num(room, "%.3f") + " rad from it), where the arm stops"};
     }
     q = sol.value();
     forwardKinematics(model_, q, kin_);
@@ -387,7 +386,7 @@ Eigen::VectorXd ArmController::jointCommand(const Sample& arm, const Twist& tw, 
   for (int k = 0; k < model_.nq; ++k) {
     const Joint& j = model_.joints[static_cast<size_t>(actuated[static_cast<size_t>(k)])];
     if (!j.limited || qd[k] == 0.0) continue;
-    const double room = qd[k] > 0.0 ? j.upper - q[k] : q[k] - j.lower;
+    const double room = limitRoom(j, q[k], qd[k]);
     if (room < L.joint_limit_margin) {
       const double f = std::max(0.0, room) / L.joint_limit_margin;
       if (f < s) {
