@@ -821,6 +821,75 @@ TEST(Motion, ACompliantMotionReachesForTheSurfaceUnderItAndRidesIt) {
               reached.touching, reached.peak, into.peak, 1000 * into.lowest, 1000 * resting.lowest);
 }
 
+// A compliant motion reaches down below its plan only as far as its path, lowered that much, can
+// be followed (issue 16's sweep: a regroup riding the floor of a plate near the arm's base ran
+// up to 15 mm under its plan, where joint 3 needed more than its limit, and stalled there). Here
+// the joint that lowering the tip turns most gets a position limit halfway between where the
+// plan and where the path 15 mm lower need it: the motion planned 10 mm above the table reaches
+// down half or a quarter of press_reach, misses the table and ends; before, it reached 10 mm
+// down to the table, where only the joint's limit margin held it.
+TEST(Motion, ACompliantMotionReachesDownOnlyAsFarAsItsJointLimitsLet) {
+  Bench b;
+  const std::unique_ptr<ArmController> owned = armAboveTheTable(b, 20.0);
+  ArmController& arm = *owned;
+  const double table_z = b.scene.def.table.top.xyz.z();
+  const double reach = arm.def().limits.press_reach;
+  Eigen::Isometry3d start = arm.tipPose();
+  start.translation().z() = table_z + 0.010;
+  ASSERT_TRUE(test::ok(arm.run({arm.planMove("approach", start, 0.05).value()})));
+  while (arm.busy() && arm.time() < 20) arm.tick();
+  Eigen::Isometry3d end = start;
+  end.translation().x() += 0.08;
+  motion::Motion along = arm.planMove("scoop", end, 0.03).value();
+  along.compliant = true;
+  const Eigen::VectorXd q0 = arm.jointPositions();
+  // Joint positions at the start and the end of the path lowered by dz.
+  auto ends = [&](double dz) {
+    motion::Motion down = arm.planMove("down", start, 0.03).value();
+    Eigen::Isometry3d low = start;
+    low.translation().z() -= dz;
+    down.path = motion::linePath(start, low);
+    motion::Motion lowered = along;
+    lowered.path = motion::loweredPath(along.path, dz);
+    const Eigen::VectorXd qs = arm.follow({down}, q0).value(), qe = arm.follow({lowered}, q0).value();
+    return std::pair{qs, qe};
+  };
+  const auto [s0, e0] = ends(0.0);
+  const auto [s1, e1] = ends(reach);
+  int joint = -1;
+  double most = 0.0;
+  for (int j = 0; j < s0.size(); ++j) {
+    const double ds = s1[j] - s0[j], de = e1[j] - e0[j];
+    if (ds * de > 0.0 && std::min(std::abs(ds), std::abs(de)) > most) {
+      most = std::min(std::abs(ds), std::abs(de));
+      joint = j;
+    }
+  }
+  ASSERT_GE(joint, 0);
+  ASSERT_GT(most, 0.02) << "lowering the tip by press_reach turns a joint by this much (rad)";
+  const bool up = e1[joint] > e0[joint];
+  const double planned = up ? std::max(s0[joint], e0[joint]) : std::min(s0[joint], e0[joint]);
+  const double lowered = up ? std::max(s1[joint], e1[joint]) : std::min(s1[joint], e1[joint]);
+  Joint& jt = b.scene.arm.joints[static_cast<size_t>(b.scene.arm.actuatedJoints()[static_cast<size_t>(joint)])];
+  jt.limited = true;
+  jt.lower = up ? -10.0 : 0.5 * (planned + lowered);
+  jt.upper = up ? 0.5 * (planned + lowered) : 10.0;
+  ASSERT_TRUE(test::ok(arm.run({along})));
+  double lowest = 1.0, peak = 0.0;
+  while (arm.busy() && arm.time() < 60) {
+    arm.tick();
+    lowest = std::min(lowest, arm.tipPose().translation().z() - start.translation().z());
+    peak = std::max(peak, arm.traceRow().wrench.force.norm());
+  }
+  std::printf("%s limited halfway to the lowered path's %.3f rad: lowest %.1f mm under the plan, peak %.1f N, stop '%s'\n",
+              jt.name.c_str(), lowered - planned, -1000 * lowest, peak, arm.stopReason().value_or("").c_str());
+  EXPECT_EQ(arm.stopReason().value_or(""), "") << "it ends";
+  EXPECT_NEAR(arm.tipPose().translation().x(), end.translation().x(), 0.002);
+  EXPECT_GT(lowest, -0.5 * reach - 0.001) << "it reached down half or a quarter of press_reach (m under its plan)";
+  EXPECT_LT(lowest, -0.25 * reach + 0.001) << "and at least that far";
+  EXPECT_LT(peak, 1.0) << "10 mm up, it never got to the table (N)";
+}
+
 // The arm's own limits holding the tip back (issue 16's sweep: on the way to the mouth joint 3
 // inside its position limit's margin, then joints 2 and 6 at their velocity limits, the tip 10 mm
 // behind at 13.5 cm/s): the reference waits for the tip rather than the motion ending on its

@@ -165,9 +165,13 @@ class ArmController {
  private:
   Status checkPath(const motion::Motion& m, Eigen::VectorXd& q) const;
   // Updates press_z_ for this tick of the running motion (`compliant`: it is, and compliance is on;
-  // tip pose T, its plan's height plan_z, m); `pressing`: it rides a surface. Returns how fast
+  // at most `reach` below its plan; tip pose T, its plan's height plan_z, m); `pressing`: it rides a surface. Returns how fast
   // (m/s) the reference reaches down below its plan.
-  double pressOffset(bool compliant, const Eigen::Isometry3d& T, double plan_z, bool& pressing);
+  double pressOffset(bool compliant, double reach, const Eigen::Isometry3d& T, double plan_z, bool& pressing);
+  // How far (m) below its plan the compliant motion m, from joint positions q_start, may reach:
+  // limits.press_reach, or half or a quarter of it, where its path moved down by that much can be
+  // followed (checkPath); else 0.
+  double compliantReach(const motion::Motion& m, const Eigen::VectorXd& q_start) const;
   // The wrist sensor's force on the tool over its last period, in the world (N); sensor_frame_ >= 0.
   Eigen::Vector3d sensedForce() const;
   // The arm's state one tick works from: joint positions, tip Jacobian (root frame) and its

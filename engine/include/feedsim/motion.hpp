@@ -49,6 +49,8 @@ std::unique_ptr<Path> curvePath(const ToolCurve& curve, const Eigen::Isometry3d&
 // angle: it ploughs the food inwards (0 = perpendicular to the edge, as in the paper).
 std::unique_ptr<Path> arcPath(const Eigen::Vector3d& centre, double radius, double phi0, int direction,
                               double blade_angle = 0.0);
+// `path` moved down by dz (m, world z): where a compliant motion's tool may ride below its plan.
+std::unique_ptr<Path> loweredPath(std::shared_ptr<const Path> path, double dz);
 
 // Trapezoidal profile of u: from rest to rest over [0, U] with |du/dt| <= vmax, |d2u/dt2| <= amax.
 struct Profile {
@@ -68,6 +70,7 @@ struct Motion {
   double peak_linear_speed = 0.0;   // m/s: largest tip speed of the reference (for pausing)
   double peak_angular_speed = 0.0;  // rad/s: largest turning rate of the reference (for pausing)
   bool compliant = false;           // meant to touch: reaches down for and rides the surface under it (limits.press_*)
+  double reach = -1.0;              // m: how far below its plan a compliant motion may reach (< 0: limits.press_reach); set by ArmController::run
 
   // Reference pose and twist at motion time t (s): T_world_tip, v and w (world).
   void reference(double t, Eigen::Isometry3d& T, Eigen::Vector3d& v, Eigen::Vector3d& w) const;

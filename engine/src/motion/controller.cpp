@@ -264,6 +264,20 @@ Status ArmController::checkPath(const motion::Motion& m, Eigen::VectorXd& q) con
   return {};
 }
 
+double ArmController::compliantReach(const motion::Motion& m, const Eigen::VectorXd& q_start) const {
+  // A tool riding a surface below its plan needs other joint positions than the plan: reaching
+  // down where a joint would have to pass its limit (or the arm a singularity) would stall the
+  // motion there. So it reaches at most as far as its path, moved down by that much, can be followed.
+  const double full = def_.limits.press_reach;
+  for (double reach = full; reach >= 0.25 * full; reach *= 0.5) {
+    motion::Motion lowered = m;
+    lowered.path = motion::loweredPath(m.path, reach);
+    Eigen::VectorXd q = q_start;
+    if (checkPath(lowered, q).ok()) return reach;
+  }
+  return 0.0;
+}
+
 Result<Eigen::VectorXd> ArmController::follow(const std::vector<motion::Motion>& motions, Eigen::VectorXd q) const {
   if (q.size() != model_.nq) return Error{"follow: q has " + std::to_string(q.size()) + " values, the model " + std::to_string(model_.nq)};
   for (const motion::Motion& m : motions)
@@ -285,7 +299,11 @@ Status ArmController::run(std::vector<motion::Motion> motions) {
   if (smin < def_.limits.singular_stop)
     return Error{"the arm is at a singular configuration (smallest singular value " + num(smin) + " < " +
                  num(def_.limits.singular_stop) + "): move it away by jogging first"};
-  if (auto end = follow(motions, jointPositions()); !end) return end.error();
+  Eigen::VectorXd q = jointPositions();
+  for (motion::Motion& m : motions) {
+    if (m.compliant) m.reach = compliantReach(m, q);
+    if (Status s = checkPath(m, q); !s.ok()) return s;
+  }
   queue_ = std::move(motions);
   motion_time_ = 0.0;
   jog_ff_ = Twist{};
@@ -414,16 +432,18 @@ void ArmController::tick() {
   bool running = !queue_.empty();
   bool pressing = false;  // a compliant motion rides a surface this tick
   const bool compliant = running && queue_.front().compliant && L.press_force_n > 0.0 && L.press_reach > 0.0 && sensor_frame_ >= 0;
+  // How far below its plan the running motion may reach (compliantReach).
+  const double reach = compliant && queue_.front().reach >= 0.0 ? std::min(queue_.front().reach, L.press_reach) : L.press_reach;
   if (running) {
     const motion::Motion& m = queue_.front();
     Eigen::Isometry3d T_ref;
     m.reference(motion_time_, T_ref, cmd.v, cmd.w);
-    const double seek = pressOffset(compliant, T, T_ref.translation().z(), pressing);
+    const double seek = pressOffset(compliant, reach, T, T_ref.translation().z(), pressing);
     T_ref.translation().z() += press_z_;
     // Far off the path (caught on something, pushed): stop and hold rather than fight it. A
     // compliant motion held up by a surface it reaches for is not off its path by that much.
     Eigen::Vector3d off = T_ref.translation() - T.translation();
-    if (compliant && off.z() < 0.0) off.z() = std::min(0.0, off.z() + L.press_reach);
+    if (compliant && off.z() < 0.0) off.z() = std::min(0.0, off.z() + reach);
     const double err = off.norm();
     if (err > def_.max_tracking_error) {
       stop("tracking error " + num(err * 1000.0, "%.1f") + " mm > " + num(def_.max_tracking_error * 1000.0, "%.1f") +
@@ -621,9 +641,9 @@ Eigen::Vector3d ArmController::sensedForce() const {
   return world_.linkPose(robot_, sensor_frame_).linear() * world_.sensedWrench(robot_).force;
 }
 
-double ArmController::pressOffset(bool compliant, const Eigen::Isometry3d& T, double plan_z, bool& pressing) {
+double ArmController::pressOffset(bool compliant, double reach, const Eigen::Isometry3d& T, double plan_z, bool& pressing) {
   // Compliance (docs/motion.md §5.7). A compliant motion's reference reaches down below its plan
-  // at press_speed, at most press_reach, until the wrist sensor's upward force passes
+  // at press_speed, at most `reach` (m), until the wrist sensor's upward force passes
   // press_force_n; then it rises to the tip (and on at kYield per newton over), so the tool rides
   // the surface where it is, not where it was recorded. Another motion lets the offset it
   // inherits go back to its plan at press_speed. Returns the reference's downward speed (m/s).
@@ -645,10 +665,11 @@ double ArmController::pressOffset(bool compliant, const Eigen::Isometry3d& T, do
       // Rising at kYield per newton over press_force_n; a push stopped within the tick whose mean
       // force ends below it settles back towards the surface at the same rate per newton under.
       press_z_ = std::max(press_z_, T.translation().z() - plan_z) + kYield * (fz - L.press_force_n) * dt;
-    } else if (press_z_ > -L.press_reach) {
+    } else if (press_z_ > -reach) {
       press_z_ -= step;
       seek = L.press_speed * sigma_;
     }
+    if (press_z_ < -reach) press_z_ = std::min(-reach, press_z_ + step);  // reaching farther than this motion may
     press_z_ = std::clamp(press_z_, -L.press_reach, L.press_reach);
   }
   return seek;

@@ -34,6 +34,21 @@ class LinePath : public Path {
   Eigen::Vector3d dp_, dw_;
 };
 
+class LoweredPath : public Path {
+ public:
+  LoweredPath(std::shared_ptr<const Path> p, double dz) : p_(std::move(p)), dz_(dz) {}
+  PathPoint at(double u) const override {
+    PathPoint pt = p_->at(u);
+    pt.T.translation().z() -= dz_;
+    return pt;
+  }
+  double length() const override { return p_->length(); }
+
+ private:
+  std::shared_ptr<const Path> p_;
+  double dz_;
+};
+
 class CurvePath : public Path {
  public:
   CurvePath(const ToolCurve& c, const Eigen::Isometry3d& T_world_C, const Eigen::Matrix3d& R_tangent_tip)
@@ -106,6 +121,10 @@ std::unique_ptr<Path> curvePath(const ToolCurve& curve, const Eigen::Isometry3d&
 std::unique_ptr<Path> arcPath(const Eigen::Vector3d& centre, double radius, double phi0, int direction,
                               double blade_angle) {
   return std::make_unique<ArcPath>(centre, radius, phi0, direction, blade_angle);
+}
+
+std::unique_ptr<Path> loweredPath(std::shared_ptr<const Path> path, double dz) {
+  return std::make_unique<LoweredPath>(std::move(path), dz);
 }
 
 double Profile::duration() const {
