@@ -45,6 +45,31 @@ TEST_F(LuaArm, ScoopFromLuaRunsInTheSimulator) {
                    "assert(not arm.busy() and arm.state() == 'hold')")));
 }
 
+// The scoop curve's depth and length (user.scoop_depth, user.scoop_length through the sequencer):
+// the spoon tip goes `length` forward along the heading and `depth` down from where the curve
+// starts to where it is level; a curve deeper than it is long is refused, naming the field.
+TEST_F(LuaArm, TheScoopsDepthAndLengthComeFromItsFields) {
+  ASSERT_TRUE(feedsim::test::ok(run("local ok, why = arm.scoop{at = {0.50, -0.05, 0.754}, heading_deg = 21, depth = 0.003, length = 0.014,\n"
+                   "                              compliant = false}\n"
+                   "assert(ok, why)")));
+  Eigen::Vector3d first = Eigen::Vector3d::Constant(NAN), last = first;
+  while (controller.busy()) {
+    controller.tick();
+    if (controller.state() == "scoop") {
+      if (!first.allFinite()) first = controller.tipPose().translation();
+      last = controller.tipPose().translation();
+    }
+  }
+  ASSERT_TRUE(first.allFinite());
+  const Eigen::Vector3d heading(std::cos(21 * M_PI / 180), std::sin(21 * M_PI / 180), 0.0);
+  EXPECT_NEAR((last - first).dot(heading), 0.014, 0.001) << "forward along the heading (m)";
+  EXPECT_NEAR(first.z() - last.z(), 0.003, 0.0005) << "down (m)";
+  ASSERT_TRUE(feedsim::test::ok(run("local ok, why = arm.scoop{at = {0.50, -0.05, 0.754}, heading_deg = 21, depth = 0.03, length = 0.02}\n"
+                   "assert(ok == false)\n"
+                   "assert(why:find('scoop.depth', 1, true), why)")));
+  EXPECT_FALSE(controller.busy());
+}
+
 TEST_F(LuaArm, RefusalsAreAnswersAndBadArgumentsAreErrors) {
   ASSERT_TRUE(feedsim::test::ok(run("local ok, why = arm.scoop{at = {1.4, 0.3, 0.76}, heading_deg = 0}\n"
                    "assert(ok == false)\n"

@@ -4,7 +4,7 @@
 --   host.set_state(name)         the sequencer's state, as reported in traces and sessions
 --   host.config() -> table       the scene fields marked for the sequencer (docs/conventions.md §9.2,
 --                                column "sequencer": user.* and limits.* by their last name part), table_z,
---                                scoop_start_height, scoop_speed, scoop_length, motion_limit_share, and
+--                                scoop_start_height, scoop_speed, motion_limit_share, and
 --                                profile = {mouth, mouth_rpy, plate_centre, plate_radius, file}
 --   host.set_record{mouth, mouth_rpy, plate_centre, plate_radius, edge_points} -> true | false, why
 --                                keep the recorded points; saves the user profile when the scene names one

@@ -16,8 +16,8 @@ local function middle_out(n)
   return out
 end
 
--- The targets for a plate of `radius` (m) with scoops `scoop_length` long (m, host.config()'s
--- scoop_length: the engine's scoop), as a list of { sideways = b, forward = a } offsets (m).
+-- The targets for a plate of `radius` (m) with scoops `scoop_length` long (m, user.scoop_length,
+-- as host.config() gives it), as a list of { sideways = b, forward = a } offsets (m).
 function pattern.offsets(radius, spacing, margin, scoop_length)
   local usable = radius - margin
   local n = math.floor(usable / spacing)

@@ -66,6 +66,7 @@ local function approach_next_target(seq)
     seq.cycle_target = seq.cycle_target % #targets + 1
     local at = pattern.point(centre, z, heading, targets[seq.cycle_target])
     local planned, why = arm.scoop{ at = at, heading_deg = heading, approach_only = true,
+                                    depth = seq.config.scoop_depth, length = seq.config.scoop_length,
                                     approach_speed = seq.config.move_speed }
     if planned then
       seq.target = { at = at, heading_deg = heading }
@@ -131,6 +132,7 @@ function steps.scoop(seq)
   local t = seq.target
   if not t then return false, "no scoop target: go to the plate first" end
   return follow(seq, arm.scoop{ at = t.at, heading_deg = t.heading_deg, speed = seq.config.scoop_speed, compliant = seq.config.scoop_compliant,
+                                depth = seq.config.scoop_depth, length = seq.config.scoop_length,
                                 approach_speed = seq.config.move_speed })
 end
 

@@ -81,6 +81,8 @@ struct UserDef {
   double scoop_margin = 0.035;        // m: scoop targets stay this far inside the plate's inner radius
   bool scoop_compliant = true;        // the scoop reaches down for the floor and rides it (limits.press_*; docs/motion.md §5.7)
   double scoop_clearance = 0.0;       // m: the spoon tip's height where the scoop curve ends, above the recorded plate centre, in [-0.01, 0.05]
+  double scoop_depth = 0.005;         // m in (0, 0.01]: how far the scoop curve goes down (eq. 9's 5 mm; motion::ScoopDef::depth)
+  double scoop_length = 0.02;         // m in [0.01, 0.05]: how far it goes forward, to where the spoon is level (eq. 9's 2 cm)
   double regroup_clearance = 0.03;    // m: the regroup arc's radius is the plate's inner radius minus this
   double regroup_speed = 0.05;        // m/s along the regroup arc
   double regroup_height = 0.002;      // m: the pusher tip's height above the recorded plate floor on the regroup arcs, in [-0.005, 0.02]

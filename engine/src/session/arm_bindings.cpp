@@ -133,6 +133,12 @@ Result<int> scoop(lua_State* L) {
   if (!heading) return heading.error();
   auto speed = number(L, fn, "speed", plan.scoop.speed);
   if (!speed) return speed.error();
+  auto depth = number(L, fn, "depth", plan.scoop.depth);
+  if (!depth) return depth.error();
+  auto length = number(L, fn, "length", plan.scoop.length);
+  if (!length) return length.error();
+  plan.scoop.depth = depth.value();
+  plan.scoop.length = length.value();
   plan.at = at.value();
   plan.heading = Eigen::Vector3d(std::cos(heading.value() * M_PI / 180.0), std::sin(heading.value() * M_PI / 180.0), 0.0);
   plan.scoop.speed = speed.value();

@@ -84,8 +84,8 @@ Result<int> config(lua_State* L) {
   }
   const motion::ScoopDef scoop;
   for (auto [key, v] : {std::pair{"table_z", s.table.top.transform().translation().z()},
-                        std::pair{"scoop_start_height", scoop.depth + s.user.scoop_clearance}, std::pair{"scoop_speed", scoop.speed},
-                        std::pair{"scoop_length", scoop.length}, std::pair{"motion_limit_share", motion::kMotionLimitShare}})
+                        std::pair{"scoop_start_height", s.user.scoop_depth + s.user.scoop_clearance}, std::pair{"scoop_speed", scoop.speed},
+                        std::pair{"motion_limit_share", motion::kMotionLimitShare}})
     setNumber(L, key, v);
   const UserProfile& p = hostOf(L).profile();
   lua_createtable(L, 0, 4);
