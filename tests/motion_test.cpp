@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <memory>
+#include <sstream>
+#include <tuple>
 
 #include "feedsim/arm_interface.hpp"
 #include "feedsim/controller.hpp"
@@ -1168,6 +1170,36 @@ TEST(MotionCli, ScoopWritesTheTraceAndOutOfReachExitsNonZero) {
   r = test::run("feedsim", "motion --scoop --speed 0.5");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("scoop.speed must be"), std::string::npos) << r.err;
+}
+
+// `feedsim motion --scoop` follows the scene's curve: user.scoop_depth and user.scoop_length
+// (eq. 9's 5 mm and 2 cm) set how far the spoon tip goes down and forward on the scoop.
+TEST(MotionCli, TheScoopFollowsTheScenesCurve) {
+  const std::string dir = test::tempDir();
+  std::string scene = test::readFile(FEEDSIM_SOURCE_DIR "/assets/scenes/default.lua");
+  const std::string mode = "    mode = \"hold\",";
+  ASSERT_NE(scene.find(mode), std::string::npos);
+  scene.replace(scene.find(mode), mode.size(), mode + " scoop_depth = 0.004, scoop_length = 0.012,");
+  test::writeFile(dir + "/short.lua", scene);
+  for (const auto& [file, forward, down] : {std::tuple{std::string(""), 0.020, 0.005}, std::tuple{dir + "/short.lua", 0.012, 0.004}}) {
+    const auto r = test::run("feedsim", "motion " + file + " --scoop --trace " + dir + "/s.csv");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::istringstream csv(test::readFile(dir + "/s.csv"));
+    std::string line;
+    std::getline(csv, line);
+    Eigen::Vector3d first = Eigen::Vector3d::Constant(NAN), last = first;
+    while (std::getline(csv, line)) {
+      std::vector<std::string> cell;
+      std::stringstream row(line);
+      for (std::string c; std::getline(row, c, ',');) cell.push_back(c);
+      if (cell.size() < 11 || cell[1] != "scoop") continue;
+      last = Eigen::Vector3d(std::stod(cell[8]), std::stod(cell[9]), std::stod(cell[10]));
+      if (!first.allFinite()) first = last;
+    }
+    ASSERT_TRUE(first.allFinite()) << file;
+    EXPECT_NEAR((last - first).head<2>().norm(), forward, 0.0015) << file << ": forward (m)";
+    EXPECT_NEAR(first.z() - last.z(), down, 0.0008) << file << ": down (m)";
+  }
 }
 
 }  // namespace

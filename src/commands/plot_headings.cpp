@@ -136,7 +136,9 @@ int cmdPlotHeadings(int argc, const char* const* argv, int first) {
   LoadedScene& L = *loaded.value();
   const SceneDef& sd = L.scene.def;
   ArmController arm(*L.world, L.bodies.robot, L.scene.arm, sd.arm.mount.transform(), controllerDef(sd));
-  const ScoopPlan defaults;
+  ScoopPlan defaults;
+  defaults.scoop.depth = sd.user.scoop_depth;  // the scene's curve (user.scoop_depth, user.scoop_length)
+  defaults.scoop.length = sd.user.scoop_length;
   const Eigen::Vector3d centre = sd.plate.pose.xyz + Eigen::Vector3d(0, 0, defaults.scoop.depth + 0.003);
   std::vector<StartPoint> points{{centre, {}}};
   for (double r : rings)
@@ -149,7 +151,7 @@ int cmdPlotHeadings(int argc, const char* const* argv, int first) {
   for (StartPoint& p : points) {
     for (int k = 0; k < headings; ++k) {
       const double h = (-180.0 + k * step) * M_PI / 180.0;
-      ScoopPlan plan;
+      ScoopPlan plan = defaults;
       plan.at = p.at;
       plan.heading = Eigen::Vector3d(std::cos(h), std::sin(h), 0.0);
       const auto motions = planScoop(arm, plan);  // from home: the arm has not moved
