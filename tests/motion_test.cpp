@@ -873,6 +873,7 @@ TEST(Motion, ACompliantMotionReachesDownOnlyAsFarAsItsJointLimitsLet) {
   const double planned = up ? std::max(s0[joint], e0[joint]) : std::min(s0[joint], e0[joint]);
   const double lowered = up ? std::max(s1[joint], e1[joint]) : std::min(s1[joint], e1[joint]);
   Joint& jt = b.scene.arm.joints[static_cast<size_t>(b.scene.arm.actuatedJoints()[static_cast<size_t>(joint)])];
+  const Joint saved = jt;
   jt.limited = true;
   jt.lower = up ? -10.0 : 0.5 * (planned + lowered);
   jt.upper = up ? 0.5 * (planned + lowered) : 10.0;
@@ -890,6 +891,18 @@ TEST(Motion, ACompliantMotionReachesDownOnlyAsFarAsItsJointLimitsLet) {
   EXPECT_GT(lowest, -0.5 * reach - 0.001) << "it reached down half or a quarter of press_reach (m under its plan)";
   EXPECT_LT(lowest, -0.25 * reach + 0.001) << "and at least that far";
   EXPECT_LT(peak, 1.0) << "10 mm up, it never got to the table (N)";
+  // With compliance off (press_reach 0) a compliant motion out of reach is refused, as any other.
+  jt = saved;
+  ControllerDef rigid = controllerDef(b.scene.def);
+  rigid.limits.press_reach = 0.0;
+  ArmController off(b.world, b.bodies.robot, b.scene.arm, b.scene.def.arm.mount.transform(), rigid);
+  Eigen::Isometry3d far = off.tipPose();
+  far.translation() = Eigen::Vector3d(1.4, 0.3, 0.76);
+  motion::Motion out_of_reach = off.planMove("scoop", far, 0.03).value();
+  out_of_reach.compliant = true;
+  const Status refused = off.run({out_of_reach});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("out of reach"), std::string::npos) << refused.error().message;
 }
 
 // The arm's own limits holding the tip back (issue 16's sweep: on the way to the mouth joint 3

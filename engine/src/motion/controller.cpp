@@ -269,6 +269,7 @@ double ArmController::compliantReach(const motion::Motion& m, const Eigen::Vecto
   // down where a joint would have to pass its limit (or the arm a singularity) would stall the
   // motion there. So it reaches at most as far as its path, moved down by that much, can be followed.
   const double full = def_.limits.press_reach;
+  if (!(full > 0.0) || !(def_.limits.press_force_n > 0.0)) return 0.0;  // compliance off
   for (double reach = full; reach >= 0.25 * full; reach *= 0.5) {
     motion::Motion lowered = m;
     lowered.path = motion::loweredPath(m.path, reach);
