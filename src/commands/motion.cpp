@@ -70,8 +70,7 @@ int cmdMotion(int argc, const char* const* argv, int first) {
   Result<std::vector<motion::Motion>> motions = Error{""};
   if (scoop) {
     ScoopPlan plan;
-    plan.scoop.depth = sd.user.scoop_depth;  // the scene's curve (user.scoop_depth, user.scoop_length)
-    plan.scoop.length = sd.user.scoop_length;
+    plan.scoop = scoopDef(sd);  // the scene's curve
     if (!speed.empty()) plan.scoop.speed = speed[0];
     plan.at = at.empty() ? Eigen::Vector3d(plate + Eigen::Vector3d(0, 0, plan.scoop.depth + 0.003))
                          : Eigen::Vector3d(at[0], at[1], at[2]);

@@ -137,8 +137,7 @@ int cmdPlotHeadings(int argc, const char* const* argv, int first) {
   const SceneDef& sd = L.scene.def;
   ArmController arm(*L.world, L.bodies.robot, L.scene.arm, sd.arm.mount.transform(), controllerDef(sd));
   ScoopPlan defaults;
-  defaults.scoop.depth = sd.user.scoop_depth;  // the scene's curve (user.scoop_depth, user.scoop_length)
-  defaults.scoop.length = sd.user.scoop_length;
+  defaults.scoop = scoopDef(sd);  // the scene's curve
   const Eigen::Vector3d centre = sd.plate.pose.xyz + Eigen::Vector3d(0, 0, defaults.scoop.depth + 0.003);
   std::vector<StartPoint> points{{centre, {}}};
   for (double r : rings)

@@ -12,6 +12,7 @@
 #include "feedsim/model.hpp"
 #include "feedsim/physics.hpp"
 #include "feedsim/scene.hpp"
+#include "feedsim/trajectory.hpp"
 
 namespace feedsim {
 
@@ -32,6 +33,8 @@ Result<SceneModel> compileScene(const SceneDef& def);
 PhysicsDef physicsDef(const SceneDef& def);
 // The controller settings a scene asks for: its limits, its physics step, the 10 ms control tick.
 ControllerDef controllerDef(const SceneDef& def);
+// The scoop curve a scene asks for: user.scoop_depth and user.scoop_length (m), the default speed and lift.
+motion::ScoopDef scoopDef(const SceneDef& def);
 
 // The head, the plate and the table do not overlap the arm's collision shapes' boxes (shrunk by
 // 2 mm) in the home pose. Error: "scene.lua: head overlaps the arm's link 'L' in the home pose

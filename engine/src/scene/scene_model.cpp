@@ -66,6 +66,13 @@ ControllerDef controllerDef(const SceneDef& def) {
   return c;
 }
 
+motion::ScoopDef scoopDef(const SceneDef& def) {
+  motion::ScoopDef s;
+  s.depth = def.user.scoop_depth;
+  s.length = def.user.scoop_length;
+  return s;
+}
+
 Result<SceneBodies> populateWorld(const SceneModel& s, PhysicsWorld& world) {
   SceneBodies b;
   auto robot = world.addRobot(s.arm, s.def.arm.mount.transform());

@@ -9,6 +9,7 @@
 #include "feedsim/feeding_motions.hpp"
 #include "feedsim/rpy.hpp"
 #include "feedsim/scene_fields.hpp"
+#include "feedsim/scene_model.hpp"
 #include "feedsim/trajectory.hpp"
 #include "lua/guarded.hpp"
 #include "lua/message_handler.hpp"
@@ -82,9 +83,9 @@ Result<int> config(lua_State* L) {
     const char* key = std::strrchr(f.name, '.');
     lua_setfield(L, -2, key ? key + 1 : f.name);
   }
-  const motion::ScoopDef scoop;
+  const motion::ScoopDef scoop = scoopDef(s);
   for (auto [key, v] : {std::pair{"table_z", s.table.top.transform().translation().z()},
-                        std::pair{"scoop_start_height", s.user.scoop_depth + s.user.scoop_clearance}, std::pair{"scoop_speed", scoop.speed},
+                        std::pair{"scoop_start_height", scoop.depth + s.user.scoop_clearance}, std::pair{"scoop_speed", scoop.speed},
                         std::pair{"motion_limit_share", motion::kMotionLimitShare}})
     setNumber(L, key, v);
   const UserProfile& p = hostOf(L).profile();
