@@ -138,6 +138,14 @@ foreach(scenario ${FEEDSIM_COLLISIONS})
 endforeach()
 # with the default meal's 350 mL of food: a long one
 set_tests_properties(Collision.normal_meal PROPERTIES LABELS meal)
+# At half the physics step the same expectations hold (docs/report.md § Invariance): the spoon
+# scooping 3 cm off beside the wall presses the soft floor as hard at 1.25 ms as at 2.5 ms (it
+# pressed 8.2 N against 4.2 N, over its 5 N expectation, while each of the contact's manifold
+# points was a whole spring).
+add_test(NAME Collision.plate_moved_half_step
+         COMMAND $<TARGET_FILE:feedsim> run tests/collisions/plate_moved.lua --quiet --set physics.step_s=0.00125
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Collision.plate_moved_half_step PROPERTIES LABELS scenario)
 
 # Golden trace hashes (tests/goldens/trace_hashes.txt, `make goldens` rewrites them): one test a
 # line, TraceHash.NAME.SEED, runs the scenario and compares its trace hash with the file's.

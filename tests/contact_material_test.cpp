@@ -1,5 +1,6 @@
-// The food's contact material rule (engine/src/physics/contact_material.cpp): no spinning
-// resistance against a robot link, everything else as Bullet combined it.
+// The contact material rules (engine/src/physics/contact_material.cpp): the food's, no spinning
+// resistance against a robot link, everything else as Bullet combined it; and a compliant
+// contact's spring and damper shared among its manifold's points.
 #include <gtest/gtest.h>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -47,6 +48,62 @@ TEST_F(ContactMaterial, FoodOnThePlateOrOnFoodKeepsIt) {
     EXPECT_EQ(touch(&plate, food_first).m_combinedSpinningFriction, 4e-6);
     EXPECT_EQ(touch(&food, food_first).m_combinedSpinningFriction, 4e-6);
   }
+}
+
+// A soft utensil's spring is the whole contact's, however many points Bullet's manifold holds: two
+// points as deep as one share its stiffness (before, each had all of it and the force doubled
+// when a shorter step let the manifold gather more points: docs/report.md § Invariance).
+TEST_F(ContactMaterial, ACompliantContactsSpringIsSharedAmongItsPoints) {
+  plate.setCollisionShape(&box);
+  physics::SoftContact soft{.stiffness = 5000.0, .damping = 100.0, .surfaces = {&plate}};
+  link.setUserPointer(&soft);
+  btPersistentManifold m(&link, &plate, 0, 0.002, 0.0);
+  auto add = [&](double depth) {
+    btManifoldPoint p(btVector3(0, 0, 0), btVector3(0, 0, 0), btVector3(0, 0, 1), -depth);
+    m.addManifoldPoint(p);
+  };
+  auto sums = [&] {
+    double k = 0.0, c = 0.0;
+    for (int i = 0; i < m.getNumContacts(); ++i) {
+      EXPECT_TRUE(m.getContactPoint(i).m_contactPointFlags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING);
+      k += m.getContactPoint(i).m_combinedContactStiffness1;
+      c += m.getContactPoint(i).m_combinedContactDamping1;
+    }
+    return std::pair{k, c};
+  };
+  add(0.0005);
+  physics::shareCompliance(m);
+  EXPECT_DOUBLE_EQ(m.getContactPoint(0).m_combinedContactStiffness1, 5000.0);
+  add(0.0005);
+  physics::shareCompliance(m);
+  EXPECT_DOUBLE_EQ(m.getContactPoint(0).m_combinedContactStiffness1, 2500.0) << "two as deep: half each";
+  EXPECT_DOUBLE_EQ(sums().first, 5000.0);
+  EXPECT_DOUBLE_EQ(sums().second, 100.0);
+  add(0.0);  // a point just touching takes no share yet: the force does not jump when it appears
+  add(0.001);
+  physics::shareCompliance(m);
+  EXPECT_DOUBLE_EQ(m.getContactPoint(2).m_combinedContactStiffness1, 0.0);
+  EXPECT_DOUBLE_EQ(m.getContactPoint(3).m_combinedContactStiffness1, 2500.0) << "by depth: 1 of 2 mm";
+  EXPECT_DOUBLE_EQ(sums().first, 5000.0);
+  m.clearManifold();
+  add(-0.001);  // none below the surface: an equal share each
+  add(-0.0005);
+  physics::shareCompliance(m);
+  EXPECT_DOUBLE_EQ(m.getContactPoint(0).m_combinedContactStiffness1, 2500.0);
+
+  plate.setContactStiffnessAndDamping(5000.0, 20.0);  // a compliant surface too: in series
+  const auto c = physics::pairCompliance(&plate, &link);
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->stiffness, 2500.0, 1e-6);
+  EXPECT_NEAR(c->damping, 100.0 + 20.0 + 0.1, 1e-9) << "Bullet's rigid side adds its default 0.1";
+
+  btPersistentManifold rigid(&food, &link, 0, 0.002, 0.0);  // food on the spoon: rigid, left alone
+  btManifoldPoint p(btVector3(0, 0, 0), btVector3(0, 0, 0), btVector3(0, 0, 1), -0.001);
+  rigid.addManifoldPoint(p);
+  EXPECT_FALSE(physics::pairCompliance(&food, &link));
+  physics::shareCompliance(rigid);
+  EXPECT_FALSE(rigid.getContactPoint(0).m_contactPointFlags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING);
+  link.setUserPointer(nullptr);
 }
 
 }  // namespace

@@ -9,7 +9,10 @@ set_scene("user.scoop_clearance", 0.0005)  -- as the default meal: 3.6 mm above 
 expect.contact("spoon", "food", { during = "scoop" })
 expect.max_force("spoon", "plate/*", 20)
 expect.food_delivered_at_least(60)
-expect.max_spilled(0.01)
+-- The spill of three bites is chaotic (the meal's is judged over seeds, `feedsim bench --only
+-- fidelity`): over seeds 1-8 it was 0.55-1.51 % (mean 0.94 %) once a compliant contact's spring
+-- was shared among its points (2026-12-24), 0.48-0.92 % before; this bound catches a gross change.
+expect.max_spilled(0.02)
 expect.min_successful_bites(1)
 expect.no_contact("j2n6s300_*", "head")
 expect.no_contact("tool_holder", "head")

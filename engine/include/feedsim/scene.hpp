@@ -25,7 +25,7 @@ struct PoseDef {
   Eigen::Isometry3d transform() const;
 };
 
-// A static body's contact compliance (PhysicsWorld::setContactCompliance), per contact point.
+// A contact compliance (PhysicsWorld::setContactCompliance, setSoftContacts), for a whole contact.
 struct ComplianceDef {
   double stiffness = 0.0;  // N/m; 0 = rigid
   double damping = 0.0;    // N s/m

@@ -1,8 +1,9 @@
-// Contact material rules: the food's spinning resistance against the arm.
+// Contact material rules: the food's spinning resistance against the arm; compliant contacts.
 #include "physics/contact_material.hpp"
 
 #include <algorithm>
 
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include "physics/link_proxy.hpp"
@@ -18,6 +19,10 @@ const SoftContact* softWith(const btCollisionObject* link, const btCollisionObje
   return std::find(soft->surfaces.begin(), soft->surfaces.end(), other) != soft->surfaces.end() ? soft : nullptr;
 }
 
+bool compliantBody(const btCollisionObject* o) {
+  return (o->getCollisionFlags() & btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING) != 0;
+}
+
 }  // namespace
 
 bool contactMaterial(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
@@ -25,19 +30,49 @@ bool contactMaterial(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int
   const btCollisionObject *x = a->getCollisionObject(), *y = b->getCollisionObject();
   if (btMultiBodyLinkCollider::upcast(x) || btMultiBodyLinkCollider::upcast(y) || isProxy(x) || isProxy(y))
     cp.m_combinedSpinningFriction = 0.0;
-  const SoftContact* soft = softWith(x, y);
-  if (!soft) soft = softWith(y, x);
-  if (soft) {
-    if (cp.m_contactPointFlags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING) {  // a compliant surface too: in series
-      cp.m_combinedContactStiffness1 = 1.0 / (1.0 / cp.m_combinedContactStiffness1 + 1.0 / soft->stiffness);
-      cp.m_combinedContactDamping1 += soft->damping;
-    } else {
-      cp.m_combinedContactStiffness1 = soft->stiffness;
-      cp.m_combinedContactDamping1 = soft->damping;
-    }
-    cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
-  }
   return true;
+}
+
+std::optional<Compliance> pairCompliance(const btCollisionObject* a, const btCollisionObject* b) {
+  std::optional<Compliance> c;
+  if (compliantBody(a) || compliantBody(b))  // as btManifoldResult combines them for each new point
+    c = Compliance{btManifoldResult::calculateCombinedContactStiffness(a, b),
+                   btManifoldResult::calculateCombinedContactDamping(a, b)};
+  const SoftContact* soft = softWith(a, b);
+  if (!soft) soft = softWith(b, a);
+  if (soft) {
+    if (c) c = Compliance{1.0 / (1.0 / c->stiffness + 1.0 / soft->stiffness), c->damping + soft->damping};
+    else c = Compliance{soft->stiffness, soft->damping};
+  }
+  return c;
+}
+
+void shareCompliance(btPersistentManifold& m) {
+  const int n = m.getNumContacts();
+  if (n == 0) return;
+  const std::optional<Compliance> c = pairCompliance(m.getBody0(), m.getBody1());
+  if (!c) return;
+  double depth_sum = 0.0;
+  for (int k = 0; k < n; ++k) depth_sum += std::max(0.0, -static_cast<double>(m.getContactPoint(k).getDistance()));
+  for (int k = 0; k < n; ++k) {
+    btManifoldPoint& p = m.getContactPoint(k);
+    const double share = depth_sum > 0.0 ? std::max(0.0, -static_cast<double>(p.getDistance())) / depth_sum : 1.0 / n;
+    p.m_combinedContactStiffness1 = c->stiffness * share;
+    p.m_combinedContactDamping1 = c->damping * share;
+    p.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+  }
+}
+
+void CompliantContactSolver::solveMultiBodyGroup(btCollisionObject** bodies, int num_bodies,
+                                                 btPersistentManifold** manifolds, int num_manifolds,
+                                                 btTypedConstraint** constraints, int num_constraints,
+                                                 btMultiBodyConstraint** mb_constraints, int num_mb_constraints,
+                                                 const btContactSolverInfo& info, btIDebugDraw* debug,
+                                                 btDispatcher* dispatcher) {
+  for (int i = 0; i < num_manifolds; ++i) shareCompliance(*manifolds[i]);
+  btMultiBodyConstraintSolver::solveMultiBodyGroup(bodies, num_bodies, manifolds, num_manifolds, constraints,
+                                                   num_constraints, mb_constraints, num_mb_constraints, info,
+                                                   debug, dispatcher);
 }
 
 }  // namespace feedsim::physics

@@ -1,9 +1,12 @@
-// Per-contact material rules, applied by Bullet as each contact point is added (private to the engine).
+// Per-contact material rules (private to the engine): applied by Bullet as each contact point is
+// added (contactMaterial) and, for compliant pairs, before each solve (shareCompliance).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <btBulletCollisionCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 namespace feedsim::physics {
 
@@ -16,19 +19,41 @@ namespace feedsim::physics {
 // friction, two rolling, one spinning; docs/performance.md §4). A particle's spin about the spoon's
 // normal moves no food: the bowl holds it by its shape, friction, rolling resistance and cohesion,
 // which all stay. Between particles and against the plate spinning resistance stays too.
-//
-// And for a robot link flagged so, with a SoftContact as its user pointer (PhysicsWorld::
-// setSoftContacts: the utensils): its contacts with the surfaces listed there become springs with
-// dampers, per contact point, in series with the surface's own compliance if it has one. Its
-// other contacts (the food, the head) stay as they are.
 bool contactMaterial(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int part_a, int index_a,
                      const btCollisionObjectWrapper* b, int part_b, int index_b);
 
-// A link's soft contacts (contactMaterial): N/m and N s/m per contact point, with these bodies.
+// A link's soft contacts (PhysicsWorld::setSoftContacts, the link collider's user pointer): a
+// spring with a damper, N/m and N s/m for the whole contact with each of these bodies.
 struct SoftContact {
   double stiffness = 0.0;
   double damping = 0.0;
   std::vector<const btCollisionObject*> surfaces;
+};
+
+// A contact's compliance: N/m and N s/m for the whole contact of two bodies (all its points).
+struct Compliance {
+  double stiffness = 0.0;
+  double damping = 0.0;
+};
+
+// The compliance of a's contact with b, or none when both are rigid there: Bullet's own (either
+// body's setContactStiffnessAndDamping; stiffnesses in series, dampings added) in series with a
+// link's SoftContact rule for b.
+std::optional<Compliance> pairCompliance(const btCollisionObject* a, const btCollisionObject* b);
+
+// Shares a compliant pair's spring and damper among the points of its manifold, in proportion to
+// each point's depth (equally while none is below the surface), so that the force follows how deep
+// the bodies press, not how many points Bullet's manifold happens to hold (1 to 4, and more of
+// them at a shorter step: docs/report.md § Invariance). Rigid pairs are left as they are.
+void shareCompliance(btPersistentManifold& m);
+
+// Bullet's multibody solver with shareCompliance applied to every manifold it is given.
+class CompliantContactSolver : public btMultiBodyConstraintSolver {
+ public:
+  void solveMultiBodyGroup(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
+                           int num_manifolds, btTypedConstraint** constraints, int num_constraints,
+                           btMultiBodyConstraint** mb_constraints, int num_mb_constraints,
+                           const btContactSolverInfo& info, btIDebugDraw* debug, btDispatcher* dispatcher) override;
 };
 
 }  // namespace feedsim::physics

@@ -257,8 +257,7 @@ Status PhysicsWorld::setSoftContacts(RobotId robot, const std::vector<std::strin
     if (l <= 0) return Error{"setSoftContacts: the arm has no link '" + name + "'"};
     btMultiBodyLinkCollider* c = r.body->getLink(l - 1).m_collider;
     if (!c) continue;  // no collision geometry: it touches nothing
-    c->setUserPointer(soft.get());  // physics::contactMaterial
-    c->setCollisionFlags(c->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    c->setUserPointer(soft.get());  // physics::pairCompliance
   }
   r.soft.push_back(std::move(soft));
   return {};

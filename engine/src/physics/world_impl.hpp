@@ -92,7 +92,7 @@ struct PhysicsWorld::Impl {
   // Sweep and prune over ±5 m: btDbvtBroadphase pads its leaves with a fixed 5 cm margin, so
   // millimetre food particles would pair with every particle within ~10 cm (docs/conventions.md §7).
   bt32BitAxisSweep3 broadphase{btVector3(-5, -5, -5), btVector3(5, 5, 5), 65536};
-  btMultiBodyConstraintSolver solver;
+  physics::CompliantContactSolver solver;  // Bullet's, sharing each compliant contact among its points
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   physics::ShapeStore shapes;
 
