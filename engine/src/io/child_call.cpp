@@ -136,7 +136,9 @@ Result<std::string> ChildWorker::call(const std::string& request, double deadlin
   bool sized = false;
   for (char buf[1 << 16];;) {
     if (sized && got.size() == want) break;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count();
+    // Rounded up: truncated, the last part of a millisecond counted as none and the call was
+    // stopped up to 1 ms before its deadline (ChildWorker's deadline test saw 0.29999 s of 0.3).
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(end - Clock::now()).count();
     if (left <= 0) {
       ::kill(pid_, SIGKILL);
       reap();
