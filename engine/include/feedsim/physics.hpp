@@ -151,12 +151,12 @@ class PhysicsWorld {
   BodyId addStaticCylinder(const std::string& name, double radius, double height, const Eigen::Isometry3d& T_world_body);
   // Contacts with static body `body` become springs with dampers (soft tissue, a mat): each
   // contact pushes back stiffness * penetration + damping * approach speed (N/m, N s/m, > 0, for
-  // the whole contact, shared among its manifold's points by depth) instead of a rigid
+  // each of its manifolds, shared among the manifold's points by depth) instead of a rigid
   // constraint: the force then follows the bodies' motion, not the solver's step (docs/report.md
   // § Invariance).
   void setContactCompliance(BodyId body, double stiffness, double damping);
   // Contacts between the links `links` of `robot` and the static bodies `surfaces` become springs
-  // with dampers in the same way (stiffness > 0, damping >= 0, for the whole contact: a flexible
+  // with dampers in the same way (stiffness > 0, damping >= 0, per manifold: a flexible
   // utensil on the plate), while those links' other contacts (the food, the head) stay as they
   // are. Error for an unknown link; a link without collision geometry touches nothing and is
   // passed over.

@@ -25,7 +25,7 @@ struct PoseDef {
   Eigen::Isometry3d transform() const;
 };
 
-// A contact compliance (PhysicsWorld::setContactCompliance, setSoftContacts), for a whole contact.
+// A contact compliance (PhysicsWorld::setContactCompliance, setSoftContacts), per Bullet manifold of a contact.
 struct ComplianceDef {
   double stiffness = 0.0;  // N/m; 0 = rigid
   double damping = 0.0;    // N s/m

@@ -23,14 +23,14 @@ bool contactMaterial(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int
                      const btCollisionObjectWrapper* b, int part_b, int index_b);
 
 // A link's soft contacts (PhysicsWorld::setSoftContacts, the link collider's user pointer): a
-// spring with a damper, N/m and N s/m for the whole contact with each of these bodies.
+// spring with a damper, N/m and N s/m for each manifold of its contact with each of these bodies.
 struct SoftContact {
   double stiffness = 0.0;
   double damping = 0.0;
   std::vector<const btCollisionObject*> surfaces;
 };
 
-// A contact's compliance: N/m and N s/m for the whole contact of two bodies (all its points).
+// A contact's compliance: N/m and N s/m for one manifold of two bodies (all its points).
 struct Compliance {
   double stiffness = 0.0;
   double damping = 0.0;
