@@ -50,8 +50,8 @@ TEST_F(ContactMaterial, FoodOnThePlateOrOnFoodKeepsIt) {
   }
 }
 
-// A soft utensil's spring is the whole contact's, however many points Bullet's manifold holds: two
-// points as deep as one share its stiffness (before, each had all of it and the force doubled
+// A soft utensil's spring is its manifold's, however many points that manifold holds: two points
+// as deep as one share its stiffness (before, each had all of it and the force doubled
 // when a shorter step let the manifold gather more points: docs/report.md § Invariance).
 TEST_F(ContactMaterial, ACompliantContactsSpringIsSharedAmongItsPoints) {
   plate.setCollisionShape(&box);

@@ -19,6 +19,9 @@ const SoftContact* softWith(const btCollisionObject* link, const btCollisionObje
   return std::find(soft->surfaces.begin(), soft->surfaces.end(), other) != soft->surfaces.end() ? soft : nullptr;
 }
 
+// How far a contact point is below the surface (m), 0 when it is not.
+double penetration(const btManifoldPoint& p) { return std::max(0.0, -static_cast<double>(p.getDistance())); }
+
 bool compliantBody(const btCollisionObject* o) {
   return (o->getCollisionFlags() & btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING) != 0;
 }
@@ -53,10 +56,10 @@ void shareCompliance(btPersistentManifold& m) {
   const std::optional<Compliance> c = pairCompliance(m.getBody0(), m.getBody1());
   if (!c) return;
   double depth_sum = 0.0;
-  for (int k = 0; k < n; ++k) depth_sum += std::max(0.0, -static_cast<double>(m.getContactPoint(k).getDistance()));
+  for (int k = 0; k < n; ++k) depth_sum += penetration(m.getContactPoint(k));
   for (int k = 0; k < n; ++k) {
     btManifoldPoint& p = m.getContactPoint(k);
-    const double share = depth_sum > 0.0 ? std::max(0.0, -static_cast<double>(p.getDistance())) / depth_sum : 1.0 / n;
+    const double share = depth_sum > 0.0 ? penetration(p) / depth_sum : 1.0 / n;
     p.m_combinedContactStiffness1 = c->stiffness * share;
     p.m_combinedContactDamping1 = c->damping * share;
     p.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
