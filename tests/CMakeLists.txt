@@ -49,6 +49,8 @@ feedsim_add_test(tool_geometry_test LABEL unit SOURCES tool_geometry_test.cpp ${
 feedsim_add_test(physics_test LABEL unit SOURCES physics_test.cpp)
 feedsim_add_test(contact_material_test LABEL unit SOURCES contact_material_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(contact_material_test PRIVATE PkgConfig::BULLET)
+feedsim_add_test(link_layout_test LABEL unit SOURCES link_layout_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
+target_link_libraries(link_layout_test PRIVATE PkgConfig::BULLET)
 feedsim_add_test(food_test LABEL unit SOURCES food_test.cpp)
 feedsim_add_test(world_log_test LABEL unit SOURCES world_log_test.cpp)
 feedsim_add_test(urdf_test LABEL unit SOURCES urdf_test.cpp)

@@ -115,6 +115,57 @@ TEST_F(SpoonWorld, BowlHoldsFoodSizedSpheresAndASphereBesideItFalls) {
   EXPECT_LT(world.bodyPose(beside).translation().z(), T_now.translation().z() - 0.05) << "the control sphere fell";
 }
 
+// PhysicsDef::merge_fixed_links: the six fixed frames and tools ride on link 6's Bullet body.
+// Every URDF link keeps its pose, its collider and its contacts' name, and the merged arm moves
+// as the arm with a Bullet link per URDF link does, to rounding (the same joints and masses, and
+// the same solver rows in the same order: fewer links for each row to walk).
+TEST_F(SpoonWorld, MergedFixedLinksMoveAsTheUnmergedArm) {
+  PhysicsDef unmerged_def;
+  unmerged_def.merge_fixed_links = false;
+  PhysicsWorld unmerged(unmerged_def);
+  const RobotId r2 = unmerged.addRobot(model, Eigen::Isometry3d::Identity()).value();
+  EXPECT_EQ(world.robotInfo(robot).bullet_links, 6);
+  EXPECT_EQ(unmerged.robotInfo(r2).bullet_links, static_cast<int>(model.links.size()) - 1);
+  EXPECT_EQ(world.robotInfo(robot).collision_shapes, unmerged.robotInfo(r2).collision_shapes);
+
+  const Eigen::VectorXd q = levelSpoonAt({0.5, 0.0, 0.1});
+  world.setJointPositions(robot, q);
+  unmerged.setJointPositions(r2, q);
+  KinematicsData kin;
+  forwardKinematics(model, q, kin);
+  for (int l = 0; l < static_cast<int>(model.links.size()); ++l) {  // every link where the model puts it
+    EXPECT_LT((world.linkPose(robot, l).matrix() - kin.T_root_link[static_cast<size_t>(l)].matrix()).norm(), 1e-9) << model.links[l].name;
+    Eigen::Vector3d lo, hi, lo2, hi2;
+    ASSERT_EQ(world.linkAabb(robot, l, lo, hi), unmerged.linkAabb(r2, l, lo2, hi2)) << model.links[l].name;
+    if (world.linkAabb(robot, l, lo, hi)) {
+      EXPECT_LT((lo - lo2).norm() + (hi - hi2).norm(), 1e-9) << model.links[l].name;
+    }
+  }
+
+  // The tip driven along the same path for a second, then held: the same motion.
+  for (int k = 0; k < 1000; ++k) {
+    for (auto [w, r] : {std::pair{&world, robot}, std::pair{&unmerged, r2}}) {
+      KinematicsData kk;
+      forwardKinematics(model, w->jointPositions(r), kk);
+      Eigen::Matrix<double, 6, 1> x;
+      x << (k < 600 ? Eigen::Vector3d(0.0, 0.05, -0.03) : Eigen::Vector3d::Zero()), Eigen::Vector3d::Zero();
+      w->setJointVelocityTargets(r, jacobian(model, kk, tip).completeOrthogonalDecomposition().solve(x));
+      w->step(0.001);
+    }
+  }
+  const Eigen::Vector3d p = world.linkPose(robot, tip).translation(), p2 = unmerged.linkPose(r2, tip).translation();
+  EXPECT_GT((p - kin.T_root_link[static_cast<size_t>(tip)].translation()).norm(), 0.03);  // it moved ~3.5 cm
+  EXPECT_LT((p - p2).norm(), 1e-9) << "merged " << p.transpose() << ", unmerged " << p2.transpose();
+
+  // The spoon keeps its collider and its name: food in its bowl touches "spoon", on link 6's body.
+  const BodyId food = world.addDynamicSphere("food", 0.00275, 9e-5, world.linkPose(robot, tip) * Eigen::Vector3d(0, 0.015, -0.01745));
+  run(0.5);
+  const std::vector<Contact> c = world.contacts();
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_TRUE((c[0].a == "spoon" && c[0].b == "food") || (c[0].a == "food" && c[0].b == "spoon")) << c[0].a << " / " << c[0].b;
+  EXPECT_LT((c[0].point - world.bodyPose(food).translation()).norm(), 0.004);
+}
+
 // SphereDef::proxy_links: food touches the spoon only through a rigid body welded to it. The
 // bowl still holds the food while the arm moves, the contacts still name the spoon, the proxy
 // is a body of its own (created before the group's first), and the wrist sensor feels the food.

@@ -23,9 +23,10 @@ namespace feedsim {
 struct PhysicsDef {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, world frame
   double collision_margin = 0.001;           // m; Bullet's 0.04 default is for metre-sized bodies
-  double contact_breaking_threshold = 0.002; // m: AABB padding and manifold breaking distance (process-wide in Bullet)
+  double contact_breaking_threshold = 0.001; // m: AABB padding and manifold breaking distance (process-wide in Bullet; docs/performance.md §4)
   int max_hull_vertices = 64;                // convex hulls of meshes are simplified to this
   int solver_iterations = 10;                // constraint solver iterations per step
+  bool merge_fixed_links = true;             // a link welded by a fixed joint is part of its parent's Bullet body (a row along the arm walks half the links; physics/link_layout.hpp)
   bool gravity_compensation = true;          // robots' joints get gravity-cancelling torques, as on the real arm
   int contact_pool_size = 4096;              // contact manifolds (and pair algorithms) Bullet keeps in one block; more are allocated one by one
   double sensor_period_s = 0.01;             // s: contact forces and wrenches are impulses over this period / the period (contacts.hpp); a step longer than it is its own period
@@ -64,7 +65,7 @@ struct SphereDef {
 
 // What was built for one robot, for summaries and tests.
 struct RobotBuildInfo {
-  int bullet_links = 0;         // btMultiBody links (all non-root URDF links)
+  int bullet_links = 0;         // btMultiBody links: one per moving joint (PhysicsDef::merge_fixed_links), else per non-root URDF link
   int collision_shapes = 0;     // primitive or hull shapes across all links
   int hull_vertices = 0;        // total vertices of the simplified convex hulls
 };

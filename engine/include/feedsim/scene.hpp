@@ -14,6 +14,7 @@
 #include "feedsim/error.hpp"
 #include "feedsim/food.hpp"
 #include "feedsim/limits.hpp"
+#include "feedsim/physics.hpp"
 #include "feedsim/plate.hpp"
 
 namespace feedsim {
@@ -111,6 +112,9 @@ struct PhysicsSceneDef {
   // s: one physics step; the 10 ms control tick must be a whole number of steps. Forces are
   // sensor-style (contacts.hpp), so they do not depend on it. 2.5 ms: docs/performance.md §2.
   double step_s = 0.0025;
+  // The Bullet settings a scene may change; their defaults are PhysicsDef's (physics.hpp).
+  double contact_breaking_threshold = PhysicsDef{}.contact_breaking_threshold;  // m
+  bool merge_fixed_links = PhysicsDef{}.merge_fixed_links;
 };
 constexpr double kControlTick = 0.01;  // s: the controller's tick (100 Hz, as Kinova's Cartesian velocity interface)
 

@@ -5,7 +5,6 @@
 namespace feedsim {
 
 using physics::btQuat;
-using physics::comFrame;
 
 namespace {
 
@@ -23,77 +22,62 @@ Result<RobotId> PhysicsWorld::addRobot(const RobotModel& m, const Eigen::Isometr
   if (m.links.empty()) return Error{"addRobot: model '" + m.name + "' has no links"};
   Impl::Robot r;
   r.model = &m;
-  const int n = static_cast<int>(m.links.size()) - 1;
-  r.com.reserve(m.links.size());
-  for (const Link& l : m.links) r.com.push_back(comFrame(l.inertial));
+  auto layout = physics::linkLayout(m, impl_->def.merge_fixed_links);
+  if (!layout) return Error{"addRobot: model '" + m.name + "': " + layout.error().message};
+  r.layout = std::move(layout.value());
+  const physics::LinkLayout& L = r.layout;
+  const int n = L.btLinks();
 
-  const ComFrame& base = r.com[0];
-  r.body = std::make_unique<btMultiBody>(n, m.links[0].inertial.mass, bt(base.moments), true, false);
-  r.body->setBaseWorldTransform(toBt(T_world_root * base.T_link_com));
-
-  for (int i = 1; i <= n; ++i) {
-    const Link& link = m.links[static_cast<size_t>(i)];
-    const Joint& j = m.joints[static_cast<size_t>(link.parent_joint)];
-    const ComFrame& pc = r.com[static_cast<size_t>(j.parent_link)];
-    const ComFrame& cc = r.com[static_cast<size_t>(i)];
-    // Joint frame in the parent's COM frame, and the child's COM frame in the joint frame.
-    const Eigen::Isometry3d A = pc.T_link_com.inverse() * j.T_parent_joint;
-    const Eigen::Isometry3d& B = cc.T_link_com;
-    const btQuaternion rotParentToThis = btQuat((A.linear() * B.linear()).transpose());
-    const btVector3 parentComToPivot = bt(A.translation());
-    const btVector3 pivotToCom = bt(B.linear().transpose() * B.translation());
-    const btVector3 axis = bt(B.linear().transpose() * j.axis);
-    const int li = i - 1, parent = j.parent_link - 1;
-    const double mass = link.inertial.mass;
-    switch (j.type) {
-      case JointType::Fixed:
-        r.body->setupFixed(li, mass, bt(cc.moments), parent, rotParentToThis, parentComToPivot, pivotToCom);
-        break;
-      case JointType::Revolute:
-      case JointType::Continuous:
-        r.body->setupRevolute(li, mass, bt(cc.moments), parent, rotParentToThis, axis, parentComToPivot,
-                              pivotToCom, true);
-        break;
-      case JointType::Prismatic:
-        r.body->setupPrismatic(li, mass, bt(cc.moments), parent, rotParentToThis, axis, parentComToPivot,
-                               pivotToCom, true);
-        break;
-    }
-  }
-  r.body->finalizeMultiDof();
+  r.body = physics::buildMultiBody(m, L, T_world_root);
   r.body->setHasSelfCollision(false);
   impl_->world.addMultiBody(r.body.get());
 
-  for (int i = 0; i <= n; ++i) {
-    btCollisionShape* shape = impl_->linkShape(m, m.links[static_cast<size_t>(i)], r.com[static_cast<size_t>(i)], r.info);
+  // One collider per URDF link with geometry, on its body's Bullet link; the first of a body is
+  // the one Bullet moves, the others ride on it (rider_collider.hpp). A collider's user index is
+  // its URDF link (contact names, wrenches).
+  r.link_collider.assign(m.links.size(), nullptr);
+  std::vector<btMultiBodyLinkCollider*> body_collider(m.links.size(), nullptr);
+  for (size_t i = 0; i < m.links.size(); ++i) {
+    btCollisionShape* shape = impl_->linkShape(m, m.links[i], L.T_com_link[i], r.info);
     if (!shape) continue;
-    auto col = std::make_unique<btMultiBodyLinkCollider>(r.body.get(), i - 1);
+    const int b = L.bt_link[i];
+    auto col = std::make_unique<btMultiBodyLinkCollider>(r.body.get(), b);
     col->setCollisionShape(shape);
+    col->setUserIndex(static_cast<int>(i));
     impl_->world.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
-    if (i == 0) r.body->setBaseCollider(col.get());
-    else r.body->getLink(i - 1).m_collider = col.get();
+    btMultiBodyLinkCollider*& own = body_collider[static_cast<size_t>(L.body_of[i])];
+    if (!own) {
+      own = col.get();
+      if (b < 0) r.body->setBaseCollider(col.get());
+      else r.body->getLink(b).m_collider = col.get();
+    } else {
+      r.riders.emplace_back(col.get(), own);
+      impl_->world.islands().ties.emplace_back(col.get(), own);
+    }
+    r.link_collider[i] = col.get();
     r.colliders.push_back(std::move(col));
   }
-  for (int i = 1; i <= n; ++i) {
+  const int links = static_cast<int>(m.links.size()) - 1;
+  for (int i = 1; i <= links; ++i) {
     const Joint& j = m.joints[static_cast<size_t>(m.links[static_cast<size_t>(i)].parent_joint)];
-    if (!j.limited) continue;
-    auto c = std::make_unique<btMultiBodyJointLimitConstraint>(r.body.get(), i - 1, j.lower, j.upper);
+    if (!j.limited || j.type == JointType::Fixed) continue;
+    auto c = std::make_unique<btMultiBodyJointLimitConstraint>(r.body.get(), L.bt_link[static_cast<size_t>(i)], j.lower, j.upper);
     impl_->world.addMultiBodyConstraint(c.get());
     r.limits.push_back(std::move(c));
   }
   r.motors.resize(static_cast<size_t>(m.nq));
   r.motor_force.resize(static_cast<size_t>(m.nq));
   r.velocity_limit.resize(static_cast<size_t>(m.nq));
-  for (int i = 1; i <= n; ++i) {
+  for (int i = 1; i <= links; ++i) {
     const Joint& j = m.joints[static_cast<size_t>(m.links[static_cast<size_t>(i)].parent_joint)];
     if (j.q_index < 0) continue;
-    auto motor = std::make_unique<btMultiBodyJointMotor>(r.body.get(), i - 1, 0.0, 0.0);
+    auto motor = std::make_unique<btMultiBodyJointMotor>(r.body.get(), L.bt_link[static_cast<size_t>(i)], 0.0, 0.0);
     impl_->world.addMultiBodyConstraint(motor.get());
     r.motor_force[static_cast<size_t>(j.q_index)] = j.effort > 0.0 ? j.effort : 100.0;
     r.velocity_limit[static_cast<size_t>(j.q_index)] = j.velocity;
     r.motors[static_cast<size_t>(j.q_index)] = std::move(motor);
     r.q_link.resize(static_cast<size_t>(m.nq));
-    r.q_link[static_cast<size_t>(j.q_index)] = i - 1;
+    r.q_link[static_cast<size_t>(j.q_index)] = L.bt_link[static_cast<size_t>(i)];
   }
   r.info.bullet_links = n;
   r.T_world_root = T_world_root;
@@ -111,12 +95,12 @@ void PhysicsWorld::setJointPositions(RobotId robot, const Eigen::VectorXd& q) {
   for (size_t i = 1; i < m.links.size(); ++i) {
     const Joint& j = m.joints[static_cast<size_t>(m.links[i].parent_joint)];
     if (j.q_index < 0) continue;
-    r.body->setJointPos(static_cast<int>(i) - 1, q[j.q_index]);
-    r.body->setJointVel(static_cast<int>(i) - 1, 0.0);
+    r.body->setJointPos(r.layout.bt_link[i], q[j.q_index]);
+    r.body->setJointVel(r.layout.bt_link[i], 0.0);
   }
   impl_->updatePoses(r);
   for (const auto& p : impl_->proxies.list())  // the proxies where their links now are
-    if (p.robot == robot.index()) physics::syncProxy(*p.rigid, *r.body->getLink(p.link - 1).m_collider);
+    if (p.robot == robot.index()) physics::syncProxy(*p.rigid, *r.link_collider[static_cast<size_t>(p.link)]);
 }
 
 Eigen::VectorXd PhysicsWorld::jointPositions(RobotId robot) const {
@@ -143,10 +127,18 @@ Eigen::VectorXd PhysicsWorld::jointVelocities(RobotId robot) const {
 
 bool PhysicsWorld::linkAabb(RobotId robot, int link, Eigen::Vector3d& min, Eigen::Vector3d& max) const {
   const Impl::Robot& r = impl_->robot(robot, "linkAabb");
-  const btMultiBodyLinkCollider* col = link == 0 ? r.body->getBaseCollider() : r.body->getLink(link - 1).m_collider;
+  const btMultiBodyLinkCollider* col = link >= 0 && static_cast<size_t>(link) < r.link_collider.size() ? r.link_collider[static_cast<size_t>(link)] : nullptr;
   if (!col) return false;
-  btVector3 lo, hi;
-  col->getCollisionShape()->getAabb(col->getWorldTransform(), lo, hi);
+  // The union of the children's boxes: the same whichever Bullet body (and so frame) carries the
+  // link (the compound's own box is its local box turned, so it would depend on that frame).
+  const auto* compound = static_cast<const btCompoundShape*>(col->getCollisionShape());
+  btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), hi = -lo;
+  for (int i = 0; i < compound->getNumChildShapes(); ++i) {
+    btVector3 a, b;
+    compound->getChildShape(i)->getAabb(col->getWorldTransform() * compound->getChildTransform(i), a, b);
+    lo.setMin(a);
+    hi.setMax(b);
+  }
   min = Eigen::Vector3d(lo.x(), lo.y(), lo.z());
   max = Eigen::Vector3d(hi.x(), hi.y(), hi.z());
   return true;
@@ -155,7 +147,7 @@ bool PhysicsWorld::linkAabb(RobotId robot, int link, Eigen::Vector3d& min, Eigen
 std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> PhysicsWorld::linkBoxes(RobotId robot, int link) const {
   std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> out;
   const Impl::Robot& r = impl_->robot(robot, "linkBoxes");
-  const btMultiBodyLinkCollider* col = link == 0 ? r.body->getBaseCollider() : r.body->getLink(link - 1).m_collider;
+  const btMultiBodyLinkCollider* col = link >= 0 && static_cast<size_t>(link) < r.link_collider.size() ? r.link_collider[static_cast<size_t>(link)] : nullptr;
   if (!col) return out;
   const auto* compound = static_cast<const btCompoundShape*>(col->getCollisionShape());
   for (int i = 0; i < compound->getNumChildShapes(); ++i) {

@@ -22,7 +22,9 @@
 
 #include "physics/contact_material.hpp"
 #include "physics/contact_tracker.hpp"
+#include "physics/link_layout.hpp"
 #include "physics/link_proxy.hpp"
+#include "physics/rider_collider.hpp"
 #include "physics/wrench_sensor.hpp"
 #include <btBulletDynamicsCommon.h>
 
@@ -43,25 +45,6 @@ inline btQuaternion btQuat(const Eigen::Matrix3d& R) {
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }
 
-// Bullet places each link frame at the centre of mass along the principal axes of inertia:
-// T_link_com (in the URDF link frame) and the principal moments.
-struct ComFrame {
-  Eigen::Isometry3d T_link_com = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d moments = Eigen::Vector3d::Zero();
-};
-
-inline ComFrame comFrame(const Inertial& in) {
-  ComFrame f;
-  if (in.mass <= 0.0) return f;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(in.inertia);
-  Eigen::Matrix3d R = es.eigenvectors();
-  if (R.determinant() < 0) R.col(2) = -R.col(2);
-  f.T_link_com = in.T_link_inertial;
-  f.T_link_com.linear() = in.T_link_inertial.linear() * R;
-  f.moments = es.eigenvalues().cwiseMax(0.0);
-  return f;
-}
-
 // Bullet's pools of contact manifolds and collision algorithms, each one block per world: sized
 // for the contacts expected, so that a meal's thousands of particle contacts are not each a heap
 // allocation (beyond a pool, Bullet allocates them one by one, and fragments the heap: the soak,
@@ -76,7 +59,6 @@ inline btDefaultCollisionConstructionInfo poolInfo(const PhysicsDef& d) {
 }  // namespace physics
 
 using physics::bt;
-using physics::ComFrame;
 using physics::fromBt;
 using physics::toBt;
 
@@ -93,19 +75,22 @@ struct PhysicsWorld::Impl {
   // millimetre food particles would pair with every particle within ~10 cm (docs/conventions.md §7).
   bt32BitAxisSweep3 broadphase{btVector3(-5, -5, -5), btVector3(5, 5, 5), 65536};
   physics::CompliantContactSolver solver;  // Bullet's, sharing each compliant contact among its points
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  physics::RiderWorld world{&dispatcher, &broadphase, &solver, &config};  // Bullet's, keeping merged links' colliders in their arm's island
   physics::ShapeStore shapes;
 
   struct Robot {
     const RobotModel* model = nullptr;
     std::unique_ptr<btMultiBody> body;
-    std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+    std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // one per URDF link with collision geometry
+    std::vector<btMultiBodyLinkCollider*> link_collider;               // per URDF link: its collider, or null
+    // The colliders of merged links that ride on their Bullet link's own collider (rider_collider.hpp).
+    std::vector<std::pair<btMultiBodyLinkCollider*, const btMultiBodyLinkCollider*>> riders;
     std::vector<std::unique_ptr<physics::SoftContact>> soft;  // the user pointers of its soft links (setSoftContacts)
     std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
     std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per q index
     std::vector<double> motor_force;                              // max force per q index (N m or N)
     std::vector<double> velocity_limit;                           // per q index (rad/s or m/s), 0 = none
-    std::vector<ComFrame> com;  // per URDF link
+    physics::LinkLayout layout;  // which Bullet link carries each URDF link, and where
     std::vector<int> q_link;    // Bullet link index per q index
     Eigen::Isometry3d T_world_root = Eigen::Isometry3d::Identity();
     KinematicsData kin;         // scratch for gravity compensation
@@ -182,8 +167,8 @@ struct PhysicsWorld::Impl {
     for (size_t ri = 0; ri < robots.size(); ++ri)
       for (const std::string& name : links) {
         const int l = robots[ri].model->linkIndex(name);
-        if (l <= 0 || !robots[ri].body->getLink(l - 1).m_collider) continue;
-        physics::LinkProxy lp = physics::makeLinkProxy(*robots[ri].body->getLink(l - 1).m_collider, group);
+        if (l <= 0 || !robots[ri].link_collider[static_cast<size_t>(l)]) continue;
+        physics::LinkProxy lp = physics::makeLinkProxy(*robots[ri].link_collider[static_cast<size_t>(l)], group);
         btRigidBody* rigid = lp.body.get();
         const int id = addBody(name, std::move(lp.body), false);
         world.addMultiBodyConstraint(lp.weld.get());
@@ -194,15 +179,17 @@ struct PhysicsWorld::Impl {
   // proxy), or -1.
   int linkOf(int ri, const btCollisionObject* o) const {
     if (const auto* c = btMultiBodyLinkCollider::upcast(o))
-      return c->m_multiBody == robots[static_cast<size_t>(ri)].body.get() ? c->m_link + 1 : -1;
+      return c->m_multiBody == robots[static_cast<size_t>(ri)].body.get() ? c->getUserIndex() : -1;  // its URDF link (addRobot)
     return physics::isProxy(o) ? proxies.linkOf(ri, o->getUserIndex()) : -1;
   }
 
   // Pose of a URDF link frame in the world, from the multibody's cached link transforms.
   Eigen::Isometry3d linkPoseOf(int robot, int link) const {
     const Robot& r = robots[static_cast<size_t>(robot)];
-    const btTransform T_world_com = link == 0 ? r.body->getBaseWorldTransform() : r.body->getLink(link - 1).m_cachedWorldTransform;
-    return fromBt(T_world_com) * r.com[static_cast<size_t>(link)].T_link_com.inverse();
+    const size_t l = static_cast<size_t>(link);
+    const int b = r.layout.bt_link[l];
+    const btTransform T_world_com = b < 0 ? r.body->getBaseWorldTransform() : r.body->getLink(b).m_cachedWorldTransform;
+    return fromBt(T_world_com) * r.layout.T_com_link[l];
   }
 
   std::map<int, physics::WrenchSensor> sensors;  // by robot id (addWrenchSensor)
@@ -222,7 +209,7 @@ struct PhysicsWorld::Impl {
     static const std::string unknown = "?";
     if (const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(o)) {
       for (const Robot& r : robots)
-        if (r.body.get() == col->m_multiBody) return r.model->links[static_cast<size_t>(col->m_link + 1)].name;
+        if (r.body.get() == col->m_multiBody) return r.model->links[static_cast<size_t>(col->getUserIndex())].name;
       return unknown;
     }
     const int id = o->getUserIndex();  // the body id (addBody)
@@ -299,15 +286,16 @@ struct PhysicsWorld::Impl {
     }
   }
 
-  // Compound of the link's collision elements, in the link's Bullet (COM) frame.
-  btCollisionShape* linkShape(const RobotModel& m, const Link& link, const ComFrame& com, RobotBuildInfo& info) {
+  // Compound of the link's collision elements, in its Bullet body's (COM) frame; T_com_link: the
+  // link's frame in that frame (LinkLayout::T_com_link).
+  btCollisionShape* linkShape(const RobotModel& m, const Link& link, const Eigen::Isometry3d& T_com_link, RobotBuildInfo& info) {
     if (link.collisions.empty()) return nullptr;
     auto* compound = shapes.keep(new btCompoundShape(true, static_cast<int>(link.collisions.size())));
     for (const Geometry& g : link.collisions) {
       btCollisionShape* s = physics::makeConvexShape(g, m, def.collision_margin, def.max_hull_vertices,
                                                      shapes, info.hull_vertices);
       if (!s) continue;
-      compound->addChildShape(toBt(com.T_link_com.inverse() * g.T_link_geom), s);
+      compound->addChildShape(toBt(T_com_link * g.T_link_geom), s);
       ++info.collision_shapes;
     }
     compound->setMargin(def.collision_margin);
@@ -333,6 +321,11 @@ struct PhysicsWorld::Impl {
     btAlignedObjectArray<btVector3> p;
     r.body->forwardKinematics(q, p);
     r.body->updateCollisionObjectWorldTransforms(q, p);
+    followBodies(r);
+  }
+  // The riders where their Bullet links' colliders are (after every step and every pose change).
+  static void followBodies(Robot& r) {
+    for (auto& [rider, body] : r.riders) physics::follow(*rider, *body);
   }
 };
 

@@ -1,0 +1,36 @@
+// The colliders of links merged into another link's Bullet body (link_layout.hpp; private to the
+// engine). Bullet moves, wakes and puts to sleep one collider per btMultiBody link; a merged link
+// keeps a collider of its own (its contacts keep its name, its compliance and its wrench), on the
+// same Bullet link, which rides along with the link's own collider.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+namespace feedsim::physics {
+
+// Bullet's island manager that also keeps each rider in its body's simulation island, so the arm
+// and everything touching any of its colliders are solved together. (Not a multibody constraint:
+// the solver's row order follows the world's multibody constraints, and the arm's motors with it.)
+class RiderIslands : public btSimulationIslandManager {
+ public:
+  std::vector<std::pair<const btCollisionObject*, const btCollisionObject*>> ties;  // rider, its body's collider
+  void updateActivationState(btCollisionWorld* world, btDispatcher* dispatcher) override;
+};
+
+// Bullet's multibody world with RiderIslands as its island manager.
+class RiderWorld : public btMultiBodyDynamicsWorld {
+ public:
+  RiderWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btMultiBodyConstraintSolver* solver,
+             btCollisionConfiguration* config);
+  RiderIslands& islands() { return *static_cast<RiderIslands*>(m_islandManager); }
+};
+
+// `rider` where `body` (the collider Bullet moves for their link) is, awake or asleep as it is.
+// Both shapes are in the link's Bullet (COM) frame, so they share its world transform.
+void follow(btMultiBodyLinkCollider& rider, const btMultiBodyLinkCollider& body);
+
+}  // namespace feedsim::physics
