@@ -134,15 +134,22 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     }
   }
 
-  // Sleeping: thaw first (in particle order, for determinism), then freeze.
+  // Sleeping: thaw first (in particle order, for determinism), then freeze. Which particles are
+  // in the world and frozen, read once (the loops below change a particle's state only at its own
+  // index, after reading it).
+  std::vector<char> live(n, 0), frozen(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    live[i] = fates_[i] != FoodFate::Delivered && world.bodyInWorld(bodies_[i]);
+    frozen[i] = live[i] && world.bodyFrozen(bodies_[i]);
+  }
   const double d = def_.diameter, wake2 = kWakeDistance * d * kWakeDistance * d;
   const double cell = kWakeDistance * d;  // m: the wake distance, the grid's cell size
   std::unordered_map<std::int64_t, std::vector<size_t>> moving;  // cells of fast particles
   Eigen::Vector3d moving_lo = Eigen::Vector3d::Constant(HUGE_VAL), moving_hi = -moving_lo;  // their bounding box
   Eigen::Vector3d frozen_lo = moving_lo, frozen_hi = moving_hi;  // the frozen particles' bounding box
   for (size_t i = 0; i < n; ++i) {
-    if (!world.bodyInWorld(bodies_[i])) continue;
-    if (world.bodyFrozen(bodies_[i])) {
+    if (!live[i]) continue;
+    if (frozen[i]) {
       frozen_lo = frozen_lo.cwiseMin(pos[i]);
       frozen_hi = frozen_hi.cwiseMax(pos[i]);
       continue;
@@ -180,8 +187,8 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   };
   for (size_t i = 0; i < n; ++i) {
     const BodyId b = bodies_[i];
-    if (!world.bodyInWorld(b)) continue;
-    if (world.bodyFrozen(b)) {
+    if (!live[i]) continue;
+    if (frozen[i]) {
       if (nearAnyLink(pos[i], near_frozen, kLinkMargin) || (!moving.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i]))) {
         world.thawBody(b);
         still_s_[i] = 0.0;

@@ -305,8 +305,12 @@ struct PhysicsWorld::Impl {
   // The index of `id` in this world; StaleIdError naming `fn` for an id it did not make.
   std::size_t index(BodyId id, const char* fn) const { return checked(id.index(), id.world(), bodies.size(), "body", fn); }
   std::size_t index(RobotId id, const char* fn) const { return checked(id.index(), id.world(), robots.size(), "robot", fn); }
+  // (The check is on every body read, thousands a tick: the valid case inline, the error apart.)
   std::size_t checked(int i, std::uint32_t world, std::size_t count, const char* what, const char* fn) const {
-    if (world == stamp && i >= 0 && static_cast<std::size_t>(i) < count) return static_cast<std::size_t>(i);
+    if (world == stamp && i >= 0 && static_cast<std::size_t>(i) < count) [[likely]] return static_cast<std::size_t>(i);
+    staleId(i, world, count, what, fn);
+  }
+  [[noreturn]] [[gnu::noinline]] void staleId(int i, std::uint32_t world, std::size_t count, const char* what, const char* fn) const {
     const std::string id = std::string(what) + " " + std::to_string(i);
     throw StaleIdError("PhysicsWorld::" + std::string(fn) + ": " +
                        (world == 0 ? std::string("no ") + what + " (a default id)"
