@@ -1,8 +1,9 @@
 // How a robot's URDF links become btMultiBody links (private to the engine). A link welded to
 // its parent by a fixed joint moves with it, so it can be part of the parent's Bullet body: one
 // Bullet link per moving joint instead of one per URDF link. Every contact row along the arm
-// walks its Bullet links (the Jacobian and the response are linear in them), so the JACO2 with
-// its tool (6 moving joints, 6 fixed frames and tools) costs half as much per row merged.
+// walks its Bullet links (the Jacobian and the response are linear in them): the JACO2 with its
+// tool (6 moving joints, 6 fixed frames and tools) merged spends a third less on them
+// (docs/performance.md §3).
 #pragma once
 
 #include <memory>
