@@ -3,6 +3,9 @@
 #include <algorithm>
 
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "physics/link_proxy.hpp"
 
 namespace feedsim::physics {
 
@@ -11,8 +14,12 @@ void WrenchSensor::sense(btCollisionDispatcher& d, const std::function<int(const
   const btVector3 o(origin.x(), origin.y(), origin.z());
   btVector3 f(0, 0, 0), tau(0, 0, 0);
   auto counts = [&](int l) { return l >= 0 && static_cast<size_t>(l) < sensed_.size() && sensed_[static_cast<size_t>(l)]; };
+  // Only a link's collider or its proxy stands for a link: the food's thousands of manifolds
+  // among themselves are passed over without asking `linkOf`.
+  auto mayBeLink = [](const btCollisionObject* o) { return btMultiBodyLinkCollider::upcast(o) != nullptr || isProxy(o); };
   for (int i = 0; i < d.getNumManifolds(); ++i) {
     const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+    if (!mayBeLink(m->getBody0()) && !mayBeLink(m->getBody1())) continue;
     const bool on0 = counts(linkOf(m->getBody0())), on1 = counts(linkOf(m->getBody1()));
     if (on0 == on1) continue;  // neither, or the robot against itself (never collides)
     for (int k = 0; k < m->getNumContacts(); ++k) {
