@@ -79,14 +79,6 @@ Result<LinkLayout> linkLayout(const RobotModel& m, bool merge_fixed) {
   return L;
 }
 
-namespace {
-btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-btQuaternion btQuat(const Eigen::Matrix3d& R) {
-  const Eigen::Quaterniond q(R);
-  return btQuaternion(q.x(), q.y(), q.z(), q.w());
-}
-}  // namespace
-
 std::unique_ptr<btMultiBody> buildMultiBody(const RobotModel& m, const LinkLayout& L, const Eigen::Isometry3d& T_world_root) {
   const int n = L.btLinks();
   const ComFrame& base = L.com[0];

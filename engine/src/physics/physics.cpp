@@ -229,7 +229,7 @@ void PhysicsWorld::step(double dt) {
   }
   impl_->applyCohesion();
   impl_->world.stepSimulation(dt, 0, dt);
-  for (Impl::Robot& r : impl_->robots) Impl::followBodies(r);
+  impl_->world.followRiders();
   impl_->time += dt;
   impl_->last_dt = dt;
   if (impl_->tracking)  // one scan serves the tracker and contacts() until the next step
@@ -256,7 +256,7 @@ Status PhysicsWorld::setSoftContacts(RobotId robot, const std::vector<std::strin
   for (const std::string& name : links) {
     const int l = r.model->linkIndex(name);
     if (l <= 0) return Error{"setSoftContacts: the arm has no link '" + name + "'"};
-    btMultiBodyLinkCollider* c = r.link_collider[static_cast<size_t>(l)];
+    btMultiBodyLinkCollider* c = r.colliderOf(l);
     if (!c) continue;  // no collision geometry: it touches nothing
     c->setUserPointer(soft.get());  // physics::pairCompliance
   }

@@ -51,8 +51,7 @@ Result<RobotId> PhysicsWorld::addRobot(const RobotModel& m, const Eigen::Isometr
       if (b < 0) r.body->setBaseCollider(col.get());
       else r.body->getLink(b).m_collider = col.get();
     } else {
-      r.riders.emplace_back(col.get(), own);
-      impl_->world.islands().ties.emplace_back(col.get(), own);
+      impl_->world.addRider(*col, *own);
     }
     r.link_collider[i] = col.get();
     r.colliders.push_back(std::move(col));
@@ -100,7 +99,7 @@ void PhysicsWorld::setJointPositions(RobotId robot, const Eigen::VectorXd& q) {
   }
   impl_->updatePoses(r);
   for (const auto& p : impl_->proxies.list())  // the proxies where their links now are
-    if (p.robot == robot.index()) physics::syncProxy(*p.rigid, *r.link_collider[static_cast<size_t>(p.link)]);
+    if (p.robot == robot.index()) physics::syncProxy(*p.rigid, *r.colliderOf(p.link));
 }
 
 Eigen::VectorXd PhysicsWorld::jointPositions(RobotId robot) const {
@@ -127,7 +126,7 @@ Eigen::VectorXd PhysicsWorld::jointVelocities(RobotId robot) const {
 
 bool PhysicsWorld::linkAabb(RobotId robot, int link, Eigen::Vector3d& min, Eigen::Vector3d& max) const {
   const Impl::Robot& r = impl_->robot(robot, "linkAabb");
-  const btMultiBodyLinkCollider* col = link >= 0 && static_cast<size_t>(link) < r.link_collider.size() ? r.link_collider[static_cast<size_t>(link)] : nullptr;
+  const btMultiBodyLinkCollider* col = r.colliderOf(link);
   if (!col) return false;
   // The union of the children's boxes: the same whichever Bullet body (and so frame) carries the
   // link (the compound's own box is its local box turned, so it would depend on that frame).
@@ -147,7 +146,7 @@ bool PhysicsWorld::linkAabb(RobotId robot, int link, Eigen::Vector3d& min, Eigen
 std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> PhysicsWorld::linkBoxes(RobotId robot, int link) const {
   std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> out;
   const Impl::Robot& r = impl_->robot(robot, "linkBoxes");
-  const btMultiBodyLinkCollider* col = link >= 0 && static_cast<size_t>(link) < r.link_collider.size() ? r.link_collider[static_cast<size_t>(link)] : nullptr;
+  const btMultiBodyLinkCollider* col = r.colliderOf(link);
   if (!col) return out;
   const auto* compound = static_cast<const btCompoundShape*>(col->getCollisionShape());
   for (int i = 0; i < compound->getNumChildShapes(); ++i) {

@@ -6,7 +6,7 @@ namespace feedsim::physics {
 
 void RiderIslands::updateActivationState(btCollisionWorld* world, btDispatcher* dispatcher) {
   btSimulationIslandManager::updateActivationState(world, dispatcher);  // each object its own island, then touching pairs united
-  for (const auto& [rider, body] : ties)
+  for (const auto& [rider, body] : riders)
     if (rider->getIslandTag() >= 0 && body->getIslandTag() >= 0) getUnionFind().unite(rider->getIslandTag(), body->getIslandTag());
 }
 
@@ -20,10 +20,12 @@ RiderWorld::RiderWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadpha
   m_islandManager = new (btAlignedAlloc(sizeof(RiderIslands), 16)) RiderIslands();
 }
 
-void follow(btMultiBodyLinkCollider& rider, const btMultiBodyLinkCollider& body) {
-  rider.setWorldTransform(body.getWorldTransform());
-  rider.setInterpolationWorldTransform(body.getInterpolationWorldTransform());
-  if (rider.getActivationState() != body.getActivationState()) rider.forceActivationState(body.getActivationState());
+void RiderWorld::followRiders() {
+  for (const auto& [rider, body] : islands().riders) {
+    rider->setWorldTransform(body->getWorldTransform());
+    rider->setInterpolationWorldTransform(body->getInterpolationWorldTransform());
+    if (rider->getActivationState() != body->getActivationState()) rider->forceActivationState(body->getActivationState());
+  }
 }
 
 }  // namespace feedsim::physics

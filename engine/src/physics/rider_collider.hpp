@@ -17,7 +17,8 @@ namespace feedsim::physics {
 // the solver's row order follows the world's multibody constraints, and the arm's motors with it.)
 class RiderIslands : public btSimulationIslandManager {
  public:
-  std::vector<std::pair<const btCollisionObject*, const btCollisionObject*>> ties;  // rider, its body's collider
+  // Every rider of the world, with the collider Bullet moves for its link.
+  std::vector<std::pair<btMultiBodyLinkCollider*, const btMultiBodyLinkCollider*>> riders;
   void updateActivationState(btCollisionWorld* world, btDispatcher* dispatcher) override;
 };
 
@@ -26,11 +27,14 @@ class RiderWorld : public btMultiBodyDynamicsWorld {
  public:
   RiderWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btMultiBodyConstraintSolver* solver,
              btCollisionConfiguration* config);
+  // `rider` rides on `body`, the collider Bullet moves for their link.
+  void addRider(btMultiBodyLinkCollider& rider, const btMultiBodyLinkCollider& body) { islands().riders.emplace_back(&rider, &body); }
+  // Every rider where its body's collider is, awake or asleep as it is (after every step and every
+  // pose change). Both shapes are in the link's Bullet (COM) frame: they share its world transform.
+  void followRiders();
+
+ private:
   RiderIslands& islands() { return *static_cast<RiderIslands*>(m_islandManager); }
 };
-
-// `rider` where `body` (the collider Bullet moves for their link) is, awake or asleep as it is.
-// Both shapes are in the link's Bullet (COM) frame, so they share its world transform.
-void follow(btMultiBodyLinkCollider& rider, const btMultiBodyLinkCollider& body);
 
 }  // namespace feedsim::physics

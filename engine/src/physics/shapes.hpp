@@ -35,5 +35,10 @@ btCollisionShape* makeStaticMeshShape(const geom::TriMesh& mesh, double margin, 
 
 btTransform toBt(const Eigen::Isometry3d& T);
 Eigen::Isometry3d fromBt(const btTransform& T);
+inline btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+inline btQuaternion btQuat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
 
 }  // namespace feedsim::physics

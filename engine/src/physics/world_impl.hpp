@@ -38,13 +38,6 @@ namespace feedsim {
 
 namespace physics {
 
-inline btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-
-inline btQuaternion btQuat(const Eigen::Matrix3d& R) {
-  const Eigen::Quaterniond q(R);
-  return btQuaternion(q.x(), q.y(), q.z(), q.w());
-}
-
 // Bullet's pools of contact manifolds and collision algorithms, each one block per world: sized
 // for the contacts expected, so that a meal's thousands of particle contacts are not each a heap
 // allocation (beyond a pool, Bullet allocates them one by one, and fragments the heap: the soak,
@@ -83,8 +76,10 @@ struct PhysicsWorld::Impl {
     std::unique_ptr<btMultiBody> body;
     std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // one per URDF link with collision geometry
     std::vector<btMultiBodyLinkCollider*> link_collider;               // per URDF link: its collider, or null
-    // The colliders of merged links that ride on their Bullet link's own collider (rider_collider.hpp).
-    std::vector<std::pair<btMultiBodyLinkCollider*, const btMultiBodyLinkCollider*>> riders;
+    // The collider of URDF link `link`, or null (no geometry, or no such link).
+    btMultiBodyLinkCollider* colliderOf(int link) const {
+      return link >= 0 && static_cast<size_t>(link) < link_collider.size() ? link_collider[static_cast<size_t>(link)] : nullptr;
+    }
     std::vector<std::unique_ptr<physics::SoftContact>> soft;  // the user pointers of its soft links (setSoftContacts)
     std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
     std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per q index
@@ -167,8 +162,9 @@ struct PhysicsWorld::Impl {
     for (size_t ri = 0; ri < robots.size(); ++ri)
       for (const std::string& name : links) {
         const int l = robots[ri].model->linkIndex(name);
-        if (l <= 0 || !robots[ri].link_collider[static_cast<size_t>(l)]) continue;
-        physics::LinkProxy lp = physics::makeLinkProxy(*robots[ri].link_collider[static_cast<size_t>(l)], group);
+        btMultiBodyLinkCollider* link = l > 0 ? robots[ri].colliderOf(l) : nullptr;
+        if (!link) continue;
+        physics::LinkProxy lp = physics::makeLinkProxy(*link, group);
         btRigidBody* rigid = lp.body.get();
         const int id = addBody(name, std::move(lp.body), false);
         world.addMultiBodyConstraint(lp.weld.get());
@@ -325,11 +321,7 @@ struct PhysicsWorld::Impl {
     btAlignedObjectArray<btVector3> p;
     r.body->forwardKinematics(q, p);
     r.body->updateCollisionObjectWorldTransforms(q, p);
-    followBodies(r);
-  }
-  // The riders where their Bullet links' colliders are (after every step and every pose change).
-  static void followBodies(Robot& r) {
-    for (auto& [rider, body] : r.riders) physics::follow(*rider, *body);
+    world.followRiders();
   }
 };
 
