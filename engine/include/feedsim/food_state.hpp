@@ -67,6 +67,11 @@ class FoodState {
   std::vector<BodyId> bodies_;   // by particle index (their indices are consecutive)
   std::vector<FoodFate> fates_;  // by particle index
   std::vector<double> still_s_;  // time each particle has been still (s)
+  // update()'s per-particle scratch, kept so that a tick allocates nothing (by particle index).
+  struct Scratch {
+    std::vector<char> on_head, on_table, live, frozen;
+    std::vector<Eigen::Vector3d> pos;  // m, world frame
+  } scratch_;
 };
 
 }  // namespace feedsim

@@ -101,7 +101,10 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   const size_t n = bodies_.size();
   if (n == 0) return 0;
   const double r = def_.diameter / 2, outer = plateTopRadius(plate_) + plate_.rim_width;
-  std::vector<char> on_head(n, 0), on_table(n, 0);
+  std::vector<char>& on_head = scratch_.on_head;
+  std::vector<char>& on_table = scratch_.on_table;
+  on_head.assign(n, 0);
+  on_table.assign(n, 0);
   for (const auto& [body, other] : world.groupContacts("food")) {
     const size_t i = static_cast<size_t>(body.index() - bodies_.front().index());
     if (i >= n) continue;
@@ -110,7 +113,8 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   }
   const Eigen::Isometry3d T_tip_world = view.T_world_spoon_tip.inverse(), T_plate_world = T_world_plate_.inverse();
   int delivered = 0;
-  std::vector<Eigen::Vector3d> pos(n);
+  std::vector<Eigen::Vector3d>& pos = scratch_.pos;
+  pos.resize(n);
   for (size_t i = 0; i < n; ++i) {
     FoodFate& f = fates_[i];
     if (f == FoodFate::Delivered) continue;
@@ -137,7 +141,10 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   // Sleeping: thaw first (in particle order, for determinism), then freeze. Which particles are
   // in the world and frozen, read once (the loops below change a particle's state only at its own
   // index, after reading it).
-  std::vector<char> live(n, 0), frozen(n, 0);
+  std::vector<char>& live = scratch_.live;
+  std::vector<char>& frozen = scratch_.frozen;
+  live.assign(n, 0);
+  frozen.assign(n, 0);
   for (size_t i = 0; i < n; ++i) {
     live[i] = fates_[i] != FoodFate::Delivered && world.bodyInWorld(bodies_[i]);
     frozen[i] = live[i] && world.bodyFrozen(bodies_[i]);
