@@ -85,14 +85,9 @@ void PhysicsWorld::freezeBody(BodyId body) {
   if (impl_->log) impl_->log->freeze(body.index());
   auto* rb = btRigidBody::upcast(impl_->bodies[i].get());
   if (!rb || !impl_->in_world[i] || impl_->frozen[i]) return;
-  impl_->world.removeRigidBody(rb);
   impl_->frozen[i] = true;
   impl_->frozen_mass[i] = 1.0 / rb->getInvMass();
-  rb->setLinearVelocity(btVector3(0, 0, 0));
-  rb->setAngularVelocity(btVector3(0, 0, 0));
-  rb->setMassProps(0.0, btVector3(0, 0, 0));  // also marks it static
-  rb->updateInertiaTensor();
-  impl_->world.addRigidBody(rb, btBroadphaseProxy::StaticFilter, btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  physics::freezeInPlace(*rb, impl_->world, impl_->broadphase);
 }
 
 void PhysicsWorld::thawBody(BodyId body) {
@@ -100,16 +95,8 @@ void PhysicsWorld::thawBody(BodyId body) {
   if (impl_->log) impl_->log->thaw(body.index());
   auto* rb = btRigidBody::upcast(impl_->bodies[i].get());
   if (!rb || !impl_->in_world[i] || !impl_->frozen[i]) return;
-  impl_->world.removeRigidBody(rb);
   impl_->frozen[i] = false;
-  btVector3 inertia(0, 0, 0);
-  rb->getCollisionShape()->calculateLocalInertia(impl_->frozen_mass[i], inertia);
-  rb->setMassProps(impl_->frozen_mass[i], inertia);
-  rb->updateInertiaTensor();
-  rb->setLinearVelocity(btVector3(0, 0, 0));
-  rb->setAngularVelocity(btVector3(0, 0, 0));
-  impl_->world.addRigidBody(rb);
-  rb->activate(true);
+  physics::thawInPlace(*rb, impl_->frozen_mass[i], impl_->world, impl_->broadphase);
 }
 
 bool PhysicsWorld::bodyFrozen(BodyId body) const { return impl_->frozen[impl_->index(body, "bodyFrozen")]; }

@@ -32,6 +32,8 @@ class RiderWorld : public btMultiBodyDynamicsWorld {
   // Every rider where its body's collider is, awake or asleep as it is (after every step and every
   // pose change). Both shapes are in the link's Bullet (COM) frame: they share its world transform.
   void followRiders();
+  // The world's dynamic rigid bodies, the ones it integrates (body_freeze.hpp changes the list in place).
+  btAlignedObjectArray<btRigidBody*>& nonStaticBodies() { return m_nonStaticRigidBodies; }
 
  private:
   RiderIslands& islands() { return *static_cast<RiderIslands*>(m_islandManager); }

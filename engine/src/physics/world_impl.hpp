@@ -20,6 +20,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "physics/body_freeze.hpp"
 #include "physics/contact_material.hpp"
 #include "physics/contact_tracker.hpp"
 #include "physics/link_layout.hpp"
@@ -66,7 +67,7 @@ struct PhysicsWorld::Impl {
   btCollisionDispatcher dispatcher{&config};
   // Sweep and prune over ±5 m: btDbvtBroadphase pads its leaves with a fixed 5 cm margin, so
   // millimetre food particles would pair with every particle within ~10 cm (docs/conventions.md §7).
-  bt32BitAxisSweep3 broadphase{btVector3(-5, -5, -5), btVector3(5, 5, 5), 65536};
+  physics::SweepBroadphase broadphase{btVector3(-5, -5, -5), btVector3(5, 5, 5), 65536};
   physics::CompliantContactSolver solver;  // Bullet's, sharing each compliant contact among its points
   physics::RiderWorld world{&dispatcher, &broadphase, &solver, &config};  // Bullet's, keeping merged links' colliders in their arm's island
   physics::ShapeStore shapes;
