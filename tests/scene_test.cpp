@@ -231,6 +231,12 @@ TEST_F(BadScene, LimitsAndUserSettingsAreReadAndChecked) {
   expectError("return { physics = { step_s = 0.02 } }", "s.lua: physics.step_s must be in [0.0001, 0.01] (s; got 0.02)");
   expectError("return { physics = { step_s = 0 } }", "s.lua: physics.step_s must be in [0.0001, 0.01] (s; got 0)");
   expectError("return { physics = { dt = 0.001 } }", "s.lua: unknown field 'physics.dt'");
+  auto iterations = load("return { physics = { solver_iterations = 20 } }");
+  ASSERT_TRUE(iterations) << iterations.error().message;
+  EXPECT_EQ(physicsDef(iterations.value()).solver_iterations, 20) << "the scene's iterations reach the world's PhysicsDef";
+  EXPECT_EQ(physicsDef(load("return {}").value()).solver_iterations, PhysicsDef{}.solver_iterations);
+  expectError("return { physics = { solver_iterations = 0 } }", "s.lua: physics.solver_iterations must be in 1..200 (got 0)");
+  expectError("return { physics = { solver_iterations = 2.5 } }", "s.lua: physics.solver_iterations must be an integer (got 2.500000)");
   expectError("return { food = { utensil_proxies = 1 } }", "s.lua: food.utensil_proxies must be true or false (got number)");
   // The default scene says what the defaults are.
   auto d = loadSceneFile(defaultScenePath());
