@@ -187,6 +187,14 @@ TEST_F(SpoonWorld, FoodTouchesTheSpoonThroughItsProxy) {
   EXPECT_EQ(world.bodyCount(), bodies + 2 + 3) << "a proxy for the spoon and one for the pusher, then the food";
   EXPECT_EQ(food.front(), world.bodyAt(bodies + 2));
   EXPECT_EQ(world.bodyName(world.bodyAt(bodies)), "spoon");
+  // The proxy's origin, which it turns about, is amid the spoon's shape, not at the wrist body's
+  // centre of mass that the merged spoon's collider shares (15 cm off, where food pushing the
+  // bowl would swing it like a light lever).
+  Eigen::Vector3d lo, hi;
+  ASSERT_TRUE(world.linkAabb(robot, spoon, lo, hi));
+  const Eigen::Vector3d origin = world.bodyPosition(world.bodyAt(bodies));
+  EXPECT_TRUE((origin.array() > lo.array()).all() && (origin.array() < hi.array()).all())
+      << "proxy origin " << origin.transpose() << " outside the spoon's box " << lo.transpose() << " .. " << hi.transpose();
   run(0.5);
   bool named = false;
   for (const Contact& c : world.contacts()) named = named || (c.a == "food" && c.b == "spoon");

@@ -24,15 +24,20 @@ bool ProxyFilter::needBroadphaseCollision(btBroadphaseProxy* a, btBroadphaseProx
 }
 
 LinkProxy makeLinkProxy(btMultiBodyLinkCollider& link, int group) {
-  btCollisionShape* shape = link.getCollisionShape();
+  LinkProxy p;
+  btVector3 lo, hi;
+  link.getCollisionShape()->getAabb(btTransform::getIdentity(), lo, hi);
+  p.offset = (lo + hi) * 0.5;
+  p.shape = std::make_unique<btCompoundShape>(false, 1);
+  p.shape->addChildShape(btTransform(btQuaternion::getIdentity(), -p.offset), link.getCollisionShape());
+  p.shape->setMargin(link.getCollisionShape()->getMargin());
   btVector3 inertia(0, 0, 0);
-  shape->calculateLocalInertia(kProxyMass, inertia);
-  btRigidBody::btRigidBodyConstructionInfo info(kProxyMass, nullptr, shape, inertia);
+  p.shape->calculateLocalInertia(kProxyMass, inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(kProxyMass, nullptr, p.shape.get(), inertia);
   info.m_friction = link.getFriction();
   info.m_rollingFriction = link.getRollingFriction();
   info.m_spinningFriction = link.getSpinningFriction();
   info.m_restitution = link.getRestitution();
-  LinkProxy p;
   p.body = std::make_unique<btRigidBody>(info);
   p.body->setFlags(p.body->getFlags() | BT_DISABLE_WORLD_GRAVITY);
   p.body->setGravity(btVector3(0, 0, 0));
@@ -40,16 +45,18 @@ LinkProxy makeLinkProxy(btMultiBodyLinkCollider& link, int group) {
   p.body->setUserIndex3(-2 - group);
   const int mark = link.getUserIndex3() > 0 ? link.getUserIndex3() : 0;
   link.setUserIndex3(mark | (1 << group));
-  syncProxy(*p.body, link);
+  syncProxy(*p.body, link, p.offset);
   const btMatrix3x3 I = btMatrix3x3::getIdentity();
-  p.weld = std::make_unique<btMultiBodyFixedConstraint>(link.m_multiBody, link.m_link, p.body.get(), btVector3(0, 0, 0),
+  // The link collider's frame is its Bullet link's (COM) frame (rider_collider.hpp).
+  p.weld = std::make_unique<btMultiBodyFixedConstraint>(link.m_multiBody, link.m_link, p.body.get(), p.offset,
                                                         btVector3(0, 0, 0), I, I);
   return p;
 }
 
-void syncProxy(btRigidBody& p, const btMultiBodyLinkCollider& link) {
-  p.setWorldTransform(link.getWorldTransform());
-  p.setInterpolationWorldTransform(link.getWorldTransform());
+void syncProxy(btRigidBody& p, const btMultiBodyLinkCollider& link, const btVector3& offset) {
+  const btTransform T = link.getWorldTransform() * btTransform(btQuaternion::getIdentity(), offset);
+  p.setWorldTransform(T);
+  p.setInterpolationWorldTransform(T);
   p.setLinearVelocity(btVector3(0, 0, 0));
   p.setAngularVelocity(btVector3(0, 0, 0));
   p.setInterpolationLinearVelocity(btVector3(0, 0, 0));

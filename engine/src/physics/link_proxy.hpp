@@ -14,6 +14,7 @@
 
 #include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -36,16 +37,21 @@ struct ProxyFilter final : btOverlapFilterCallback {
 struct LinkProxy {
   std::unique_ptr<btRigidBody> body;
   std::unique_ptr<btMultiBodyFixedConstraint> weld;
+  std::unique_ptr<btCompoundShape> shape;  // the link's shape, about the proxy's own origin
+  btVector3 offset{0, 0, 0};               // m: the proxy's origin in the link collider's frame
 };
 
 // A proxy of `link` (its collision shape, friction and pose; no gravity; never sleeps) for
-// contact group `group`, welded to it at its centre of mass; marks the link as proxied for the
-// group. Add the body and the weld to the world yourself.
+// contact group `group`, its origin at the centre of the link's shape's box, welded there to the
+// link; marks the link as proxied for the group. Add the body and the weld to the world yourself.
+// (A merged link's collider has its body's frame, which can lie far from its shape: a proxy with
+// its origin there would turn about a point 15 cm from the spoon's bowl, light against the
+// food's pushes at the bowl.)
 LinkProxy makeLinkProxy(btMultiBodyLinkCollider& link, int group);
 
-// Puts the proxy where its link is, at rest (after joint positions were set, which zeroes the
-// joint velocities).
-void syncProxy(btRigidBody& proxy, const btMultiBodyLinkCollider& link);
+// Puts the proxy where its link is (`offset` from the link collider's frame), at rest (after
+// joint positions were set, which zeroes the joint velocities).
+void syncProxy(btRigidBody& proxy, const btMultiBodyLinkCollider& link, const btVector3& offset);
 
 // The proxies of a world: which link of which robot each stands for, by body id.
 class LinkProxies {
@@ -55,6 +61,8 @@ class LinkProxies {
     int body = -1;              // its body id
     btRigidBody* rigid = nullptr;
     std::unique_ptr<btMultiBodyFixedConstraint> weld;
+    std::unique_ptr<btCompoundShape> shape;
+    btVector3 offset{0, 0, 0};  // m, in the link collider's frame
   };
   // True the first time for a group: its proxies are to be made.
   bool claim(int group) { return groups_.insert(group).second; }

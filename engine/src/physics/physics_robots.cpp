@@ -99,7 +99,7 @@ void PhysicsWorld::setJointPositions(RobotId robot, const Eigen::VectorXd& q) {
   }
   impl_->updatePoses(r);
   for (const auto& p : impl_->proxies.list())  // the proxies where their links now are
-    if (p.robot == robot.index()) physics::syncProxy(*p.rigid, *r.colliderOf(p.link));
+    if (p.robot == robot.index()) physics::syncProxy(*p.rigid, *r.colliderOf(p.link), p.offset);
 }
 
 Eigen::VectorXd PhysicsWorld::jointPositions(RobotId robot) const {

@@ -169,7 +169,7 @@ struct PhysicsWorld::Impl {
         btRigidBody* rigid = lp.body.get();
         const int id = addBody(name, std::move(lp.body), false);
         world.addMultiBodyConstraint(lp.weld.get());
-        proxies.add({static_cast<int>(ri), l, id, rigid, std::move(lp.weld)});
+        proxies.add({static_cast<int>(ri), l, id, rigid, std::move(lp.weld), std::move(lp.shape), lp.offset});
       }
   }
   // The URDF link of robot `ri` a collision object stands for (a link collider, or a link's
