@@ -27,6 +27,7 @@ struct PhysicsDef {
   int max_hull_vertices = 64;                // convex hulls of meshes are simplified to this
   int solver_iterations = 10;                // constraint solver iterations per step
   bool merge_fixed_links = true;             // a link welded by a fixed joint is part of its parent's Bullet body (a row along the arm walks half the links; physics/link_layout.hpp)
+  bool cached_arm_rows = true;               // the arm's contact rows from each touched link's dof twists and M⁻¹, taken once a solve (physics/multibody_rows.hpp); false: Bullet's walk along the arm for every row
   bool gravity_compensation = true;          // robots' joints get gravity-cancelling torques, as on the real arm
   int contact_pool_size = 4096;              // contact manifolds (and pair algorithms) Bullet keeps in one block; more are allocated one by one
   double sensor_period_s = 0.01;             // s: contact forces and wrenches are impulses over this period / the period (contacts.hpp); a step longer than it is its own period

@@ -115,6 +115,7 @@ struct PhysicsSceneDef {
   // The Bullet settings a scene may change; their defaults are PhysicsDef's (physics.hpp).
   double contact_breaking_threshold = PhysicsDef{}.contact_breaking_threshold;  // m
   bool merge_fixed_links = PhysicsDef{}.merge_fixed_links;
+  bool cached_arm_rows = PhysicsDef{}.cached_arm_rows;
   int solver_iterations = PhysicsDef{}.solver_iterations;
 };
 constexpr double kControlTick = 0.01;  // s: the controller's tick (100 Hz, as Kinova's Cartesian velocity interface)

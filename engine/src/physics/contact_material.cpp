@@ -73,7 +73,7 @@ void CompliantContactSolver::solveMultiBodyGroup(btCollisionObject** bodies, int
                                                  const btContactSolverInfo& info, btIDebugDraw* debug,
                                                  btDispatcher* dispatcher) {
   for (int i = 0; i < num_manifolds; ++i) shareCompliance(*manifolds[i]);
-  btMultiBodyConstraintSolver::solveMultiBodyGroup(bodies, num_bodies, manifolds, num_manifolds, constraints,
+  CachedRowSolver::solveMultiBodyGroup(bodies, num_bodies, manifolds, num_manifolds, constraints,
                                                    num_constraints, mb_constraints, num_mb_constraints, info,
                                                    debug, dispatcher);
 }

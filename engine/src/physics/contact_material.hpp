@@ -8,6 +8,8 @@
 #include <btBulletCollisionCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
+#include "physics/multibody_rows.hpp"
+
 namespace feedsim::physics {
 
 // Bullet's contact-added callback (gContactAddedCallback; it runs for bodies flagged
@@ -47,8 +49,9 @@ std::optional<Compliance> pairCompliance(const btCollisionObject* a, const btCol
 // them at a shorter step: docs/report.md § Invariance). Rigid pairs are left as they are.
 void shareCompliance(btPersistentManifold& m);
 
-// Bullet's multibody solver with shareCompliance applied to every manifold it is given.
-class CompliantContactSolver : public btMultiBodyConstraintSolver {
+// Bullet's multibody solver (its arm rows from a cache: multibody_rows.hpp) with shareCompliance
+// applied to every manifold it is given.
+class CompliantContactSolver : public CachedRowSolver {
  public:
   void solveMultiBodyGroup(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
                            int num_manifolds, btTypedConstraint** constraints, int num_constraints,

@@ -1,0 +1,448 @@
+#include "physics/multibody_rows.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+namespace feedsim::physics {
+
+bool ChainResponse::supports(const btMultiBody& mb) {
+  for (int i = 0; i < mb.getNumLinks(); ++i) {
+    const auto type = mb.getLink(i).m_jointType;
+    if (type != btMultibodyLink::eRevolute && type != btMultibodyLink::ePrismatic && type != btMultibodyLink::eFixed)
+      return false;
+    if (mb.isLinkKinematic(i)) return false;
+  }
+  return true;
+}
+
+ChainResponse::LinkTwists& ChainResponse::twists(const btMultiBody& mb, int link, btMultiBodyJacobianData& s) {
+  LinkTwists* t = nullptr;
+  for (LinkTwists& x : links_)
+    if (x.mb == &mb && x.link == link) t = &x;
+  if (!t) {
+    t = &links_.emplace_back();
+    t->mb = &mb;
+    t->link = link;
+  }
+  if (t->epoch == epoch_) return *t;
+  t->epoch = epoch_;
+  const int n = mb.getNumDofs();
+  t->w.assign(n, btVector3(0, 0, 0));
+  t->v.assign(n, btVector3(0, 0, 0));
+  t->origin = mb.getLink(link).m_cachedWorldTransform.getOrigin();
+  // A unit angular direction gives each dof's angular velocity; a unit linear one at the origin,
+  // each dof's velocity of the point there (Bullet's own walk, six times instead of once a row).
+  probe_.resize(6 + n);
+  const btVector3 zero(0, 0, 0);
+  for (int k = 0; k < 3; ++k) {
+    btVector3 e(0, 0, 0);
+    e[k] = 1;
+    mb.fillConstraintJacobianMultiDof(link, t->origin, e, zero, probe_.data(), s.scratch_r, s.scratch_v, s.scratch_m);
+    for (int i = 0; i < n; ++i) t->w[i][k] = probe_[6 + i];
+    mb.fillConstraintJacobianMultiDof(link, t->origin, zero, e, probe_.data(), s.scratch_r, s.scratch_v, s.scratch_m);
+    for (int i = 0; i < n; ++i) t->v[i][k] = probe_[6 + i];
+  }
+  return *t;
+}
+
+ChainResponse::Inverse& ChainResponse::inverse(const btMultiBody& mb, btMultiBodyJacobianData& s) {
+  Inverse* m = nullptr;
+  for (Inverse& x : bodies_)
+    if (x.mb == &mb) m = &x;
+  if (!m) {
+    m = &bodies_.emplace_back();
+    m->mb = &mb;
+  }
+  if (m->epoch == epoch_) return *m;
+  m->epoch = epoch_;
+  m->size = 6 + mb.getNumDofs();
+  m->first = mb.isBaseStaticOrKinematic() ? 6 : 0;  // a fixed base ignores the base's entries
+  m->cols.assign(static_cast<size_t>(m->size) * m->size, 0.0);
+  probe_.assign(m->size, 0.0);
+  for (int k = m->first; k < m->size; ++k) {
+    probe_[k] = 1;
+    mb.calcAccelerationDeltasMultiDof(probe_.data(), &m->cols[static_cast<size_t>(k) * m->size], s.scratch_r, s.scratch_v);
+    probe_[k] = 0;
+  }
+  return *m;
+}
+
+void ChainResponse::jacobian(const btMultiBody& mb, int link, const btVector3& p, const btVector3& ang,
+                             const btVector3& lin, btScalar* jac, btMultiBodyJacobianData& s) {
+  const btVector3 base = (p - mb.getBasePos()).cross(lin) + ang;
+  for (int k = 0; k < 3; ++k) {
+    jac[k] = base[k];
+    jac[3 + k] = lin[k];
+  }
+  const int n = mb.getNumDofs();
+  if (link < 0) {
+    for (int i = 0; i < n; ++i) jac[6 + i] = 0;
+    return;
+  }
+  const LinkTwists& t = twists(mb, link, s);
+  const btVector3 a = (p - t.origin).cross(lin) + ang;  // v(p) = v(origin) + w x (p - origin)
+  for (int i = 0; i < n; ++i) jac[6 + i] = lin.dot(t.v[i]) + a.dot(t.w[i]);
+}
+
+void ChainResponse::deltas(const btMultiBody& mb, const btScalar* jac, btScalar* out, btMultiBodyJacobianData& s) {
+  const Inverse& m = inverse(mb, s);
+  for (int j = 0; j < m.size; ++j) out[j] = 0;
+  // A fixed base neither takes a force nor moves: its rows and columns are zero.
+  for (int k = m.first; k < m.size; ++k) {
+    const btScalar f = jac[k];
+    if (f == 0) continue;
+    const btScalar* col = &m.cols[static_cast<size_t>(k) * m.size];
+    for (int j = m.first; j < m.size; ++j) out[j] += f * col[j];
+  }
+}
+
+void CachedRowSolver::convertContacts(btPersistentManifold** manifolds, int num_manifolds,
+                                      const btContactSolverInfo& info) {
+  if (!cached_) {
+    btMultiBodyConstraintSolver::convertContacts(manifolds, num_manifolds, info);
+    return;
+  }
+  response_.reset();
+  for (int i = 0; i < num_manifolds; ++i) {
+    btPersistentManifold* m = manifolds[i];
+    const auto* a = btMultiBodyLinkCollider::upcast(m->getBody0());
+    const auto* b = btMultiBodyLinkCollider::upcast(m->getBody1());
+    if (!a && !b)
+      convertContact(m, info);
+    else if ((a && b) || !ChainResponse::supports(*(a ? a : b)->m_multiBody))
+      convertMultiBodyContact(m, info);
+    else
+      convertCachedContact(m, info);
+  }
+  btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);  // the multibody constraints' rows
+}
+
+void CachedRowSolver::initRow(btMultiBodySolverConstraint& c, const btPersistentManifold& m, int body_a, int body_b,
+                              int friction_index, btManifoldPoint& cp) const {
+  const auto* a = btMultiBodyLinkCollider::upcast(m.getBody0());
+  const auto* b = btMultiBodyLinkCollider::upcast(m.getBody1());
+  c.m_orgConstraint = nullptr;
+  c.m_orgDofIndex = -1;
+  c.m_frictionIndex = friction_index;
+  c.m_solverBodyIdA = body_a;
+  c.m_solverBodyIdB = body_b;
+  c.m_multiBodyA = a ? a->m_multiBody : nullptr;
+  if (a) c.m_linkA = a->m_link;
+  c.m_multiBodyB = b ? b->m_multiBody : nullptr;
+  if (b) c.m_linkB = b->m_link;
+  c.m_originalContactPoint = &cp;
+}
+
+void CachedRowSolver::convertCachedContact(btPersistentManifold* manifold, const btContactSolverInfo& info) {
+  auto* obj0 = const_cast<btCollisionObject*>(manifold->getBody0());
+  auto* obj1 = const_cast<btCollisionObject*>(manifold->getBody1());
+  const bool mb0 = btMultiBodyLinkCollider::upcast(obj0) != nullptr;
+  const bool mb1 = btMultiBodyLinkCollider::upcast(obj1) != nullptr;
+  const int body_a = mb0 ? -1 : getOrInitSolverBody(*obj0, info.m_timeStep);
+  const int body_b = mb1 ? -1 : getOrInitSolverBody(*obj1, info.m_timeStep);
+  const bool two_directions = info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS;
+  const bool cone = two_directions && !(info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION);
+  int rolling_points = 4;  // Bullet's: rolling and spinning resistance on a manifold's first four points
+
+  for (int j = 0; j < manifold->getNumContacts(); ++j) {
+    btManifoldPoint& cp = manifold->getContactPoint(j);
+    if (cp.getDistance() > manifold->getContactProcessingThreshold()) {
+      cp.m_appliedImpulse = 0;
+      cp.m_prevRHS = 0;
+      continue;
+    }
+    btScalar relaxation;
+    const int normal_index = m_multiBodyNormalContactConstraints.size();
+    btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints.expandNonInitializing();
+    initRow(normal, *manifold, body_a, body_b, 0, cp);
+    setupContactRow(normal, cp.m_normalWorldOnB, cp, info, relaxation, false);
+    normal.m_frictionIndex = m_multiBodyFrictionContactConstraints.size();
+
+    btPlaneSpace1(cp.m_normalWorldOnB, cp.m_lateralFrictionDir1, cp.m_lateralFrictionDir2);
+    cp.m_lateralFrictionDir1.normalize();
+    cp.m_lateralFrictionDir2.normalize();
+
+    if (rolling_points > 0) {
+      if (cp.m_combinedSpinningFriction > 0) {
+        btMultiBodySolverConstraint& c = m_multiBodySpinningFrictionContactConstraints.expandNonInitializing();
+        initRow(c, *manifold, body_a, body_b, normal_index, cp);
+        setupTorsionalRow(c, cp.m_normalWorldOnB, cp, cp.m_combinedSpinningFriction, info, relaxation);
+      }
+      if (cp.m_combinedRollingFriction > 0) {
+        applyAnisotropicFriction(obj0, cp.m_lateralFrictionDir1, btCollisionObject::CF_ANISOTROPIC_ROLLING_FRICTION);
+        applyAnisotropicFriction(obj1, cp.m_lateralFrictionDir1, btCollisionObject::CF_ANISOTROPIC_ROLLING_FRICTION);
+        applyAnisotropicFriction(obj0, cp.m_lateralFrictionDir2, btCollisionObject::CF_ANISOTROPIC_ROLLING_FRICTION);
+        applyAnisotropicFriction(obj1, cp.m_lateralFrictionDir2, btCollisionObject::CF_ANISOTROPIC_ROLLING_FRICTION);
+        for (const btVector3* axis : {&cp.m_lateralFrictionDir1, &cp.m_lateralFrictionDir2}) {
+          btMultiBodySolverConstraint& c = cone ? m_multiBodyTorsionalFrictionContactConstraints.expandNonInitializing()
+                                                : m_multiBodyFrictionContactConstraints.expandNonInitializing();
+          initRow(c, *manifold, body_a, body_b, normal_index, cp);
+          setupTorsionalRow(c, *axis, cp, cp.m_combinedRollingFriction, info, relaxation);
+        }
+      }
+      --rolling_points;
+    }
+
+    const bool cached_directions = (info.m_solverMode & SOLVER_ENABLE_FRICTION_DIRECTION_CACHING) &&
+                                   (cp.m_contactPointFlags & BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED);
+    const int directions = two_directions ? 2 : 1;
+    for (int d = 0; d < directions; ++d) {
+      btVector3& axis = d == 0 ? cp.m_lateralFrictionDir1 : cp.m_lateralFrictionDir2;
+      if (!cached_directions) {
+        applyAnisotropicFriction(obj0, axis, btCollisionObject::CF_ANISOTROPIC_FRICTION);
+        applyAnisotropicFriction(obj1, axis, btCollisionObject::CF_ANISOTROPIC_FRICTION);
+      }
+      btMultiBodySolverConstraint& c = m_multiBodyFrictionContactConstraints.expandNonInitializing();
+      initRow(c, *manifold, body_a, body_b, normal_index, cp);
+      setupContactRow(c, axis, cp, info, relaxation, true);
+    }
+    if (!cached_directions) {
+      if (two_directions && (info.m_solverMode & SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION))
+        cp.m_contactPointFlags |= BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED;
+    } else {
+      btMultiBodySolverConstraint& n = m_multiBodyNormalContactConstraints[normal_index];
+      n.m_appliedImpulse = 0;
+      n.m_appliedPushImpulse = 0;
+    }
+  }
+}
+
+void CachedRowSolver::fillMultiBodySide(btMultiBody& mb, int link, const btVector3& p, const btVector3& ang,
+                                        const btVector3& lin, int& delta_index, int& jac_index) {
+  const int ndof = mb.getNumDofs() + 6;
+  delta_index = mb.getCompanionId();
+  if (delta_index < 0) {
+    delta_index = m_data.m_deltaVelocities.size();
+    mb.setCompanionId(delta_index);
+    m_data.m_deltaVelocities.resize(m_data.m_deltaVelocities.size() + ndof);
+  }
+  jac_index = m_data.m_jacobians.size();
+  m_data.m_jacobians.resize(m_data.m_jacobians.size() + ndof);
+  m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + ndof);
+  btScalar* jac = &m_data.m_jacobians[jac_index];
+  response_.jacobian(mb, link, p, ang, lin, jac, m_data);
+  response_.deltas(mb, jac, &m_data.m_deltaVelocitiesUnitImpulse[jac_index], m_data);
+}
+
+namespace {
+
+// J·v over a multibody's entries (6 + dofs).
+btScalar rowVelocity(const btMultiBody& mb, const btScalar* jac) {
+  btScalar v = 0;
+  const int n = mb.getNumDofs() + 6;
+  for (int i = 0; i < n; ++i) v += mb.getVelocityVector()[i] * jac[i];
+  return v;
+}
+
+// J·M⁻¹Jᵀ over a multibody's entries.
+btScalar rowMass(const btMultiBody& mb, const btScalar* jac, const btScalar* delta) {
+  btScalar d = 0;
+  const int n = mb.getNumDofs() + 6;
+  for (int i = 0; i < n; ++i) d += jac[i] * delta[i];
+  return d;
+}
+
+}  // namespace
+
+void CachedRowSolver::setupContactRow(btMultiBodySolverConstraint& c, const btVector3& normal, btManifoldPoint& cp,
+                                      const btContactSolverInfo& info, btScalar& relaxation, bool is_friction) {
+  btMultiBody* mb_a = c.m_multiBodyA;
+  btMultiBody* mb_b = c.m_multiBodyB;
+  const btVector3& pos1 = cp.getPositionWorldOnA();
+  const btVector3& pos2 = cp.getPositionWorldOnB();
+  btSolverBody* body_a = mb_a ? nullptr : &m_tmpSolverBodyPool[c.m_solverBodyIdA];
+  btSolverBody* body_b = mb_b ? nullptr : &m_tmpSolverBodyPool[c.m_solverBodyIdB];
+  btRigidBody* rb0 = mb_a ? nullptr : body_a->m_originalBody;
+  btRigidBody* rb1 = mb_b ? nullptr : body_b->m_originalBody;
+  btVector3 rel_pos1(0, 0, 0), rel_pos2(0, 0, 0);
+  if (body_a) rel_pos1 = pos1 - body_a->getWorldTransform().getOrigin();
+  if (body_b) rel_pos2 = pos2 - body_b->getWorldTransform().getOrigin();
+  relaxation = info.m_sor;
+  const btScalar inv_dt = btScalar(1) / info.m_timeStep;
+
+  // cfm = 1 / (dt kp + kd), erp = dt kp / (dt kp + kd)
+  btScalar cfm = is_friction ? info.m_frictionCFM : info.m_globalCfm;
+  btScalar erp = is_friction ? info.m_frictionERP : info.m_erp2;
+  if (!is_friction) {
+    if (cp.m_contactPointFlags & (BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP)) {
+      if (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_CFM) cfm = cp.m_contactCFM;
+      if (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_ERP) erp = cp.m_contactERP;
+    } else if (cp.m_contactPointFlags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING) {
+      btScalar denom = info.m_timeStep * cp.m_combinedContactStiffness1 + cp.m_combinedContactDamping1;
+      if (denom < SIMD_EPSILON) denom = SIMD_EPSILON;
+      cfm = btScalar(1) / denom;
+      erp = (info.m_timeStep * cp.m_combinedContactStiffness1) / denom;
+    }
+  }
+  cfm *= inv_dt;
+
+  const btVector3 zero(0, 0, 0);
+  if (mb_a) {
+    rel_pos1 = pos1 - (c.m_linkA < 0 ? mb_a->getBasePos() : mb_a->getLink(c.m_linkA).m_cachedWorldTransform.getOrigin());
+    fillMultiBodySide(*mb_a, c.m_linkA, pos1, zero, normal, c.m_deltaVelAindex, c.m_jacAindex);
+    c.m_relpos1CrossNormal = rel_pos1.cross(normal);
+    c.m_contactNormal1 = normal;
+  } else {
+    const btVector3 torque_axis0 = rel_pos1.cross(normal);
+    c.m_relpos1CrossNormal = torque_axis0;
+    c.m_contactNormal1 = normal;
+    c.m_angularComponentA =
+        rb0 ? rb0->getInvInertiaTensorWorld() * torque_axis0 * rb0->getAngularFactor() : btVector3(0, 0, 0);
+  }
+  if (mb_b) {
+    rel_pos2 = pos2 - (c.m_linkB < 0 ? mb_b->getBasePos() : mb_b->getLink(c.m_linkB).m_cachedWorldTransform.getOrigin());
+    fillMultiBodySide(*mb_b, c.m_linkB, pos2, zero, -normal, c.m_deltaVelBindex, c.m_jacBindex);
+    c.m_relpos2CrossNormal = -rel_pos2.cross(normal);
+    c.m_contactNormal2 = -normal;
+  } else {
+    const btVector3 torque_axis1 = rel_pos2.cross(normal);
+    c.m_relpos2CrossNormal = -torque_axis1;
+    c.m_contactNormal2 = -normal;
+    c.m_angularComponentB =
+        rb1 ? rb1->getInvInertiaTensorWorld() * -torque_axis1 * rb1->getAngularFactor() : btVector3(0, 0, 0);
+  }
+
+  btScalar denom0 = 0, denom1 = 0;
+  if (mb_a)
+    denom0 = rowMass(*mb_a, &m_data.m_jacobians[c.m_jacAindex], &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex]);
+  else if (rb0)
+    denom0 = rb0->getInvMass() + normal.dot(c.m_angularComponentA.cross(rel_pos1));
+  if (mb_b)
+    denom1 = rowMass(*mb_b, &m_data.m_jacobians[c.m_jacBindex], &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacBindex]);
+  else if (rb1)
+    denom1 = rb1->getInvMass() + normal.dot((-c.m_angularComponentB).cross(rel_pos2));
+  const btScalar d = denom0 + denom1 + cfm;
+  c.m_jacDiagABInv = d > SIMD_EPSILON ? relaxation / d : 0;  // 0: a singular, redundant row off
+
+  btScalar distance = 0;
+  if (!is_friction)
+    distance = cp.getDistance() + info.m_linearSlop;
+  else if (cp.m_contactPointFlags & BT_CONTACT_FLAG_FRICTION_ANCHOR)
+    distance = (cp.getPositionWorldOnA() - cp.getPositionWorldOnB()).dot(normal);
+
+  btScalar rel_vel = 0;
+  if (mb_a)
+    rel_vel += rowVelocity(*mb_a, &m_data.m_jacobians[c.m_jacAindex]);
+  else if (rb0)
+    rel_vel += (rb0->getVelocityInLocalPoint(rel_pos1) +
+                (rb0->getTotalTorque() * rb0->getInvInertiaTensorWorld() * info.m_timeStep).cross(rel_pos1) +
+                rb0->getTotalForce() * rb0->getInvMass() * info.m_timeStep)
+                   .dot(c.m_contactNormal1);
+  if (mb_b)
+    rel_vel += rowVelocity(*mb_b, &m_data.m_jacobians[c.m_jacBindex]);
+  else if (rb1)
+    rel_vel += (rb1->getVelocityInLocalPoint(rel_pos2) +
+                (rb1->getTotalTorque() * rb1->getInvInertiaTensorWorld() * info.m_timeStep).cross(rel_pos2) +
+                rb1->getTotalForce() * rb1->getInvMass() * info.m_timeStep)
+                   .dot(c.m_contactNormal2);
+  c.m_friction = cp.m_combinedFriction;
+  btScalar restitution = 0;
+  if (!is_friction) {
+    restitution = restitutionCurve(rel_vel, cp.m_combinedRestitution, info.m_restitutionVelocityThreshold);
+    if (restitution <= 0) restitution = 0;
+  }
+
+  btScalar positional_error = 0;
+  btScalar velocity_error = restitution - rel_vel;
+  if (is_friction) {
+    positional_error = -distance * erp / info.m_timeStep;
+  } else if (distance > 0) {
+    velocity_error -= distance / info.m_timeStep;  // speculative: may close the gap this step
+  } else {
+    positional_error = -distance * erp / info.m_timeStep;
+  }
+  c.m_rhs = positional_error * c.m_jacDiagABInv + velocity_error * c.m_jacDiagABInv;
+  c.m_rhsPenetration = 0;
+  c.m_lowerLimit = is_friction ? -c.m_friction : 0;
+  c.m_upperLimit = is_friction ? c.m_friction : 1e10f;
+  c.m_cfm = cfm * c.m_jacDiagABInv;
+
+  c.m_appliedImpulse = 0;
+  c.m_appliedPushImpulse = 0;
+  if (!(info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING)) return;
+  if (btFabs(cp.m_prevRHS) > 1e-5 && cp.m_prevRHS < 2 * c.m_rhs && c.m_rhs < 2 * cp.m_prevRHS) {
+    c.m_appliedImpulse =
+        is_friction ? 0 : cp.m_appliedImpulse / cp.m_prevRHS * c.m_rhs * info.m_articulatedWarmstartingFactor;
+    if (c.m_appliedImpulse < 0) c.m_appliedImpulse = 0;
+  }
+  if (!c.m_appliedImpulse) return;
+  const btScalar impulse = c.m_appliedImpulse;
+  if (mb_a) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex];
+    mb_a->applyDeltaVeeMultiDof2(dv, impulse);
+    applyDeltaVee(dv, impulse, c.m_deltaVelAindex, mb_a->getNumDofs() + 6);
+  } else if (rb0) {
+    body_a->internalApplyImpulse(c.m_contactNormal1 * body_a->internalGetInvMass() * rb0->getLinearFactor(),
+                                 c.m_angularComponentA, impulse);
+  }
+  if (mb_b) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacBindex];
+    mb_b->applyDeltaVeeMultiDof2(dv, impulse);
+    applyDeltaVee(dv, impulse, c.m_deltaVelBindex, mb_b->getNumDofs() + 6);
+  } else if (rb1) {
+    body_b->internalApplyImpulse(-c.m_contactNormal2 * body_b->internalGetInvMass() * rb1->getLinearFactor(),
+                                 -c.m_angularComponentB, -impulse);
+  }
+}
+
+void CachedRowSolver::setupTorsionalRow(btMultiBodySolverConstraint& c, const btVector3& axis, btManifoldPoint& cp,
+                                        btScalar friction, const btContactSolverInfo& info, btScalar& relaxation) {
+  btMultiBody* mb_a = c.m_multiBodyA;
+  btMultiBody* mb_b = c.m_multiBodyB;
+  btSolverBody* body_a = mb_a ? nullptr : &m_tmpSolverBodyPool[c.m_solverBodyIdA];
+  btSolverBody* body_b = mb_b ? nullptr : &m_tmpSolverBodyPool[c.m_solverBodyIdB];
+  btRigidBody* rb0 = mb_a ? nullptr : body_a->m_originalBody;
+  btRigidBody* rb1 = mb_b ? nullptr : body_b->m_originalBody;
+  relaxation = info.m_sor;
+
+  const btVector3 zero(0, 0, 0);
+  c.m_relpos1CrossNormal = axis;
+  c.m_contactNormal1 = zero;
+  if (mb_a)
+    fillMultiBodySide(*mb_a, c.m_linkA, cp.getPositionWorldOnA(), axis, zero, c.m_deltaVelAindex, c.m_jacAindex);
+  else
+    c.m_angularComponentA = rb0 ? rb0->getInvInertiaTensorWorld() * axis * rb0->getAngularFactor() : zero;
+  c.m_relpos2CrossNormal = -axis;
+  c.m_contactNormal2 = zero;
+  if (mb_b)
+    fillMultiBodySide(*mb_b, c.m_linkB, cp.getPositionWorldOnB(), -axis, zero, c.m_deltaVelBindex, c.m_jacBindex);
+  else
+    c.m_angularComponentB = rb1 ? rb1->getInvInertiaTensorWorld() * -axis * rb1->getAngularFactor() : zero;
+
+  btScalar denom0 = 0, denom1 = 0;
+  if (mb_a)
+    denom0 = rowMass(*mb_a, &m_data.m_jacobians[c.m_jacAindex], &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex]);
+  else if (rb0)
+    denom0 = (rb0->getInvInertiaTensorWorld() * c.m_relpos1CrossNormal).dot(c.m_relpos1CrossNormal);
+  if (mb_b)
+    denom1 = rowMass(*mb_b, &m_data.m_jacobians[c.m_jacBindex], &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacBindex]);
+  else if (rb1)
+    denom1 = (rb1->getInvInertiaTensorWorld() * c.m_relpos2CrossNormal).dot(c.m_relpos2CrossNormal);
+  const btScalar d = denom0 + denom1 + info.m_globalCfm;
+  c.m_jacDiagABInv = d > SIMD_EPSILON ? relaxation / d : 0;
+
+  btScalar rel_vel = 0;
+  if (mb_a) {
+    rel_vel += rowVelocity(*mb_a, &m_data.m_jacobians[c.m_jacAindex]);
+  } else if (rb0) {
+    const btSolverBody& s = m_tmpSolverBodyPool[c.m_solverBodyIdA];
+    rel_vel += c.m_contactNormal1.dot(s.m_linearVelocity + s.m_externalForceImpulse) +
+               c.m_relpos1CrossNormal.dot(s.m_angularVelocity);
+  }
+  if (mb_b) {
+    rel_vel += rowVelocity(*mb_b, &m_data.m_jacobians[c.m_jacBindex]);
+  } else if (rb1) {
+    const btSolverBody& s = m_tmpSolverBodyPool[c.m_solverBodyIdB];
+    rel_vel += c.m_contactNormal2.dot(s.m_linearVelocity + s.m_externalForceImpulse) +
+               c.m_relpos2CrossNormal.dot(s.m_angularVelocity);
+  }
+  c.m_friction = friction;
+  c.m_appliedImpulse = 0;
+  c.m_appliedPushImpulse = 0;
+  c.m_rhs = (0 - rel_vel) * c.m_jacDiagABInv;
+  c.m_rhsPenetration = 0;
+  c.m_lowerLimit = -c.m_friction;
+  c.m_upperLimit = c.m_friction;
+  c.m_cfm = info.m_globalCfm * c.m_jacDiagABInv;
+}
+
+}  // namespace feedsim::physics

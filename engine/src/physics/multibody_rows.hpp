@@ -1,0 +1,86 @@
+// Multibody contact rows from a per-setup cache (private to engine/src/physics; docs/performance.md
+// §4). Bullet sets up each row of a contact with a btMultiBody link (normal, two friction, two
+// rolling: five a point) by walking the articulation twice: the row's Jacobian
+// (fillConstraintJacobianMultiDof) and its response M⁻¹Jᵀ (calcAccelerationDeltasMultiDof), about
+// 6,000 instructions each row, 20 % of a scoop. Both are linear in the row: a row's Jacobian is
+// the link's dof twists dotted with its direction, and its response is a fixed matrix times the
+// Jacobian. ChainResponse takes the twists of each touched link and the matrix once a setup
+// (6 and dofs walks), and then a row costs a few dozen multiply-adds; CachedRowSolver sets up the
+// rows as Bullet 3.24's btMultiBodyConstraintSolver does, with those numbers.
+#pragma once
+
+#include <vector>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+
+namespace feedsim::physics {
+
+// The linear response of multibodies over one solver setup (their configuration fixed).
+class ChainResponse {
+ public:
+  // True when rows of `mb` can come from the cache: every joint revolute, prismatic or fixed,
+  // no kinematic link (Bullet's walk skips those).
+  static bool supports(const btMultiBody& mb);
+  // Forgets everything: the next setup (the bodies moved).
+  void reset() { ++epoch_; }
+  // A row's Jacobian, laid out as Bullet's (6 base entries, then one per dof): angular part `ang`
+  // and linear part `lin` (world) at the world point `p` on `link` (-1: the base).
+  void jacobian(const btMultiBody& mb, int link, const btVector3& p, const btVector3& ang, const btVector3& lin,
+                btScalar* jac, btMultiBodyJacobianData& scratch);
+  // The response to a unit impulse along `jac` (6 + dofs entries, as calcAccelerationDeltasMultiDof).
+  void deltas(const btMultiBody& mb, const btScalar* jac, btScalar* out, btMultiBodyJacobianData& scratch);
+
+ private:
+  struct LinkTwists {
+    const btMultiBody* mb = nullptr;
+    int link = -2;
+    unsigned epoch = 0;
+    btVector3 origin{0, 0, 0};           // m: where v is taken (the link frame's origin), world
+    std::vector<btVector3> w, v;         // per dof: angular (rad/s) and linear velocity at origin (m/s) of a unit rate
+  };
+  struct Inverse {
+    const btMultiBody* mb = nullptr;
+    unsigned epoch = 0;
+    int size = 0;                        // 6 + dofs
+    int first = 6;                       // first column that responds (0 with a moving base)
+    std::vector<btScalar> cols;          // column k: the response to a unit generalized force k
+  };
+  LinkTwists& twists(const btMultiBody& mb, int link, btMultiBodyJacobianData& scratch);
+  Inverse& inverse(const btMultiBody& mb, btMultiBodyJacobianData& scratch);
+
+  unsigned epoch_ = 1;
+  std::vector<LinkTwists> links_;
+  std::vector<Inverse> bodies_;
+  std::vector<btScalar> probe_, out_;
+};
+
+// Bullet's multibody solver with the contacts of one multibody against a rigid or static body
+// set up from a ChainResponse (the same rows, up to rounding); other contacts as Bullet does.
+class CachedRowSolver : public btMultiBodyConstraintSolver {
+ public:
+  // Off: every row as Bullet sets it up (for comparisons).
+  void setCached(bool on) { cached_ = on; }
+  bool cached() const { return cached_; }
+
+ protected:
+  void convertContacts(btPersistentManifold** manifolds, int num_manifolds, const btContactSolverInfo& info) override;
+  // convertMultiBodyContact's rows, from the cache (exactly one body a supported multibody link).
+  void convertCachedContact(btPersistentManifold* manifold, const btContactSolverInfo& info);
+
+ private:
+  void initRow(btMultiBodySolverConstraint& c, const btPersistentManifold& m, int body_a, int body_b, int friction_index,
+               btManifoldPoint& cp) const;
+  void setupContactRow(btMultiBodySolverConstraint& c, const btVector3& normal, btManifoldPoint& cp,
+                       const btContactSolverInfo& info, btScalar& relaxation, bool is_friction);
+  void setupTorsionalRow(btMultiBodySolverConstraint& c, const btVector3& axis, btManifoldPoint& cp,
+                         btScalar friction, const btContactSolverInfo& info, btScalar& relaxation);
+  // The multibody side of a row: its delta-velocity slot, Jacobian and response.
+  void fillMultiBodySide(btMultiBody& mb, int link, const btVector3& p, const btVector3& ang, const btVector3& lin,
+                         int& delta_index, int& jac_index);
+
+  bool cached_ = true;
+  ChainResponse response_;
+};
+
+}  // namespace feedsim::physics

@@ -1,0 +1,257 @@
+// The arm's contact rows from a cache (engine/src/physics/multibody_rows.cpp): for contacts of a
+// multibody's links with a moving and a static body, in either order, rigid, compliant and
+// speculative, the rows equal Bullet's own (btMultiBodyConstraintSolver::convertMultiBodyContact)
+// up to rounding: Jacobians, responses, right-hand sides, limits and every other field the
+// solver reads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "physics/multibody_rows.hpp"
+
+namespace feedsim::physics {
+namespace {
+
+// The solver's setup of one manifold, both ways, for comparison.
+struct Probe : CachedRowSolver {
+  struct Rows {
+    std::vector<btMultiBodySolverConstraint> normal, friction, torsional, spinning;
+    std::vector<btScalar> jacobians, deltas;
+    int solver_bodies = 0;
+  };
+  Rows rows(btPersistentManifold* m, const btContactSolverInfo& info, bool cached,
+            const std::vector<btCollisionObject*>& bodies, btMultiBody* mb) {
+    m_tmpSolverBodyPool.resize(0);
+    m_fixedBodyId = -1;
+    for (btCollisionObject* b : bodies) b->setCompanionId(-1);
+    mb->setCompanionId(-1);
+    m_multiBodyNormalContactConstraints.resize(0);
+    m_multiBodyFrictionContactConstraints.resize(0);
+    m_multiBodyTorsionalFrictionContactConstraints.resize(0);
+    m_multiBodySpinningFrictionContactConstraints.resize(0);
+    m_multiBodyNonContactConstraints.resize(0);
+    m_data.m_jacobians.resize(0);
+    m_data.m_deltaVelocitiesUnitImpulse.resize(0);
+    m_data.m_deltaVelocities.resize(0);
+    m_tmpMultiBodyConstraints = nullptr;
+    m_tmpNumMultiBodyConstraints = 0;
+    setCached(cached);
+    convertContacts(&m, 1, info);
+    Rows r;
+    auto copy = [](const btMultiBodyConstraintArray& a, std::vector<btMultiBodySolverConstraint>& out) {
+      for (int i = 0; i < a.size(); ++i) out.push_back(a[i]);
+    };
+    copy(m_multiBodyNormalContactConstraints, r.normal);
+    copy(m_multiBodyFrictionContactConstraints, r.friction);
+    copy(m_multiBodyTorsionalFrictionContactConstraints, r.torsional);
+    copy(m_multiBodySpinningFrictionContactConstraints, r.spinning);
+    for (int i = 0; i < m_data.m_jacobians.size(); ++i) r.jacobians.push_back(m_data.m_jacobians[i]);
+    for (int i = 0; i < m_data.m_deltaVelocitiesUnitImpulse.size(); ++i)
+      r.deltas.push_back(m_data.m_deltaVelocitiesUnitImpulse[i]);
+    r.solver_bodies = m_tmpSolverBodyPool.size();
+    return r;
+  }
+};
+
+// A three-joint arm on a fixed base (two revolute joints about different axes, then a
+// prismatic one), moving, beside a ball and a static block.
+struct Rig {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  btBoxShape link_shape{btVector3(0.02, 0.02, 0.1)};
+  btSphereShape ball_shape{0.003};
+  btBoxShape block_shape{btVector3(0.05, 0.05, 0.05)};
+  std::unique_ptr<btMultiBody> mb;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::unique_ptr<btRigidBody> ball, block;
+
+  Rig() {
+    world.setGravity(btVector3(0, 0, -9.81));
+    mb = std::make_unique<btMultiBody>(3, 0.0, btVector3(0, 0, 0), true, false);
+    mb->setBasePos(btVector3(0.1, -0.2, 0.3));
+    const btVector3 inertia(0.004, 0.004, 0.001);
+    const btQuaternion tilt(btVector3(1, 0, 0), 0.3);
+    mb->setupRevolute(0, 1.0, inertia, -1, tilt, btVector3(0, 0, 1), btVector3(0, 0, 0.1), btVector3(0, 0, 0.1), true);
+    mb->setupRevolute(1, 0.8, inertia, 0, btQuaternion::getIdentity(), btVector3(0, 1, 0), btVector3(0, 0, 0.1),
+                      btVector3(0, 0, 0.1), true);
+    mb->setupPrismatic(2, 0.5, inertia, 1, btQuaternion::getIdentity(), btVector3(1, 0, 0), btVector3(0, 0, 0.1),
+                       btVector3(0, 0, 0.1), true);
+    mb->finalizeMultiDof();
+    world.addMultiBody(mb.get());
+    for (int i = 0; i < 3; ++i) {
+      auto c = std::make_unique<btMultiBodyLinkCollider>(mb.get(), i);
+      c->setCollisionShape(&link_shape);
+      world.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, 0);
+      mb->getLink(i).m_collider = c.get();
+      colliders.push_back(std::move(c));
+    }
+    mb->setJointPos(0, 0.4);
+    mb->setJointPos(1, -0.7);
+    mb->setJointPos(2, 0.02);
+    mb->setJointVel(0, 0.3);
+    mb->setJointVel(1, -0.5);
+    mb->setJointVel(2, 0.05);
+    btVector3 ball_inertia;
+    ball_shape.calculateLocalInertia(2e-4, ball_inertia);
+    ball = std::make_unique<btRigidBody>(2e-4, nullptr, &ball_shape, ball_inertia);
+    ball->setWorldTransform(btTransform(btQuaternion(btVector3(0, 1, 1), 0.5), btVector3(0.2, -0.1, 0.45)));
+    ball->setLinearVelocity(btVector3(0.01, -0.02, 0.03));
+    ball->setAngularVelocity(btVector3(1, 2, -3));
+    world.addRigidBody(ball.get(), btBroadphaseProxy::DefaultFilter, 0);
+    block = std::make_unique<btRigidBody>(0.0, nullptr, &block_shape);
+    block->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.3, 0, 0.2)));
+    world.addRigidBody(block.get(), btBroadphaseProxy::DefaultFilter, 0);
+    world.stepSimulation(0.0025, 0);  // the articulation's forward dynamics, as before a solve
+    ball->applyCentralForce(btVector3(0, 0, -2e-3));
+    ball->applyTorque(btVector3(1e-6, 0, 0));
+  }
+  ~Rig() {
+    world.removeRigidBody(block.get());
+    world.removeRigidBody(ball.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    world.removeMultiBody(mb.get());
+  }
+};
+
+// Three points of link `link` against `other`, the link as body 0 or 1: touching at rest, pressed
+// 0.4 mm in (compliant when `soft`), and 0.3 mm apart (speculative).
+std::unique_ptr<btPersistentManifold> manifold(Rig& rig, int link, btCollisionObject* other, bool link_first, bool soft) {
+  btCollisionObject* l = rig.colliders[link].get();
+  btCollisionObject* a = link_first ? l : other;
+  btCollisionObject* b = link_first ? other : l;
+  auto m = std::make_unique<btPersistentManifold>(a, b, 0, 0.001, 0.001);
+  const btVector3 centre = rig.mb->getLink(link).m_cachedWorldTransform.getOrigin();
+  const btVector3 normals[3] = {btVector3(0, 0, 1), btVector3(0.6, 0, 0.8), btVector3(0, -0.28, 0.96)};
+  const double depths[3] = {0.0, -0.0004, 0.0003};
+  for (int k = 0; k < 3; ++k) {
+    const btVector3 n = normals[k].normalized();
+    const btVector3 on_b = centre + btVector3(0.01 * k, -0.005, 0.02);
+    const btVector3 on_a = on_b + n * depths[k];
+    btManifoldPoint p(a->getWorldTransform().invXform(on_a), b->getWorldTransform().invXform(on_b), n, depths[k]);
+    p.m_positionWorldOnA = on_a;
+    p.m_positionWorldOnB = on_b;
+    p.m_combinedFriction = 0.9;
+    p.m_combinedRollingFriction = 0.002;
+    p.m_combinedSpinningFriction = k == 2 ? 0.001 : 0.0;
+    p.m_combinedRestitution = 0.0;
+    if (soft && k == 1) {
+      p.m_combinedContactStiffness1 = 5000;
+      p.m_combinedContactDamping1 = 100;
+      p.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+    }
+    m->addManifoldPoint(p);
+  }
+  return m;
+}
+
+void expectNear(double a, double b, const char* what, int i) {
+  EXPECT_NEAR(a, b, 1e-9 * (1.0 + std::fabs(b))) << what << " of row " << i;
+}
+
+void expectNear(const btVector3& a, const btVector3& b, const char* what, int i) {
+  for (int k = 0; k < 3; ++k) expectNear(a[k], b[k], what, i);
+}
+
+void expectSameRows(const std::vector<btMultiBodySolverConstraint>& ours, const std::vector<btMultiBodySolverConstraint>& bullet,
+                    const Probe::Rows& r_ours, const Probe::Rows& r_bullet, int ndof) {
+  ASSERT_EQ(ours.size(), bullet.size());
+  for (size_t i = 0; i < ours.size(); ++i) {
+    const auto& o = ours[i];
+    const auto& b = bullet[i];
+    const int n = static_cast<int>(i);
+    EXPECT_EQ(o.m_solverBodyIdA, b.m_solverBodyIdA) << i;
+    EXPECT_EQ(o.m_solverBodyIdB, b.m_solverBodyIdB) << i;
+    EXPECT_EQ(o.m_multiBodyA, b.m_multiBodyA) << i;
+    EXPECT_EQ(o.m_multiBodyB, b.m_multiBodyB) << i;
+    if (o.m_multiBodyA) EXPECT_EQ(o.m_linkA, b.m_linkA) << i;
+    if (o.m_multiBodyB) EXPECT_EQ(o.m_linkB, b.m_linkB) << i;
+    EXPECT_EQ(o.m_frictionIndex, b.m_frictionIndex) << i;
+    EXPECT_EQ(o.m_originalContactPoint, b.m_originalContactPoint) << i;
+    EXPECT_EQ(o.m_orgDofIndex, b.m_orgDofIndex) << i;
+    expectNear(o.m_jacDiagABInv, b.m_jacDiagABInv, "jacDiagABInv", n);
+    expectNear(o.m_rhs, b.m_rhs, "rhs", n);
+    expectNear(o.m_rhsPenetration, b.m_rhsPenetration, "rhsPenetration", n);
+    expectNear(o.m_cfm, b.m_cfm, "cfm", n);
+    expectNear(o.m_lowerLimit, b.m_lowerLimit, "lowerLimit", n);
+    expectNear(o.m_upperLimit, b.m_upperLimit, "upperLimit", n);
+    expectNear(o.m_friction, b.m_friction, "friction", n);
+    expectNear(o.m_appliedImpulse, b.m_appliedImpulse, "appliedImpulse", n);
+    expectNear(o.m_relpos1CrossNormal, b.m_relpos1CrossNormal, "relpos1CrossNormal", n);
+    expectNear(o.m_relpos2CrossNormal, b.m_relpos2CrossNormal, "relpos2CrossNormal", n);
+    expectNear(o.m_contactNormal1, b.m_contactNormal1, "contactNormal1", n);
+    expectNear(o.m_contactNormal2, b.m_contactNormal2, "contactNormal2", n);
+    if (!o.m_multiBodyA) expectNear(o.m_angularComponentA, b.m_angularComponentA, "angularComponentA", n);
+    if (!o.m_multiBodyB) expectNear(o.m_angularComponentB, b.m_angularComponentB, "angularComponentB", n);
+    const bool a_side = o.m_multiBodyA != nullptr;
+    const int jo = a_side ? o.m_jacAindex : o.m_jacBindex, jb = a_side ? b.m_jacAindex : b.m_jacBindex;
+    EXPECT_EQ(a_side ? o.m_deltaVelAindex : o.m_deltaVelBindex, a_side ? b.m_deltaVelAindex : b.m_deltaVelBindex) << i;
+    for (int k = 0; k < ndof + 6; ++k) {
+      expectNear(r_ours.jacobians[jo + k], r_bullet.jacobians[jb + k], "jacobian entry", n);
+      expectNear(r_ours.deltas[jo + k], r_bullet.deltas[jb + k], "response entry", n);
+    }
+  }
+}
+
+TEST(MultiBodyRows, TheCachedRowsAreBulletsOwn) {
+  Rig rig;
+  btContactSolverInfo info = rig.world.getSolverInfo();
+  info.m_timeStep = 0.0025;
+  Probe probe;
+  int compared = 0;
+  for (btCollisionObject* other : {static_cast<btCollisionObject*>(rig.ball.get()), static_cast<btCollisionObject*>(rig.block.get())})
+    for (int link = 0; link < 3; ++link)
+      for (bool link_first : {true, false})
+        for (bool soft : {false, true}) {
+          SCOPED_TRACE(testing::Message() << "link " << link << (link_first ? ", link first" : ", link second")
+                                          << (soft ? ", soft" : "") << (other == rig.ball.get() ? ", ball" : ", block"));
+          std::vector<btCollisionObject*> bodies = {rig.ball.get(), rig.block.get()};
+          auto m1 = manifold(rig, link, other, link_first, soft);
+          auto m2 = manifold(rig, link, other, link_first, soft);
+          const Probe::Rows bullet = probe.rows(m1.get(), info, false, bodies, rig.mb.get());
+          Probe::Rows ours = probe.rows(m2.get(), info, true, bodies, rig.mb.get());
+          ASSERT_EQ(bullet.normal.size(), 3u);
+          ASSERT_EQ(ours.solver_bodies, bullet.solver_bodies);
+          // the rows point at their own manifold's points: compare them as indices
+          for (auto* rows : {&ours.normal, &ours.friction, &ours.torsional, &ours.spinning})
+            for (auto& c : *rows)
+              for (int k = 0; k < 3; ++k)
+                if (c.m_originalContactPoint == &m2->getContactPoint(k)) c.m_originalContactPoint = &m1->getContactPoint(k);
+          expectSameRows(ours.normal, bullet.normal, ours, bullet, rig.mb->getNumDofs());
+          expectSameRows(ours.friction, bullet.friction, ours, bullet, rig.mb->getNumDofs());
+          expectSameRows(ours.torsional, bullet.torsional, ours, bullet, rig.mb->getNumDofs());
+          expectSameRows(ours.spinning, bullet.spinning, ours, bullet, rig.mb->getNumDofs());
+          EXPECT_FALSE(bullet.torsional.empty());
+          EXPECT_FALSE(bullet.spinning.empty());
+          for (int k = 0; k < 3; ++k) {
+            const btManifoldPoint &p1 = m1->getContactPoint(k), &p2 = m2->getContactPoint(k);
+            expectNear(p2.m_lateralFrictionDir1, p1.m_lateralFrictionDir1, "friction direction 1", k);
+            expectNear(p2.m_lateralFrictionDir2, p1.m_lateralFrictionDir2, "friction direction 2", k);
+          }
+          ++compared;
+        }
+  EXPECT_EQ(compared, 24);
+}
+
+// A multibody whose rows the cache cannot give is left to Bullet.
+TEST(MultiBodyRows, OnlyRevolutePrismaticAndFixedJointsAreCached) {
+  Rig rig;
+  EXPECT_TRUE(ChainResponse::supports(*rig.mb));
+  btMultiBody spherical(1, 0.0, btVector3(0, 0, 0), true, false);
+  spherical.setupSpherical(0, 1.0, btVector3(0.01, 0.01, 0.01), -1, btQuaternion::getIdentity(), btVector3(0, 0, 0.1),
+                           btVector3(0, 0, 0.1), true);
+  spherical.finalizeMultiDof();
+  EXPECT_FALSE(ChainResponse::supports(spherical));
+}
+
+}  // namespace
+}  // namespace feedsim::physics
