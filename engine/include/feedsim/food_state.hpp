@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -67,11 +68,28 @@ class FoodState {
   std::vector<BodyId> bodies_;   // by particle index (their indices are consecutive)
   std::vector<FoodFate> fates_;  // by particle index
   std::vector<double> still_s_;  // time each particle has been still (s)
+  std::vector<char> settled_;    // frozen when its fate was last judged, and frozen since: the fate stands (update)
+  // The particles' sleeping, kept here (this class alone freezes, thaws and removes them).
+  std::vector<char> live_, frozen_;     // in the world; frozen (PhysicsWorld::freezeBody)
+  std::vector<Eigen::Vector3d> pos_;    // m, world: where each was when last read (a frozen one stays there)
+  // The frozen particles by column (x, y cells a hair wider than the wake distance), and their box.
+  std::unordered_map<std::int64_t, std::vector<size_t>> columns_;
+  bool columns_ready_ = false;
+  Eigen::Vector3d frozen_lo_ = Eigen::Vector3d::Zero(), frozen_hi_ = Eigen::Vector3d::Zero();
+  bool frozen_box_stale_ = true;
   // update()'s per-particle scratch, kept so that a tick allocates nothing (by particle index).
   struct Scratch {
     std::vector<char> on_head, on_table, live, frozen;
-    std::vector<Eigen::Vector3d> pos;  // m, world frame
+    std::vector<size_t> awake, thaw;
   } scratch_;
+
+  void freezeParticle(PhysicsWorld& world, size_t i);
+  void thawParticle(PhysicsWorld& world, size_t i);
+  void remove(PhysicsWorld& world, size_t i);  // out of the world (delivered, or on the floor)
+  std::int64_t column(double v) const;
+  static std::int64_t columnKey(std::int64_t x, std::int64_t y);
+  void addColumn(size_t i);
+  void removeColumn(size_t i);
 };
 
 }  // namespace feedsim

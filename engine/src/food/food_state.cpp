@@ -14,10 +14,27 @@ namespace {
 // a particle radius of slack: |x| < 16 mm + r, z within 23.5 mm + r of the centre 17.45 mm behind
 // the tip, y from the underside to a heaped particle and a half above the rim
 // (tools/assetgen/tool_geometry.hpp).
+constexpr double kBowlHalfWidth = 0.016, kBowlCentreZ = -0.01745, kBowlHalfLength = 0.0235, kBowlBottomY = -0.0015,
+                 kBowlRimY = 0.012;
 bool inBowl(const Eigen::Vector3d& p, double r) {
-  constexpr double kHalfWidth = 0.016, kCentreZ = -0.01745, kHalfLength = 0.0235, kRimY = 0.012;
-  return std::abs(p.x()) < kHalfWidth + r && std::abs(p.z() - kCentreZ) < kHalfLength + r && p.y() > -0.0015 &&
-         p.y() < kRimY + 3.0 * r;
+  return std::abs(p.x()) < kBowlHalfWidth + r && std::abs(p.z() - kBowlCentreZ) < kBowlHalfLength + r &&
+         p.y() > kBowlBottomY && p.y() < kBowlRimY + 3.0 * r;
+}
+
+// A world box around inBowl's region for the spoon tip at T_world_tip, a millimetre wider: a
+// point outside it is not in the bowl.
+void bowlBox(const Eigen::Isometry3d& T_world_tip, double r, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  lo = Eigen::Vector3d::Constant(HUGE_VAL);
+  hi = -lo;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d corner((k & 1 ? 1 : -1) * (kBowlHalfWidth + r), k & 2 ? kBowlRimY + 3.0 * r : kBowlBottomY,
+                                 kBowlCentreZ + (k & 4 ? 1 : -1) * (kBowlHalfLength + r));
+    const Eigen::Vector3d w = T_world_tip * corner;
+    lo = lo.cwiseMin(w);
+    hi = hi.cwiseMax(w);
+  }
+  lo.array() -= 0.001;
+  hi.array() += 0.001;
 }
 
 // The box lo..hi (world) overlaps link l's bounding box widened by `margin` (m).
@@ -95,6 +112,10 @@ FoodState::FoodState(const FoodDef& def, const PlateDef& plate, const Eigen::Iso
   for (BodyId b : bodies_) world.freezeBody(b);  // the layout is a resting heap: it sleeps until something comes near
   fates_.assign(at.size(), FoodFate::OnPlate);
   still_s_.assign(at.size(), 0.0);
+  settled_.assign(at.size(), 0);
+  live_.assign(at.size(), 1);
+  frozen_.assign(at.size(), 1);
+  pos_.assign(at.size(), Eigen::Vector3d::Zero());  // read at the first update
 }
 
 int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
@@ -111,24 +132,41 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     if (nameMatches("head", other)) on_head[i] = 1;
     else if (other == "table") on_table[i] = 1;
   }
+  // Which particles are in the world and frozen as this update starts (this class alone freezes,
+  // thaws and removes them); the loops below change a particle's state only at its own index,
+  // after reading it.
+  std::vector<char>& live = scratch_.live;
+  std::vector<char>& frozen = scratch_.frozen;
+  live = live_;
+  frozen = frozen_;
+
   const Eigen::Isometry3d T_tip_world = view.T_world_spoon_tip.inverse(), T_plate_world = T_world_plate_.inverse();
+  Eigen::Vector3d bowl_lo, bowl_hi;
+  bowlBox(view.T_world_spoon_tip, r, bowl_lo, bowl_hi);
   int delivered = 0;
-  std::vector<Eigen::Vector3d>& pos = scratch_.pos;
-  pos.resize(n);
+  std::vector<Eigen::Vector3d>& pos = pos_;
   for (size_t i = 0; i < n; ++i) {
     FoodFate& f = fates_[i];
     if (f == FoodFate::Delivered) continue;
+    // A particle frozen since its fate was last judged, outside the bowl then, has not moved and
+    // touches nothing static (a frozen body pairs with none): its fate stands unless the bowl came
+    // over it.
+    if (frozen[i] && settled_[i] &&
+        ((pos[i] - bowl_hi).array() > 0.0 || (bowl_lo - pos[i]).array() > 0.0).any())
+      continue;
+    settled_[i] = frozen[i];
     pos[i] = world.bodyPosition(bodies_[i]);
     if (f == FoodFate::Spilled) {
-      if ((T_plate_world * pos[i]).z() < -0.5 && world.bodyInWorld(bodies_[i])) world.removeBody(bodies_[i]);  // on the floor
+      if ((T_plate_world * pos[i]).z() < -0.5 && live[i]) remove(world, i);  // on the floor
       continue;
     }
     const Eigen::Vector3d q = T_plate_world * pos[i];
     if (inBowl(T_tip_world * pos[i], r)) {
+      settled_[i] = 0;  // the fate is the bowl's doing, judged again next tick
       f = FoodFate::OnSpoon;
       if ((pos[i] - view.mouth).norm() < def_.mouth_reach) {
         f = FoodFate::Delivered;
-        world.removeBody(bodies_[i]);
+        remove(world, i);
         ++delivered;
       }
     } else if (on_table[i] || q.z() < -0.02 || (q.z() < plate_.rim_height + r && beyondRadius(q.x(), q.y(), outer))) {
@@ -137,38 +175,43 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
       f = on_head[i] ? FoodFate::OnFace : FoodFate::OnPlate;
     }
   }
-
-  // Sleeping: thaw first (in particle order, for determinism), then freeze. Which particles are
-  // in the world and frozen, read once (the loops below change a particle's state only at its own
-  // index, after reading it).
-  std::vector<char>& live = scratch_.live;
-  std::vector<char>& frozen = scratch_.frozen;
-  live.assign(n, 0);
-  frozen.assign(n, 0);
+  // The removals above (delivered, on the floor) are out of the loops below too.
   for (size_t i = 0; i < n; ++i) {
-    live[i] = fates_[i] != FoodFate::Delivered && world.bodyInWorld(bodies_[i]);
-    frozen[i] = live[i] && world.bodyFrozen(bodies_[i]);
+    live[i] = live[i] && live_[i];
+    frozen[i] = frozen[i] && frozen_[i];
   }
+  if (!columns_ready_) {  // the first update: every position is known now
+    columns_ready_ = true;
+    for (size_t i = 0; i < n; ++i)
+      if (frozen[i]) addColumn(i);
+  }
+
+  // Sleeping: thaw first (in particle order, for determinism), then freeze.
   const double d = def_.diameter, wake2 = kWakeDistance * d * kWakeDistance * d;
   const double cell = kWakeDistance * d;  // m: the wake distance, the grid's cell size
   std::unordered_map<std::int64_t, std::vector<size_t>> moving;  // cells of fast particles
   Eigen::Vector3d moving_lo = Eigen::Vector3d::Constant(HUGE_VAL), moving_hi = -moving_lo;  // their bounding box
-  Eigen::Vector3d frozen_lo = moving_lo, frozen_hi = moving_hi;  // the frozen particles' bounding box
-  for (size_t i = 0; i < n; ++i) {
-    if (!live[i]) continue;
-    if (frozen[i]) {
-      frozen_lo = frozen_lo.cwiseMin(pos[i]);
-      frozen_hi = frozen_hi.cwiseMax(pos[i]);
-      continue;
-    }
+  std::vector<size_t>& awake = scratch_.awake;  // live and not frozen, in particle order
+  awake.clear();
+  for (size_t i = 0; i < n; ++i)
+    if (live[i] && !frozen[i]) awake.push_back(i);
+  for (size_t i : awake) {
     if (world.bodyVelocity(bodies_[i]).norm() <= kWakeSpeed) continue;
     moving[cellKey(pos[i], cell)].push_back(i);
     moving_lo = moving_lo.cwiseMin(pos[i]);
     moving_hi = moving_hi.cwiseMax(pos[i]);
   }
+  if (frozen_box_stale_) {  // the frozen particles' bounding box, when the frozen set changed
+    frozen_lo_ = Eigen::Vector3d::Constant(HUGE_VAL);
+    frozen_hi_ = -frozen_lo_;
+    for (size_t i = 0; i < n; ++i)
+      if (frozen[i]) {
+        frozen_lo_ = frozen_lo_.cwiseMin(pos[i]);
+        frozen_hi_ = frozen_hi_.cwiseMax(pos[i]);
+      }
+    frozen_box_stale_ = false;
+  }
   // Farther than the wake distance from the fast particles' box on some axis: near none of them.
-  // The cell search below costs 27 lookups; while the spoon carries food to the mouth, every
-  // frozen particle on the plate is rejected here instead.
   const double reach = cell * (1.0 + 1e-9);  // a hair over sqrt(wake2): the test stays exact
   auto outsideMovingBox = [&](const Eigen::Vector3d& p) {
     return ((p - moving_hi).array() >= reach).any() || ((moving_lo - p).array() >= reach).any();
@@ -179,7 +222,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   std::vector<const FoodView::Link*> links, near_frozen;
   for (const auto& link : view.links) {
     links.push_back(&link);
-    if (reachesLinkBox(frozen_lo, frozen_hi, link, kLinkMargin)) near_frozen.push_back(&link);
+    if (reachesLinkBox(frozen_lo_, frozen_hi_, link, kLinkMargin)) near_frozen.push_back(&link);
   }
   auto nearMoving = [&](const Eigen::Vector3d& p) {
     for (int dx = -1; dx <= 1; ++dx)
@@ -192,21 +235,93 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
         }
     return false;
   };
-  for (size_t i = 0; i < n; ++i) {
-    const BodyId b = bodies_[i];
-    if (!live[i]) continue;
-    if (frozen[i]) {
-      if (nearAnyLink(pos[i], near_frozen, kLinkMargin) || (!moving.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i]))) {
-        world.thawBody(b);
-        still_s_[i] = 0.0;
+  // The frozen particles that may be near a link or a fast particle, found by their columns;
+  // the thawing rule is then judged on each.
+  std::vector<size_t>& thaw = scratch_.thaw;
+  thaw.clear();
+  auto gather = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    const std::int64_t x0 = column(lo.x()), x1 = column(hi.x()), y0 = column(lo.y()), y1 = column(hi.y());
+    for (std::int64_t x = x0; x <= x1; ++x)
+      for (std::int64_t y = y0; y <= y1; ++y) {
+        const auto it = columns_.find(columnKey(x, y));
+        if (it != columns_.end()) thaw.insert(thaw.end(), it->second.begin(), it->second.end());
       }
-      continue;
-    }
+  };
+  // (A link's test is reachesLinkBox's: strictly inside its box widened by the margin. A fast
+  // particle's reach is widened by 1 % against the rounding of the wake distance.)
+  const Eigen::Vector3d wake = Eigen::Vector3d::Constant(1.01 * cell);
+  for (const FoodView::Link* l : near_frozen)
+    gather((l->min.array() - kLinkMargin).max(frozen_lo_.array()).matrix(),
+           (l->max.array() + kLinkMargin).min(frozen_hi_.array()).matrix());
+  for (const auto& [key, list] : moving)
+    for (size_t j : list) gather(pos[j] - wake, pos[j] + wake);
+  std::sort(thaw.begin(), thaw.end());
+  thaw.erase(std::unique(thaw.begin(), thaw.end()), thaw.end());
+  thaw.erase(std::remove_if(thaw.begin(), thaw.end(),
+                            [&](size_t i) {
+                              return !(nearAnyLink(pos[i], near_frozen, kLinkMargin) ||
+                                       (!moving.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i])));
+                            }),
+             thaw.end());
+  // In particle order, as one pass would: each thaw, and each awake particle's stillness.
+  size_t t = 0;
+  for (size_t i : awake) {
+    for (; t < thaw.size() && thaw[t] < i; ++t) thawParticle(world, thaw[t]);
+    const BodyId b = bodies_[i];
     const bool still = world.bodyVelocity(b).norm() < kStillSpeed && world.bodyAngularVelocity(b).norm() < kStillSpin;
     still_s_[i] = still ? still_s_[i] + dt : 0.0;
-    if (still_s_[i] >= kStillS && fates_[i] != FoodFate::OnSpoon && !nearAnyLink(pos[i], links, kLinkMargin)) world.freezeBody(b);
+    if (still_s_[i] >= kStillS && fates_[i] != FoodFate::OnSpoon && !nearAnyLink(pos[i], links, kLinkMargin))
+      freezeParticle(world, i);
   }
+  for (; t < thaw.size(); ++t) thawParticle(world, thaw[t]);
   return delivered;
+}
+
+void FoodState::freezeParticle(PhysicsWorld& world, size_t i) {
+  world.freezeBody(bodies_[i]);
+  frozen_[i] = 1;
+  addColumn(i);
+  frozen_box_stale_ = true;
+}
+
+void FoodState::thawParticle(PhysicsWorld& world, size_t i) {
+  world.thawBody(bodies_[i]);
+  frozen_[i] = 0;
+  settled_[i] = 0;
+  still_s_[i] = 0.0;
+  removeColumn(i);
+  frozen_box_stale_ = true;
+}
+
+void FoodState::remove(PhysicsWorld& world, size_t i) {
+  world.removeBody(bodies_[i]);
+  if (frozen_[i]) {
+    removeColumn(i);
+    frozen_box_stale_ = true;
+  }
+  live_[i] = frozen_[i] = 0;
+}
+
+std::int64_t FoodState::column(double v) const {
+  // A hair wider than the wake distance: a point within it of another lies in a neighbouring column.
+  return static_cast<std::int64_t>(std::floor(v / (kWakeDistance * def_.diameter * (1.0 + 1e-6))));
+}
+
+std::int64_t FoodState::columnKey(std::int64_t x, std::int64_t y) {
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(x) << 32) ^ (static_cast<std::uint64_t>(y) & 0xFFFFFFFFu));
+}
+
+void FoodState::addColumn(size_t i) {
+  if (!columns_ready_) return;
+  columns_[columnKey(column(pos_[i].x()), column(pos_[i].y()))].push_back(i);
+}
+
+void FoodState::removeColumn(size_t i) {
+  if (!columns_ready_) return;
+  auto it = columns_.find(columnKey(column(pos_[i].x()), column(pos_[i].y())));
+  if (it == columns_.end()) return;
+  auto& list = it->second;
+  list.erase(std::remove(list.begin(), list.end(), i), list.end());
 }
 
 FoodCounts FoodState::counts() const {
