@@ -28,15 +28,15 @@ struct Probe : CachedRowSolver {
   };
   Rows rows(btPersistentManifold* m, const btContactSolverInfo& info, bool cached,
             const std::vector<btCollisionObject*>& bodies, btMultiBody* mb) {
-    m_tmpSolverBodyPool.resize(0);
+    m_tmpSolverBodyPool.resizeNoInitialize(0);
     m_fixedBodyId = -1;
     for (btCollisionObject* b : bodies) b->setCompanionId(-1);
     mb->setCompanionId(-1);
-    m_multiBodyNormalContactConstraints.resize(0);
-    m_multiBodyFrictionContactConstraints.resize(0);
-    m_multiBodyTorsionalFrictionContactConstraints.resize(0);
-    m_multiBodySpinningFrictionContactConstraints.resize(0);
-    m_multiBodyNonContactConstraints.resize(0);
+    m_multiBodyNormalContactConstraints.resizeNoInitialize(0);
+    m_multiBodyFrictionContactConstraints.resizeNoInitialize(0);
+    m_multiBodyTorsionalFrictionContactConstraints.resizeNoInitialize(0);
+    m_multiBodySpinningFrictionContactConstraints.resizeNoInitialize(0);
+    m_multiBodyNonContactConstraints.resizeNoInitialize(0);
     m_data.m_jacobians.resize(0);
     m_data.m_deltaVelocitiesUnitImpulse.resize(0);
     m_data.m_deltaVelocities.resize(0);
@@ -173,8 +173,12 @@ void expectSameRows(const std::vector<btMultiBodySolverConstraint>& ours, const 
     EXPECT_EQ(o.m_solverBodyIdB, b.m_solverBodyIdB) << i;
     EXPECT_EQ(o.m_multiBodyA, b.m_multiBodyA) << i;
     EXPECT_EQ(o.m_multiBodyB, b.m_multiBodyB) << i;
-    if (o.m_multiBodyA) EXPECT_EQ(o.m_linkA, b.m_linkA) << i;
-    if (o.m_multiBodyB) EXPECT_EQ(o.m_linkB, b.m_linkB) << i;
+    if (o.m_multiBodyA) {
+      EXPECT_EQ(o.m_linkA, b.m_linkA) << i;
+    }
+    if (o.m_multiBodyB) {
+      EXPECT_EQ(o.m_linkB, b.m_linkB) << i;
+    }
     EXPECT_EQ(o.m_frictionIndex, b.m_frictionIndex) << i;
     EXPECT_EQ(o.m_originalContactPoint, b.m_originalContactPoint) << i;
     EXPECT_EQ(o.m_orgDofIndex, b.m_orgDofIndex) << i;

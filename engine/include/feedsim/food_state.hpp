@@ -79,7 +79,7 @@ class FoodState {
   bool frozen_box_stale_ = true;
   // update()'s per-particle scratch, kept so that a tick allocates nothing (by particle index).
   struct Scratch {
-    std::vector<char> on_head, on_table, live, frozen;
+    std::vector<char> on_head, on_table;
     std::vector<size_t> awake, thaw;
   } scratch_;
 

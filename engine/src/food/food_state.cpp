@@ -132,14 +132,6 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     if (nameMatches("head", other)) on_head[i] = 1;
     else if (other == "table") on_table[i] = 1;
   }
-  // Which particles are in the world and frozen as this update starts (this class alone freezes,
-  // thaws and removes them); the loops below change a particle's state only at its own index,
-  // after reading it.
-  std::vector<char>& live = scratch_.live;
-  std::vector<char>& frozen = scratch_.frozen;
-  live = live_;
-  frozen = frozen_;
-
   const Eigen::Isometry3d T_tip_world = view.T_world_spoon_tip.inverse(), T_plate_world = T_world_plate_.inverse();
   Eigen::Vector3d bowl_lo, bowl_hi;
   bowlBox(view.T_world_spoon_tip, r, bowl_lo, bowl_hi);
@@ -151,13 +143,13 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     // A particle frozen since its fate was last judged, outside the bowl then, has not moved and
     // touches nothing static (a frozen body pairs with none): its fate stands unless the bowl came
     // over it.
-    if (frozen[i] && settled_[i] &&
+    if (frozen_[i] && settled_[i] &&
         ((pos[i] - bowl_hi).array() > 0.0 || (bowl_lo - pos[i]).array() > 0.0).any())
       continue;
-    settled_[i] = frozen[i];
+    settled_[i] = frozen_[i];
     pos[i] = world.bodyPosition(bodies_[i]);
     if (f == FoodFate::Spilled) {
-      if ((T_plate_world * pos[i]).z() < -0.5 && live[i]) remove(world, i);  // on the floor
+      if ((T_plate_world * pos[i]).z() < -0.5 && live_[i]) remove(world, i);  // on the floor
       continue;
     }
     const Eigen::Vector3d q = T_plate_world * pos[i];
@@ -175,18 +167,14 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
       f = on_head[i] ? FoodFate::OnFace : FoodFate::OnPlate;
     }
   }
-  // The removals above (delivered, on the floor) are out of the loops below too.
-  for (size_t i = 0; i < n; ++i) {
-    live[i] = live[i] && live_[i];
-    frozen[i] = frozen[i] && frozen_[i];
-  }
   if (!columns_ready_) {  // the first update: every position is known now
     columns_ready_ = true;
     for (size_t i = 0; i < n; ++i)
-      if (frozen[i]) addColumn(i);
+      if (frozen_[i]) addColumn(i);
   }
 
-  // Sleeping: thaw first (in particle order, for determinism), then freeze.
+  // Sleeping: thaw first (in particle order, for determinism), then freeze. Who is frozen and
+  // awake is read below before the one pass that thaws and freezes.
   const double d = def_.diameter, wake2 = kWakeDistance * d * kWakeDistance * d;
   const double cell = kWakeDistance * d;  // m: the wake distance, the grid's cell size
   std::unordered_map<std::int64_t, std::vector<size_t>> moving;  // cells of fast particles
@@ -194,7 +182,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   std::vector<size_t>& awake = scratch_.awake;  // live and not frozen, in particle order
   awake.clear();
   for (size_t i = 0; i < n; ++i)
-    if (live[i] && !frozen[i]) awake.push_back(i);
+    if (live_[i] && !frozen_[i]) awake.push_back(i);
   for (size_t i : awake) {
     if (world.bodyVelocity(bodies_[i]).norm() <= kWakeSpeed) continue;
     moving[cellKey(pos[i], cell)].push_back(i);
@@ -205,7 +193,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     frozen_lo_ = Eigen::Vector3d::Constant(HUGE_VAL);
     frozen_hi_ = -frozen_lo_;
     for (size_t i = 0; i < n; ++i)
-      if (frozen[i]) {
+      if (frozen_[i]) {
         frozen_lo_ = frozen_lo_.cwiseMin(pos[i]);
         frozen_hi_ = frozen_hi_.cwiseMax(pos[i]);
       }

@@ -241,6 +241,13 @@ btScalar rowMass(const btMultiBody& mb, const btScalar* jac, const btScalar* del
   return d;
 }
 
+// The velocity of a rigid body's point at `rel_pos` (m, from its origin) after a step `dt` (s) of
+// its applied force and torque alone.
+btVector3 predictedVelocity(const btRigidBody& rb, const btVector3& rel_pos, btScalar dt) {
+  return rb.getVelocityInLocalPoint(rel_pos) + (rb.getTotalTorque() * rb.getInvInertiaTensorWorld() * dt).cross(rel_pos) +
+         rb.getTotalForce() * rb.getInvMass() * dt;
+}
+
 }  // namespace
 
 void CachedRowSolver::setupContactRow(btMultiBodySolverConstraint& c, const btVector3& normal, btManifoldPoint& cp,
@@ -323,17 +330,11 @@ void CachedRowSolver::setupContactRow(btMultiBodySolverConstraint& c, const btVe
   if (mb_a)
     rel_vel += rowVelocity(*mb_a, &m_data.m_jacobians[c.m_jacAindex]);
   else if (rb0)
-    rel_vel += (rb0->getVelocityInLocalPoint(rel_pos1) +
-                (rb0->getTotalTorque() * rb0->getInvInertiaTensorWorld() * info.m_timeStep).cross(rel_pos1) +
-                rb0->getTotalForce() * rb0->getInvMass() * info.m_timeStep)
-                   .dot(c.m_contactNormal1);
+    rel_vel += predictedVelocity(*rb0, rel_pos1, info.m_timeStep).dot(c.m_contactNormal1);
   if (mb_b)
     rel_vel += rowVelocity(*mb_b, &m_data.m_jacobians[c.m_jacBindex]);
   else if (rb1)
-    rel_vel += (rb1->getVelocityInLocalPoint(rel_pos2) +
-                (rb1->getTotalTorque() * rb1->getInvInertiaTensorWorld() * info.m_timeStep).cross(rel_pos2) +
-                rb1->getTotalForce() * rb1->getInvMass() * info.m_timeStep)
-                   .dot(c.m_contactNormal2);
+    rel_vel += predictedVelocity(*rb1, rel_pos2, info.m_timeStep).dot(c.m_contactNormal2);
   c.m_friction = cp.m_combinedFriction;
   btScalar restitution = 0;
   if (!is_friction) {

@@ -52,7 +52,7 @@ class ChainResponse {
   unsigned epoch_ = 1;
   std::vector<LinkTwists> links_;
   std::vector<Inverse> bodies_;
-  std::vector<btScalar> probe_, out_;
+  std::vector<btScalar> probe_;
 };
 
 // Bullet's multibody solver with the contacts of one multibody against a rigid or static body
@@ -61,7 +61,6 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
  public:
   // Off: every row as Bullet sets it up (for comparisons).
   void setCached(bool on) { cached_ = on; }
-  bool cached() const { return cached_; }
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int num_manifolds, const btContactSolverInfo& info) override;
