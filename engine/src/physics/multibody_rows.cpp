@@ -1,5 +1,6 @@
 #include "physics/multibody_rows.hpp"
 
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 namespace feedsim::physics {
