@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <vector>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
@@ -255,6 +258,132 @@ TEST(MultiBodyRows, OnlyRevolutePrismaticAndFixedJointsAreCached) {
                            btVector3(0, 0, 0.1), true);
   spherical.finalizeMultiDof();
   EXPECT_FALSE(ChainResponse::supports(spherical));
+}
+
+// A world stepped with the solver's own iteration over the multibody rows, or with Bullet's:
+// a fixed-base chain driven by joint motors (one against its limit) and a floating-base body,
+// with balls falling on, sliding along and resting on their links and on a floor.
+struct SteppedWorld {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  CachedRowSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  btBoxShape link_shape{btVector3(0.02, 0.02, 0.1)};
+  btSphereShape ball_shape{0.006};
+  btBoxShape floor_shape{btVector3(1, 1, 0.05)};
+  std::vector<std::unique_ptr<btMultiBody>> bodies;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<std::unique_ptr<btRigidBody>> balls;
+  std::unique_ptr<btRigidBody> floor;
+
+  SteppedWorld(bool own_iterations, int solver_mode) {
+    solver.setOwnIterations(own_iterations);
+    world.setGravity(btVector3(0, 0, -9.81));
+    world.getSolverInfo().m_solverMode |= solver_mode;
+    const btVector3 inertia(0.004, 0.004, 0.001);
+    auto chain = std::make_unique<btMultiBody>(3, 0.0, btVector3(0, 0, 0), true, false);
+    chain->setBasePos(btVector3(0, 0, 0.05));
+    chain->setupRevolute(0, 1.0, inertia, -1, btQuaternion(btVector3(1, 0, 0), 0.3), btVector3(0, 0, 1),
+                         btVector3(0, 0, 0.1), btVector3(0, 0, 0.1), true);
+    chain->setupRevolute(1, 0.8, inertia, 0, btQuaternion(btVector3(1, 0, 0), 1.2), btVector3(0, 1, 0),
+                         btVector3(0, 0, 0.1), btVector3(0, 0, 0.1), true);
+    chain->setupPrismatic(2, 0.5, inertia, 1, btQuaternion::getIdentity(), btVector3(1, 0, 0), btVector3(0, 0, 0.1),
+                          btVector3(0, 0, 0.1), true);
+    auto floating = std::make_unique<btMultiBody>(1, 0.3, btVector3(0.001, 0.001, 0.001), false, false);
+    floating->setBasePos(btVector3(0.3, 0.2, 0.03));
+    floating->setupRevolute(0, 0.2, inertia, -1, btQuaternion::getIdentity(), btVector3(1, 0, 0), btVector3(0, 0, 0.02),
+                            btVector3(0, 0, 0.1), true);
+    for (auto* mb : {chain.get(), floating.get()}) {
+      mb->finalizeMultiDof();
+      world.addMultiBody(mb);
+      for (int i = 0; i < mb->getNumLinks(); ++i) {
+        auto c = std::make_unique<btMultiBodyLinkCollider>(mb, i);
+        c->setCollisionShape(&link_shape);
+        c->setFriction(0.6);
+        c->setRollingFriction(0.001);
+        world.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+        mb->getLink(i).m_collider = c.get();
+        colliders.push_back(std::move(c));
+      }
+    }
+    constraints.push_back(std::make_unique<btMultiBodyJointMotor>(chain.get(), 0, 0.4, 5.0));
+    constraints.push_back(std::make_unique<btMultiBodyJointMotor>(chain.get(), 1, -0.3, 5.0));
+    constraints.push_back(std::make_unique<btMultiBodyJointMotor>(chain.get(), 2, 0.05, 2.0));
+    constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(chain.get(), 1, -0.2, 0.2));
+    for (auto& c : constraints) world.addMultiBodyConstraint(c.get());
+    bodies.push_back(std::move(chain));
+    bodies.push_back(std::move(floating));
+    floor = std::make_unique<btRigidBody>(0.0, nullptr, &floor_shape);
+    floor->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.05)));
+    floor->setFriction(0.5);
+    world.addRigidBody(floor.get());
+    btVector3 ball_inertia;
+    ball_shape.calculateLocalInertia(1e-3, ball_inertia);
+    for (int i = 0; i < 40; ++i) {
+      auto b = std::make_unique<btRigidBody>(1e-3, nullptr, &ball_shape, ball_inertia);
+      b->setWorldTransform(btTransform(btQuaternion::getIdentity(),
+                                       btVector3(-0.1 + 0.013 * (i % 8), -0.05 + 0.03 * (i / 8 % 4) + 0.001 * i, 0.35 + 0.02 * (i / 8))));
+      if (i >= 32) b->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.3 + 0.013 * (i - 32), 0.2, 0.15)));
+      b->setFriction(0.7);
+      b->setRollingFriction(0.002);
+      b->setSpinningFriction(0.001);
+      world.addRigidBody(b.get());
+      balls.push_back(std::move(b));
+    }
+  }
+  ~SteppedWorld() {
+    for (auto& b : balls) world.removeRigidBody(b.get());
+    world.removeRigidBody(floor.get());
+    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    for (auto& mb : bodies) world.removeMultiBody(mb.get());
+  }
+  // Every position and velocity, as raw numbers.
+  std::vector<btScalar> state() const {
+    std::vector<btScalar> s;
+    auto add = [&](const btVector3& v) { s.insert(s.end(), {v.x(), v.y(), v.z()}); };
+    for (auto& mb : bodies) {
+      add(mb->getBasePos());
+      add(mb->getBaseVel());
+      add(mb->getBaseOmega());
+      for (int i = 0; i < mb->getNumLinks(); ++i) s.insert(s.end(), {mb->getJointPos(i), mb->getJointVel(i)});
+    }
+    for (auto& b : balls) {
+      add(b->getWorldTransform().getOrigin());
+      add(b->getLinearVelocity());
+      add(b->getAngularVelocity());
+    }
+    return s;
+  }
+};
+
+// The solver's own iteration over the multibody rows gives Bullet's results bit for bit, through
+// impacts, sliding (friction on its cone, or each direction on its own), rolling, a joint limit
+// and a floating base.
+TEST(MultiBodyRows, TheOwnIterationIsBulletsBitForBit) {
+  for (int mode : {int(SOLVER_USE_2_FRICTION_DIRECTIONS), SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_IMPLICIT_CONE_FRICTION}) {
+    SCOPED_TRACE(mode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION ? "friction rows one by one" : "friction cones");
+    SteppedWorld ours(true, mode), bullet(false, mode);
+    int touching_steps = 0;
+    for (int step = 0; step < 600; ++step) {
+      ours.world.stepSimulation(0.0025, 0);
+      bullet.world.stepSimulation(0.0025, 0);
+      int links_touched = 0;
+      for (int m = 0; m < ours.dispatcher.getNumManifolds(); ++m) {
+        const btPersistentManifold* pm = ours.dispatcher.getManifoldByIndexInternal(m);
+        if (pm->getNumContacts() &&
+            (btMultiBodyLinkCollider::upcast(pm->getBody0()) || btMultiBodyLinkCollider::upcast(pm->getBody1())))
+          ++links_touched;
+      }
+      if (links_touched) ++touching_steps;
+      const std::vector<btScalar> a = ours.state(), b = bullet.state();
+      ASSERT_EQ(a.size(), b.size());
+      ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(btScalar)), 0) << "differs at step " << step;
+    }
+    EXPECT_GT(touching_steps, 300);  // the links carried contacts for most of the run
+  }
 }
 
 }  // namespace

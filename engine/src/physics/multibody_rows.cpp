@@ -1,5 +1,7 @@
 #include "physics/multibody_rows.hpp"
 
+#include <cmath>
+
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
@@ -445,6 +447,218 @@ void CachedRowSolver::setupTorsionalRow(btMultiBodySolverConstraint& c, const bt
   c.m_lowerLimit = -c.m_friction;
   c.m_upperLimit = c.m_friction;
   c.m_cfm = info.m_globalCfm * c.m_jacDiagABInv;
+}
+
+// The iteration: Bullet 3.24's btMultiBodyConstraintSolver::solveSingleIteration and its two row
+// functions, operation for operation, except that a fixed base's six entries are skipped. They
+// are exact zeros in every response (calcAccelerationDeltasMultiDof leaves a fixed base's
+// acceleration zero), so the delta velocities there stay +0 and their products add +0 to sums
+// that start at +0: skipping them changes no bit.
+
+namespace {
+
+// The first entry of a multibody's rows that can meet a non-zero velocity change.
+int firstMovingEntry(const btMultiBody& mb) { return mb.hasFixedBase() ? 6 : 0; }
+
+// The multibody's own velocity change, as applyDeltaVeeMultiDof2 (Bullet's header defines
+// DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS: every row updates it at once), from `first`.
+// Its buffer is the body's own, not const: Bullet gives only a const accessor.
+void addDeltaVee(btMultiBody& mb, const btScalar* unit, btScalar impulse, int first) {
+  btScalar* dv = const_cast<btScalar*>(mb.getDeltaVelocityVector());
+  const int n = mb.getNumDofs() + 6;
+  for (int i = first; i < n; ++i) dv[i] += unit[i] * impulse;
+}
+
+void markMoved(const btMultiBodySolverConstraint& c) {
+  if (c.m_multiBodyA) c.m_multiBodyA->setPosUpdated(false);
+  if (c.m_multiBodyB) c.m_multiBodyB->setPosUpdated(false);
+}
+
+}  // namespace
+
+// One side of a row: its multibody's entries or its rigid body's (Bullet's solver body), as
+// Bullet reads and updates each.
+struct CachedRowSolver::Side {
+  btMultiBody* mb;
+  int jac_index, delta_index, body_id;
+  const btVector3 &normal, &relpos_cross_normal, &angular_component;
+
+  static Side a(const btMultiBodySolverConstraint& c) {
+    return {c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex, c.m_solverBodyIdA, c.m_contactNormal1,
+            c.m_relpos1CrossNormal, c.m_angularComponentA};
+  }
+  static Side b(const btMultiBodySolverConstraint& c) {
+    return {c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex, c.m_solverBodyIdB, c.m_contactNormal2,
+            c.m_relpos2CrossNormal, c.m_angularComponentB};
+  }
+};
+
+btScalar CachedRowSolver::sideDeltaVelocity(const Side& s) const {
+  btScalar v = 0;
+  if (s.mb) {
+    const int n = s.mb->getNumDofs() + 6;
+    const btScalar* jac = &m_data.m_jacobians[s.jac_index];
+    const btScalar* dv = &m_data.m_deltaVelocities[s.delta_index];
+    for (int i = firstMovingEntry(*s.mb); i < n; ++i) v += jac[i] * dv[i];
+  } else if (s.body_id >= 0) {
+    const btSolverBody& body = m_tmpSolverBodyPool[s.body_id];
+    v += s.normal.dot(body.m_deltaLinearVelocity) + s.relpos_cross_normal.dot(body.m_deltaAngularVelocity);
+  }
+  return v;
+}
+
+void CachedRowSolver::applySideImpulse(const Side& s, btScalar impulse) {
+  if (s.mb) {
+    const int n = s.mb->getNumDofs() + 6;
+    const btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[s.jac_index];
+    btScalar* dv = &m_data.m_deltaVelocities[s.delta_index];
+    const int first = firstMovingEntry(*s.mb);
+    for (int i = first; i < n; ++i) dv[i] += unit[i] * impulse;
+    addDeltaVee(*s.mb, unit, impulse, first);
+  } else if (s.body_id >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[s.body_id];
+    body.internalApplyImpulse(s.normal * body.internalGetInvMass(), s.angular_component, impulse);
+  }
+}
+
+btScalar CachedRowSolver::unclampedImpulse(const btMultiBodySolverConstraint& c) const {
+  const btScalar a = sideDeltaVelocity(Side::a(c));
+  const btScalar b = sideDeltaVelocity(Side::b(c));
+  // Bullet subtracts the two sides' terms one after the other.
+  btScalar impulse = c.m_rhs - btScalar(c.m_appliedImpulse) * c.m_cfm;
+  impulse -= a * c.m_jacDiagABInv;
+  impulse -= b * c.m_jacDiagABInv;
+  return impulse;
+}
+
+void CachedRowSolver::applyRowImpulse(const btMultiBodySolverConstraint& c, btScalar impulse) {
+  applySideImpulse(Side::a(c), impulse);
+  applySideImpulse(Side::b(c), impulse);
+}
+
+btScalar CachedRowSolver::resolveRow(const btMultiBodySolverConstraint& c) {
+  btScalar impulse = unclampedImpulse(c);
+  const btScalar sum = btScalar(c.m_appliedImpulse) + impulse;
+  if (sum < c.m_lowerLimit) {
+    impulse = c.m_lowerLimit - c.m_appliedImpulse;
+    c.m_appliedImpulse = c.m_lowerLimit;
+  } else if (sum > c.m_upperLimit) {
+    impulse = c.m_upperLimit - c.m_appliedImpulse;
+    c.m_appliedImpulse = c.m_upperLimit;
+  } else {
+    c.m_appliedImpulse = sum;
+  }
+  applyRowImpulse(c, impulse);
+  return impulse / c.m_jacDiagABInv;
+}
+
+btScalar CachedRowSolver::resolveConeRows(const btMultiBodySolverConstraint& a, const btMultiBodySolverConstraint& b) {
+  btScalar impulse_b = unclampedImpulse(b);
+  const btScalar sum_b = btScalar(b.m_appliedImpulse) + impulse_b;
+  btScalar impulse_a = unclampedImpulse(a);
+  const btScalar sum_a = btScalar(a.m_appliedImpulse) + impulse_a;
+  // Within the friction cone: each row clipped to its share of the limit along the sum's angle.
+  auto clip = [](const btMultiBodySolverConstraint& c, btScalar sum, btScalar limit, btScalar& impulse) {
+    if (sum < -limit) {
+      impulse = -limit - c.m_appliedImpulse;
+      c.m_appliedImpulse = -limit;
+    } else if (sum > limit) {
+      impulse = limit - c.m_appliedImpulse;
+      c.m_appliedImpulse = limit;
+    } else {
+      c.m_appliedImpulse = sum;
+    }
+  };
+  if (sum_a * sum_a + sum_b * sum_b >= a.m_lowerLimit * b.m_lowerLimit) {
+    const btScalar angle = std::atan2(sum_a, sum_b);
+    btScalar sin_angle, cos_angle;
+    ::sincos(angle, &sin_angle, &cos_angle);  // as Bullet's build computes the two (one call)
+    clip(a, sum_a, std::fabs(a.m_lowerLimit * sin_angle), impulse_a);
+    clip(b, sum_b, std::fabs(b.m_lowerLimit * cos_angle), impulse_b);
+  } else {
+    a.m_appliedImpulse = sum_a;
+    b.m_appliedImpulse = sum_b;
+  }
+  applyRowImpulse(a, impulse_a);
+  applyRowImpulse(b, impulse_b);
+  return impulse_a / a.m_jacDiagABInv + impulse_b / b.m_jacDiagABInv;
+}
+
+btScalar CachedRowSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                               btPersistentManifold** manifolds, int num_manifolds,
+                                               btTypedConstraint** constraints, int num_constraints,
+                                               const btContactSolverInfo& info, btIDebugDraw* debug_draw) {
+  if (!own_iterations_)
+    return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds, num_manifolds,
+                                                             constraints, num_constraints, info, debug_draw);
+  // The rigid bodies' rows: Bullet's own.
+  btScalar residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
+      iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_draw);
+
+  // The multibody constraints (the joints' motors and limits), in alternating order.
+  btScalar non_contact = 0;
+  const int num_non_contact = m_multiBodyNonContactConstraints.size();
+  for (int k = 0; k < info.m_numNonContactInnerIterations; ++k) {
+    non_contact = 0;
+    for (int j = 0; j < num_non_contact; ++j) {
+      btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[iteration & 1 ? j : num_non_contact - 1 - j];
+      const btScalar r = resolveRow(c);
+      non_contact = btMax(non_contact, r * r);
+      markMoved(c);
+    }
+  }
+  residual = btMax(residual, non_contact);
+
+  const bool solving = iteration < info.m_numIterations;
+  for (int j = 0; j < m_multiBodyNormalContactConstraints.size(); ++j) {
+    btMultiBodySolverConstraint& c = m_multiBodyNormalContactConstraints[j];
+    const btScalar r = solving ? resolveRow(c) : btScalar(0);
+    residual = btMax(residual, r * r);
+    markMoved(c);
+  }
+  if (!solving) return residual;
+
+  auto normal_impulse = [&](const btMultiBodySolverConstraint& c) {
+    return m_multiBodyNormalContactConstraints[c.m_frictionIndex].m_appliedImpulse;
+  };
+  auto limit = [](btMultiBodySolverConstraint& c, btScalar total) {
+    c.m_lowerLimit = -(c.m_friction * total);
+    c.m_upperLimit = c.m_friction * total;
+  };
+  // Rows each on its own, within their normal's impulse times their friction, while it pushes.
+  auto solve_each = [&](btMultiBodyConstraintArray& rows) {
+    for (int j = 0; j < rows.size(); ++j) {
+      btMultiBodySolverConstraint& c = rows[j];
+      const btScalar total = normal_impulse(c);
+      if (!(total > btScalar(0))) continue;
+      limit(c, total);
+      const btScalar r = resolveRow(c);
+      residual = btMax(residual, r * r);
+      markMoved(c);
+    }
+  };
+  if ((info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) && !(info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION)) {
+    solve_each(m_multiBodySpinningFrictionContactConstraints);
+    // Rolling (two rows a point) and sliding (two rows a point) friction, each pair in its cone.
+    for (btMultiBodyConstraintArray* rows : {&m_multiBodyTorsionalFrictionContactConstraints, &m_multiBodyFrictionContactConstraints}) {
+      const bool rolling = rows == &m_multiBodyTorsionalFrictionContactConstraints;
+      for (int j = 0; j + 1 < rows->size(); j += 2) {
+        btMultiBodySolverConstraint& a = (*rows)[j];
+        btMultiBodySolverConstraint& b = (*rows)[j + 1];
+        const btScalar total = normal_impulse(a);
+        if ((rolling && !(total > btScalar(0))) || a.m_frictionIndex != b.m_frictionIndex) continue;
+        limit(a, total);
+        limit(b, total);
+        const btScalar r = resolveConeRows(a, b);
+        residual = btMax(residual, r * r);
+        markMoved(b);
+        markMoved(a);
+      }
+    }
+  } else {
+    solve_each(m_multiBodyFrictionContactConstraints);
+  }
+  return residual;
 }
 
 }  // namespace feedsim::physics

@@ -6,7 +6,8 @@
 // the link's dof twists dotted with its direction, and its response is a fixed matrix times the
 // Jacobian. ChainResponse takes the twists of each touched link and the matrix once a setup
 // (6 and dofs walks), and then a row costs a few dozen multiply-adds; CachedRowSolver sets up the
-// rows as Bullet 3.24's btMultiBodyConstraintSolver does, with those numbers.
+// rows as Bullet 3.24's btMultiBodyConstraintSolver does, with those numbers, and iterates over
+// them as it does, without the six base entries of a fixed-base arm (zeros there).
 #pragma once
 
 #include <vector>
@@ -61,9 +62,17 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
  public:
   // Off: every row as Bullet sets it up (for comparisons).
   void setCached(bool on) { cached_ = on; }
+  // Off: Bullet's own iteration over the multibody rows (for comparisons; the results are the same bit for bit).
+  void setOwnIterations(bool on) { own_iterations_ = on; }
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int num_manifolds, const btContactSolverInfo& info) override;
+  // Bullet 3.24's iteration over the multibody rows, each row's dot product and impulse over the
+  // dof entries alone where the base is fixed (its six entries meet zero velocity changes and
+  // zero responses there): bit for bit Bullet's (the rigid rows stay Bullet's own).
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
+                                int num_manifolds, btTypedConstraint** constraints, int num_constraints,
+                                const btContactSolverInfo& info, btIDebugDraw* debug_draw) override;
   // convertMultiBodyContact's rows, from the cache (exactly one body a supported multibody link).
   void convertCachedContact(btPersistentManifold* manifold, const btContactSolverInfo& info);
 
@@ -74,11 +83,23 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
                        const btContactSolverInfo& info, btScalar& relaxation, bool is_friction);
   void setupTorsionalRow(btMultiBodySolverConstraint& c, const btVector3& axis, btManifoldPoint& cp,
                          btScalar friction, const btContactSolverInfo& info, btScalar& relaxation);
+  // One row's impulse update (Bullet's resolveSingleConstraintRowGeneric); returns its residual.
+  btScalar resolveRow(const btMultiBodySolverConstraint& c);
+  // Two friction rows of one point within their cone (Bullet's resolveConeFrictionConstraintRows).
+  btScalar resolveConeRows(const btMultiBodySolverConstraint& a, const btMultiBodySolverConstraint& b);
+  struct Side;
+  btScalar sideDeltaVelocity(const Side& s) const;
+  void applySideImpulse(const Side& s, btScalar impulse);
+  // A row's impulse change before its limits: (rhs − cfm·applied) − J·Δv / (J M⁻¹ Jᵀ), in Bullet's order.
+  btScalar unclampedImpulse(const btMultiBodySolverConstraint& c) const;
+  // An impulse change along a row applied to both sides' velocity changes (the solver's and the multibody's).
+  void applyRowImpulse(const btMultiBodySolverConstraint& c, btScalar impulse);
   // The multibody side of a row: its delta-velocity slot, Jacobian and response.
   void fillMultiBodySide(btMultiBody& mb, int link, const btVector3& p, const btVector3& ang, const btVector3& lin,
                          int& delta_index, int& jac_index);
 
   bool cached_ = true;
+  bool own_iterations_ = true;
   ChainResponse response_;
 };
 
