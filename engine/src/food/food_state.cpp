@@ -61,10 +61,10 @@ bool nearAnyLink(const Eigen::Vector3d& p, const std::vector<const FoodView::Lin
 // than kWakeSpeed comes within kWakeDistance diameters.
 constexpr double kStillSpeed = 0.005;   // m/s
 constexpr double kStillSpin = 1.0;      // rad/s
-constexpr double kStillS = 0.1;         // s
+constexpr double kStillS = 0.05;        // s
 constexpr double kWakeSpeed = 0.05;     // m/s
 constexpr double kWakeDistance = 1.6;   // particle diameters, centre to centre
-constexpr double kLinkMargin = 0.006;   // m, from a link's collision boxes
+constexpr double kLinkMargin = 0.004;   // m, from a link's collision boxes
 
 // hypot(x, y) > outer, the call spared where the answer is plain (every particle, every tick):
 // hypot is at least the longer leg, and a squared sum this far below outer² cannot round over it.
