@@ -460,15 +460,6 @@ namespace {
 // The first entry of a multibody's rows that can meet a non-zero velocity change.
 int firstMovingEntry(const btMultiBody& mb) { return mb.hasFixedBase() ? 6 : 0; }
 
-// The multibody's own velocity change, as applyDeltaVeeMultiDof2 (Bullet's header defines
-// DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS: every row updates it at once), from `first`.
-// Its buffer is the body's own, not const: Bullet gives only a const accessor.
-void addDeltaVee(btMultiBody& mb, const btScalar* unit, btScalar impulse, int first) {
-  btScalar* dv = const_cast<btScalar*>(mb.getDeltaVelocityVector());
-  const int n = mb.getNumDofs() + 6;
-  for (int i = first; i < n; ++i) dv[i] += unit[i] * impulse;
-}
-
 void markMoved(const btMultiBodySolverConstraint& c) {
   if (c.m_multiBodyA) c.m_multiBodyA->setPosUpdated(false);
   if (c.m_multiBodyB) c.m_multiBodyB->setPosUpdated(false);
@@ -493,35 +484,69 @@ struct CachedRowSolver::Side {
   }
 };
 
-btScalar CachedRowSolver::sideDeltaVelocity(const Side& s) const {
+namespace {
+
+// a·b over n entries, summed in order (as Bullet's loops); the arm's six at compile time.
+inline btScalar dotInOrder(const btScalar* a, const btScalar* b, int n) {
   btScalar v = 0;
+  if (n == 6) {
+    for (int i = 0; i < 6; ++i) v += a[i] * b[i];
+  } else {
+    for (int i = 0; i < n; ++i) v += a[i] * b[i];
+  }
+  return v;
+}
+
+// x += unit·impulse and y += unit·impulse over n entries (two arrays that do not overlap).
+inline void addScaled(btScalar* __restrict x, btScalar* __restrict y, const btScalar* __restrict unit, btScalar impulse,
+                      int n) {
+  if (n == 6) {
+    for (int i = 0; i < 6; ++i) {
+      const btScalar d = unit[i] * impulse;
+      x[i] += d;
+      y[i] += d;
+    }
+  } else {
+    for (int i = 0; i < n; ++i) {
+      const btScalar d = unit[i] * impulse;
+      x[i] += d;
+      y[i] += d;
+    }
+  }
+}
+
+}  // namespace
+
+inline btScalar CachedRowSolver::sideDeltaVelocity(const Side& s) const {
   if (s.mb) {
-    const int n = s.mb->getNumDofs() + 6;
-    const btScalar* jac = &m_data.m_jacobians[s.jac_index];
-    const btScalar* dv = &m_data.m_deltaVelocities[s.delta_index];
-    for (int i = firstMovingEntry(*s.mb); i < n; ++i) v += jac[i] * dv[i];
-  } else if (s.body_id >= 0) {
+    const int first = firstMovingEntry(*s.mb);
+    return dotInOrder(&m_data.m_jacobians[s.jac_index + first], &m_data.m_deltaVelocities[s.delta_index + first],
+                      s.mb->getNumDofs() + 6 - first);
+  }
+  btScalar v = 0;
+  if (s.body_id >= 0) {
     const btSolverBody& body = m_tmpSolverBodyPool[s.body_id];
     v += s.normal.dot(body.m_deltaLinearVelocity) + s.relpos_cross_normal.dot(body.m_deltaAngularVelocity);
   }
   return v;
 }
 
-void CachedRowSolver::applySideImpulse(const Side& s, btScalar impulse) {
+inline void CachedRowSolver::applySideImpulse(const Side& s, btScalar impulse) {
   if (s.mb) {
-    const int n = s.mb->getNumDofs() + 6;
-    const btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[s.jac_index];
-    btScalar* dv = &m_data.m_deltaVelocities[s.delta_index];
+    // The solver's velocity changes and the multibody's own (applyDeltaVeeMultiDof2: Bullet's
+    // header defines DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS, so every row updates it at
+    // once; Bullet gives only a const accessor to the body's own, non-const buffer).
     const int first = firstMovingEntry(*s.mb);
-    for (int i = first; i < n; ++i) dv[i] += unit[i] * impulse;
-    addDeltaVee(*s.mb, unit, impulse, first);
+    btScalar* own = const_cast<btScalar*>(s.mb->getDeltaVelocityVector());
+    addScaled(&m_data.m_deltaVelocities[s.delta_index + first], own + first,
+              &m_data.m_deltaVelocitiesUnitImpulse[s.jac_index + first], impulse, s.mb->getNumDofs() + 6 - first);
   } else if (s.body_id >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[s.body_id];
     body.internalApplyImpulse(s.normal * body.internalGetInvMass(), s.angular_component, impulse);
   }
 }
 
-btScalar CachedRowSolver::unclampedImpulse(const btMultiBodySolverConstraint& c) const {
+inline btScalar CachedRowSolver::unclampedImpulse(const btMultiBodySolverConstraint& c) const {
   const btScalar a = sideDeltaVelocity(Side::a(c));
   const btScalar b = sideDeltaVelocity(Side::b(c));
   // Bullet subtracts the two sides' terms one after the other.
@@ -531,7 +556,7 @@ btScalar CachedRowSolver::unclampedImpulse(const btMultiBodySolverConstraint& c)
   return impulse;
 }
 
-void CachedRowSolver::applyRowImpulse(const btMultiBodySolverConstraint& c, btScalar impulse) {
+inline void CachedRowSolver::applyRowImpulse(const btMultiBodySolverConstraint& c, btScalar impulse) {
   applySideImpulse(Side::a(c), impulse);
   applySideImpulse(Side::b(c), impulse);
 }
