@@ -80,7 +80,7 @@ class FoodState {
   // update()'s per-particle scratch, kept so that a tick allocates nothing (by particle index).
   struct Scratch {
     std::vector<char> on_head, on_table;
-    std::vector<size_t> awake, thaw;
+    std::vector<size_t> awake, thaw, fast;
   } scratch_;
 
   void freezeParticle(PhysicsWorld& world, size_t i);

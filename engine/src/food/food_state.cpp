@@ -177,18 +177,25 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   // awake is read below before the one pass that thaws and freezes.
   const double d = def_.diameter, wake2 = kWakeDistance * d * kWakeDistance * d;
   const double cell = kWakeDistance * d;  // m: the wake distance, the grid's cell size
-  std::unordered_map<std::int64_t, std::vector<size_t>> moving;  // cells of fast particles
-  Eigen::Vector3d moving_lo = Eigen::Vector3d::Constant(HUGE_VAL), moving_hi = -moving_lo;  // their bounding box
   std::vector<size_t>& awake = scratch_.awake;  // live and not frozen, in particle order
   awake.clear();
   for (size_t i = 0; i < n; ++i)
     if (live_[i] && !frozen_[i]) awake.push_back(i);
+  std::vector<size_t>& fast = scratch_.fast;  // the fast particles
+  fast.clear();
+  Eigen::Vector3d moving_lo = Eigen::Vector3d::Constant(HUGE_VAL), moving_hi = -moving_lo;  // their bounding box
   for (size_t i : awake) {
     if (world.bodyVelocity(bodies_[i]).norm() <= kWakeSpeed) continue;
-    moving[cellKey(pos[i], cell)].push_back(i);
+    fast.push_back(i);
     moving_lo = moving_lo.cwiseMin(pos[i]);
     moving_hi = moving_hi.cwiseMax(pos[i]);
   }
+  // Fewer fast particles than the 27 cells a grid lookup visits: each is tested directly (the same
+  // test); more: they are found by the cells around a point.
+  const bool use_grid = fast.size() > 27;
+  std::unordered_map<std::int64_t, std::vector<size_t>> moving;  // cells of fast particles
+  if (use_grid)
+    for (size_t i : fast) moving[cellKey(pos[i], cell)].push_back(i);
   if (frozen_box_stale_) {  // the frozen particles' bounding box, when the frozen set changed
     frozen_lo_ = Eigen::Vector3d::Constant(HUGE_VAL);
     frozen_hi_ = -frozen_lo_;
@@ -213,6 +220,11 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     if (reachesLinkBox(frozen_lo_, frozen_hi_, link, kLinkMargin)) near_frozen.push_back(&link);
   }
   auto nearMoving = [&](const Eigen::Vector3d& p) {
+    if (!use_grid) {
+      for (size_t j : fast)
+        if ((pos[j] - p).squaredNorm() < wake2) return true;
+      return false;
+    }
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
@@ -241,14 +253,13 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   for (const FoodView::Link* l : near_frozen)
     gather((l->min.array() - kLinkMargin).max(frozen_lo_.array()).matrix(),
            (l->max.array() + kLinkMargin).min(frozen_hi_.array()).matrix());
-  for (const auto& [key, list] : moving)
-    for (size_t j : list) gather(pos[j] - wake, pos[j] + wake);
+  for (size_t j : fast) gather(pos[j] - wake, pos[j] + wake);
   std::sort(thaw.begin(), thaw.end());
   thaw.erase(std::unique(thaw.begin(), thaw.end()), thaw.end());
   thaw.erase(std::remove_if(thaw.begin(), thaw.end(),
                             [&](size_t i) {
                               return !(nearAnyLink(pos[i], near_frozen, kLinkMargin) ||
-                                       (!moving.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i])));
+                                       (!fast.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i])));
                             }),
              thaw.end());
   // In particle order, as one pass would: each thaw, and each awake particle's stillness.
