@@ -192,5 +192,43 @@ TEST_F(SceneFood, AnArmBoxNearTheFoodThawsOnlyTheFoodNearIt) {
   EXPECT_LT(food.awake(world), 80);
 }
 
+TEST_F(SceneFood, TheCountsFollowEveryChangeOfFate) {
+  run(0.3, view());
+  auto recount = [&] {
+    FoodCounts c;
+    c.initial = static_cast<int>(food.bodies().size());
+    for (size_t i = 0; i < food.bodies().size(); ++i) switch (food.fate(i)) {
+        case FoodFate::OnPlate: ++c.on_plate; break;
+        case FoodFate::OnSpoon: ++c.on_spoon; break;
+        case FoodFate::Delivered: ++c.delivered; break;
+        case FoodFate::Spilled: ++c.spilled; break;
+        case FoodFate::OnFace: ++c.on_face; break;
+      }
+    return c;
+  };
+  auto expectSame = [](const FoodCounts& a, const FoodCounts& b) {
+    EXPECT_EQ(a.initial, b.initial);
+    EXPECT_EQ(a.on_plate, b.on_plate);
+    EXPECT_EQ(a.on_spoon, b.on_spoon);
+    EXPECT_EQ(a.delivered, b.delivered);
+    EXPECT_EQ(a.spilled, b.spilled);
+    EXPECT_EQ(a.on_face, b.on_face);
+  };
+  // a pretend bowl over half of the heap (its fates turn on_spoon), then the mouth there too
+  // (delivered), then the bowl away (the rest on the plate again)
+  FoodView v = view();
+  v.T_world_spoon_tip = Eigen::Isometry3d(Eigen::Translation3d(scene.def.plate.pose.xyz + Eigen::Vector3d(0, 0, 0.02)));
+  food.update(world, v, 0.01);
+  expectSame(food.counts(), recount());
+  EXPECT_GT(food.counts().on_spoon, 0);
+  v.mouth = v.T_world_spoon_tip.translation() + Eigen::Vector3d(0, 0.005, -0.01);
+  food.update(world, v, 0.01);
+  expectSame(food.counts(), recount());
+  EXPECT_GT(food.counts().delivered, 0);
+  run(0.2, view());
+  expectSame(food.counts(), recount());
+  EXPECT_EQ(food.counts().on_spoon, 0);
+}
+
 }  // namespace
 }  // namespace feedsim

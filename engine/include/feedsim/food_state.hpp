@@ -51,7 +51,7 @@ class FoodState {
   // particles delivered this tick.
   int update(PhysicsWorld& world, const FoodView& view, double dt);
 
-  FoodCounts counts() const;
+  FoodCounts counts() const { return counts_; }
   // Share of the particles on the plate whose centre lies within a third of the plate's inner
   // radius of its centre (0 when none is on the plate).
   double centralShare(const PhysicsWorld& world) const;
@@ -67,8 +67,10 @@ class FoodState {
   Eigen::Isometry3d T_world_plate_;
   std::vector<BodyId> bodies_;   // by particle index (their indices are consecutive)
   std::vector<FoodFate> fates_;  // by particle index
+  FoodCounts counts_;            // fates_ counted, kept with every change
   std::vector<double> still_s_;  // time each particle has been still (s)
   std::vector<char> settled_;    // frozen when its fate was last judged, and frozen since: the fate stands (update)
+  std::vector<size_t> watched_;  // the particles neither delivered nor settled, in particle order: judged every update
   // The particles' sleeping, kept here (this class alone freezes, thaws and removes them).
   std::vector<char> live_, frozen_;     // in the world; frozen (PhysicsWorld::freezeBody)
   std::vector<Eigen::Vector3d> pos_;    // m, world: where each was when last read (a frozen one stays there)
@@ -80,8 +82,10 @@ class FoodState {
   // update()'s per-particle scratch, kept so that a tick allocates nothing (by particle index).
   struct Scratch {
     std::vector<char> on_head, on_table;
-    std::vector<size_t> awake, thaw, fast;
+    std::vector<size_t> awake, thaw, fast, judged, under_bowl;
   } scratch_;
+  std::vector<std::uint32_t> seen_;  // by particle: the update that last judged its thawing (generation_)
+  std::uint32_t generation_ = 0;
 
   void freezeParticle(PhysicsWorld& world, size_t i);
   void thawParticle(PhysicsWorld& world, size_t i);
@@ -89,6 +93,8 @@ class FoodState {
   std::int64_t column(double v) const;
   static std::int64_t columnKey(std::int64_t x, std::int64_t y);
   void addColumn(size_t i);
+  // Appends the frozen particles in the columns that the box lo..hi (world) spans, column by column.
+  void gatherColumns(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::vector<size_t>& out) const;
   void removeColumn(size_t i);
 };
 

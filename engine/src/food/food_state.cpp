@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <unordered_map>
 #include <vector>
 
@@ -80,6 +81,18 @@ std::int64_t cellKey(const Eigen::Vector3d& p, double cell) {
   return (c(p.x()) << 42) | (c(p.y()) << 21) | c(p.z());
 }
 
+// The member of `c` that counts fate `f`.
+int& count(FoodCounts& c, FoodFate f) {
+  switch (f) {
+    case FoodFate::OnPlate: return c.on_plate;
+    case FoodFate::OnSpoon: return c.on_spoon;
+    case FoodFate::Delivered: return c.delivered;
+    case FoodFate::Spilled: return c.spilled;
+    case FoodFate::OnFace: return c.on_face;
+  }
+  return c.on_plate;
+}
+
 }  // namespace
 
 const char* foodFateName(FoodFate f) {
@@ -111,11 +124,14 @@ FoodState::FoodState(const FoodDef& def, const PlateDef& plate, const Eigen::Iso
   for (size_t i = 0; i < at.size(); ++i) bodies_.push_back(world.addDynamicSphere("food/" + std::to_string(i), s, at[i]));
   for (BodyId b : bodies_) world.freezeBody(b);  // the layout is a resting heap: it sleeps until something comes near
   fates_.assign(at.size(), FoodFate::OnPlate);
+  counts_.initial = counts_.on_plate = static_cast<int>(at.size());
   still_s_.assign(at.size(), 0.0);
   settled_.assign(at.size(), 0);
   live_.assign(at.size(), 1);
   frozen_.assign(at.size(), 1);
   pos_.assign(at.size(), Eigen::Vector3d::Zero());  // read at the first update
+  watched_.resize(at.size());
+  for (size_t i = 0; i < at.size(); ++i) watched_[i] = i;
 }
 
 int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
@@ -137,22 +153,33 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   bowlBox(view.T_world_spoon_tip, r, bowl_lo, bowl_hi);
   int delivered = 0;
   std::vector<Eigen::Vector3d>& pos = pos_;
-  for (size_t i = 0; i < n; ++i) {
-    FoodFate& f = fates_[i];
-    if (f == FoodFate::Delivered) continue;
-    // A particle frozen since its fate was last judged, outside the bowl then, has not moved and
-    // touches nothing static (a frozen body pairs with none): its fate stands unless the bowl came
-    // over it.
-    if (frozen_[i] && settled_[i] &&
-        ((pos[i] - bowl_hi).array() > 0.0 || (bowl_lo - pos[i]).array() > 0.0).any())
-      continue;
+  // The particles whose fate is judged, in particle order: the watched ones, and the settled ones
+  // (frozen since their fate was last judged: not moved, touching nothing static, as a frozen
+  // body pairs with none) that the bowl's box came over, found by their columns.
+  std::vector<size_t>& judged = scratch_.judged;
+  std::vector<size_t>& under_bowl = scratch_.under_bowl;
+  under_bowl.clear();
+  if (columns_ready_) {
+    gatherColumns(bowl_lo, bowl_hi, under_bowl);
+    under_bowl.erase(std::remove_if(under_bowl.begin(), under_bowl.end(),
+                                    [&](size_t i) {
+                                      return !settled_[i] || ((pos[i] - bowl_hi).array() > 0.0 || (bowl_lo - pos[i]).array() > 0.0).any();
+                                    }),
+                     under_bowl.end());
+    std::sort(under_bowl.begin(), under_bowl.end());
+  }
+  judged.clear();
+  std::merge(watched_.begin(), watched_.end(), under_bowl.begin(), under_bowl.end(), std::back_inserter(judged));
+  for (size_t i : judged) {
+    const FoodFate was = fates_[i];
     settled_[i] = frozen_[i];
     pos[i] = world.bodyPosition(bodies_[i]);
-    if (f == FoodFate::Spilled) {
+    if (was == FoodFate::Spilled) {
       if ((T_plate_world * pos[i]).z() < -0.5 && live_[i]) remove(world, i);  // on the floor
       continue;
     }
     const Eigen::Vector3d q = T_plate_world * pos[i];
+    FoodFate f;
     if (inBowl(T_tip_world * pos[i], r)) {
       settled_[i] = 0;  // the fate is the bowl's doing, judged again next tick
       f = FoodFate::OnSpoon;
@@ -166,7 +193,15 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     } else {
       f = on_head[i] ? FoodFate::OnFace : FoodFate::OnPlate;
     }
+    if (f != was) {
+      --count(counts_, was);
+      ++count(counts_, f);
+      fates_[i] = f;
+    }
   }
+  watched_.clear();
+  for (size_t i : judged)
+    if (fates_[i] != FoodFate::Delivered && !(frozen_[i] && settled_[i])) watched_.push_back(i);
   if (!columns_ready_) {  // the first update: every position is known now
     columns_ready_ = true;
     for (size_t i = 0; i < n; ++i)
@@ -179,7 +214,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   const double cell = kWakeDistance * d;  // m: the wake distance, the grid's cell size
   std::vector<size_t>& awake = scratch_.awake;  // live and not frozen, in particle order
   awake.clear();
-  for (size_t i = 0; i < n; ++i)
+  for (size_t i : watched_)  // every particle in the world and not frozen is watched
     if (live_[i] && !frozen_[i]) awake.push_back(i);
   std::vector<size_t>& fast = scratch_.fast;  // the fast particles
   fast.clear();
@@ -239,14 +274,7 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   // the thawing rule is then judged on each.
   std::vector<size_t>& thaw = scratch_.thaw;
   thaw.clear();
-  auto gather = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    const std::int64_t x0 = column(lo.x()), x1 = column(hi.x()), y0 = column(lo.y()), y1 = column(hi.y());
-    for (std::int64_t x = x0; x <= x1; ++x)
-      for (std::int64_t y = y0; y <= y1; ++y) {
-        const auto it = columns_.find(columnKey(x, y));
-        if (it != columns_.end()) thaw.insert(thaw.end(), it->second.begin(), it->second.end());
-      }
-  };
+  auto gather = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) { gatherColumns(lo, hi, thaw); };
   // (A link's test is reachesLinkBox's: strictly inside its box widened by the margin. A fast
   // particle's reach is widened by 1 % against the rounding of the wake distance.)
   const Eigen::Vector3d wake = Eigen::Vector3d::Constant(1.01 * cell);
@@ -254,14 +282,20 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
     gather((l->min.array() - kLinkMargin).max(frozen_lo_.array()).matrix(),
            (l->max.array() + kLinkMargin).min(frozen_hi_.array()).matrix());
   for (size_t j : fast) gather(pos[j] - wake, pos[j] + wake);
+  // Each candidate judged once (the columns of the links and the fast particles overlap), then
+  // the ones that thaw put in particle order.
+  if (++generation_ == 0) std::fill(seen_.begin(), seen_.end(), 0u);  // (after 2^32 updates)
+  if (seen_.size() < n) seen_.resize(n, 0u);
+  size_t kept = 0;
+  for (size_t k = 0; k < thaw.size(); ++k) {
+    const size_t i = thaw[k];
+    if (seen_[i] == generation_) continue;
+    seen_[i] = generation_;
+    if (nearAnyLink(pos[i], near_frozen, kLinkMargin) || (!fast.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i])))
+      thaw[kept++] = i;
+  }
+  thaw.resize(kept);
   std::sort(thaw.begin(), thaw.end());
-  thaw.erase(std::unique(thaw.begin(), thaw.end()), thaw.end());
-  thaw.erase(std::remove_if(thaw.begin(), thaw.end(),
-                            [&](size_t i) {
-                              return !(nearAnyLink(pos[i], near_frozen, kLinkMargin) ||
-                                       (!fast.empty() && !outsideMovingBox(pos[i]) && nearMoving(pos[i])));
-                            }),
-             thaw.end());
   // In particle order, as one pass would: each thaw, and each awake particle's stillness.
   size_t t = 0;
   for (size_t i : awake) {
@@ -273,6 +307,11 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
       freezeParticle(world, i);
   }
   for (; t < thaw.size(); ++t) thawParticle(world, thaw[t]);
+  if (!thaw.empty()) {  // a thawed particle is watched again
+    judged.clear();
+    std::set_union(watched_.begin(), watched_.end(), thaw.begin(), thaw.end(), std::back_inserter(judged));
+    watched_.swap(judged);
+  }
   return delivered;
 }
 
@@ -301,6 +340,15 @@ void FoodState::remove(PhysicsWorld& world, size_t i) {
   live_[i] = frozen_[i] = 0;
 }
 
+void FoodState::gatherColumns(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::vector<size_t>& out) const {
+  const std::int64_t x0 = column(lo.x()), x1 = column(hi.x()), y0 = column(lo.y()), y1 = column(hi.y());
+  for (std::int64_t x = x0; x <= x1; ++x)
+    for (std::int64_t y = y0; y <= y1; ++y) {
+      const auto it = columns_.find(columnKey(x, y));
+      if (it != columns_.end()) out.insert(out.end(), it->second.begin(), it->second.end());
+    }
+}
+
 std::int64_t FoodState::column(double v) const {
   // A hair wider than the wake distance: a point within it of another lies in a neighbouring column.
   return static_cast<std::int64_t>(std::floor(v / (kWakeDistance * def_.diameter * (1.0 + 1e-6))));
@@ -323,18 +371,6 @@ void FoodState::removeColumn(size_t i) {
   list.erase(std::remove(list.begin(), list.end(), i), list.end());
 }
 
-FoodCounts FoodState::counts() const {
-  FoodCounts c;
-  c.initial = static_cast<int>(fates_.size());
-  for (FoodFate f : fates_) switch (f) {
-      case FoodFate::OnPlate: ++c.on_plate; break;
-      case FoodFate::OnSpoon: ++c.on_spoon; break;
-      case FoodFate::Delivered: ++c.delivered; break;
-      case FoodFate::Spilled: ++c.spilled; break;
-      case FoodFate::OnFace: ++c.on_face; break;
-    }
-  return c;
-}
 
 double FoodState::centralShare(const PhysicsWorld& world) const {
   const Eigen::Isometry3d T_plate_world = T_world_plate_.inverse();
