@@ -35,13 +35,10 @@ bool nameMatches(const std::string& pattern, const std::string& name) {
 
 namespace physics {
 
-std::vector<Contact> scanContacts(btCollisionDispatcher& d, const ContactNamer& name, double dt) {
+std::vector<Contact> scanContacts(const std::vector<btPersistentManifold*>& manifolds, const ContactNamer& name, double dt) {
   // Keyed by the names' addresses (stable for the scan): no string is built per point.
   std::map<std::pair<const std::string*, const std::string*>, Contact> pairs;
-  for (int i = 0; i < d.getNumManifolds(); ++i) {
-    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
-    const int g0 = m->getBody0()->getUserIndex2(), g1 = m->getBody1()->getUserIndex2();
-    if (g0 > 0 && g0 == g1) continue;  // within one contact group
+  for (const btPersistentManifold* m : manifolds) {
     for (int k = 0; k < m->getNumContacts(); ++k) {
       const btManifoldPoint& p = m->getContactPoint(k);
       const double impulse = p.getAppliedImpulse();

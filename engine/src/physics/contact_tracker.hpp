@@ -28,8 +28,9 @@ constexpr double kTouching = 1e-4;
 // Every named pair with a point touching or a normal impulse in the last step, one per pair,
 // ascending (a, b): impulse = the step's normal impulses summed over all its points (N s), the
 // deepest point, depth = -(closest distance) (a pair with only speculative points has depth <=
-// -kTouching); force = impulse / dt (one step's force; the tracker replaces it).
-std::vector<Contact> scanContacts(btCollisionDispatcher& dispatcher, const ContactNamer& name, double dt);
+// -kTouching); force = impulse / dt (one step's force; the tracker replaces it). `manifolds`: the
+// world's manifolds not within one contact group (GroupDispatcher::crossGroupManifolds).
+std::vector<Contact> scanContacts(const std::vector<btPersistentManifold*>& manifolds, const ContactNamer& name, double dt);
 
 // True when a scanned pair is touching (not only a speculative point with an impulse).
 inline bool touching(const Contact& c) { return c.depth > -kTouching; }

@@ -105,9 +105,7 @@ std::vector<std::pair<BodyId, std::string>> PhysicsWorld::groupContacts(const st
   std::vector<std::pair<BodyId, std::string>> out;
   const auto g = impl_->groups.find(group);
   if (g == impl_->groups.end()) return out;
-  const btDispatcher& d = impl_->dispatcher;
-  for (int i = 0; i < d.getNumManifolds(); ++i) {
-    const btPersistentManifold* m = const_cast<btDispatcher&>(d).getManifoldByIndexInternal(i);
+  for (const btPersistentManifold* m : impl_->dispatcher.crossGroupManifolds()) {  // a member and a non-member
     const bool in0 = m->getBody0()->getUserIndex2() == g->second, in1 = m->getBody1()->getUserIndex2() == g->second;
     if (in0 == in1) continue;
     for (int k = 0; k < m->getNumContacts(); ++k) {

@@ -23,6 +23,7 @@
 #include "physics/body_freeze.hpp"
 #include "physics/contact_material.hpp"
 #include "physics/contact_tracker.hpp"
+#include "physics/group_dispatcher.hpp"
 #include "physics/link_layout.hpp"
 #include "physics/link_proxy.hpp"
 #include "physics/rider_collider.hpp"
@@ -64,7 +65,7 @@ struct PhysicsWorld::Impl {
     return ++worlds;
   }();
   btDefaultCollisionConfiguration config{physics::poolInfo(def)};
-  btCollisionDispatcher dispatcher{&config};
+  physics::GroupDispatcher dispatcher{&config};
   // Sweep and prune over ±5 m: btDbvtBroadphase pads its leaves with a fixed 5 cm margin, so
   // millimetre food particles would pair with every particle within ~10 cm (docs/conventions.md §7).
   physics::SweepBroadphase broadphase{btVector3(-5, -5, -5), btVector3(5, 5, 5), 65536};
@@ -112,7 +113,10 @@ struct PhysicsWorld::Impl {
   // of a group share the group's one string, so a contact scan sees one name, not one per body.
   std::vector<const std::string*> contact_names;
   std::map<std::string, int> groups;       // contact group -> user index 2 (1, 2, ...)
-  std::map<int, double> cohesion;          // user index 2 -> cohesion force (N), when > 0
+  std::vector<double> cohesion;            // by user index 2: cohesion force (N), 0 for none (empty: no group has one)
+  double cohesionOf(int group) const {
+    return group > 0 && static_cast<size_t>(group) < cohesion.size() ? cohesion[static_cast<size_t>(group)] : 0.0;
+  }
 
   std::map<int, std::set<std::string>> cohesive_links;  // user index 2 -> link names its bodies stick to
   bool cohesiveLink(int group, const btCollisionObject* o) const {
@@ -127,11 +131,11 @@ struct PhysicsWorld::Impl {
     for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
       btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
       const int g0 = m->getBody0()->getUserIndex2(), g1 = m->getBody1()->getUserIndex2();
-      const auto c0 = g0 > 0 ? cohesion.find(g0) : cohesion.end(), c1 = g1 > 0 ? cohesion.find(g1) : cohesion.end();
+      const double f0 = cohesionOf(g0), f1 = cohesionOf(g1);
       double f = 0.0;
-      if (c0 != cohesion.end() && c0 == c1) f = c0->second;  // within one cohesive group
-      else if (c0 != cohesion.end() && g1 <= 0 && cohesiveLink(g0, m->getBody1())) f = c0->second;
-      else if (c1 != cohesion.end() && g0 <= 0 && cohesiveLink(g1, m->getBody0())) f = c1->second;
+      if (f0 > 0.0 && g0 == g1) f = f0;  // within one cohesive group
+      else if (f0 > 0.0 && g1 <= 0 && cohesiveLink(g0, m->getBody1())) f = f0;
+      else if (f1 > 0.0 && g0 <= 0 && cohesiveLink(g1, m->getBody0())) f = f1;
       if (f <= 0.0) continue;
       for (int k = 0; k < m->getNumContacts(); ++k) {
         const btManifoldPoint& p = m->getContactPoint(k);
@@ -193,7 +197,7 @@ struct PhysicsWorld::Impl {
 
   void senseWrenches(double dt) {
     for (auto& [ri, w] : sensors)
-      w.sense(dispatcher, [this, ri = ri](const btCollisionObject* o) { return linkOf(ri, o); }, linkPoseOf(ri, w.frame()).translation(),
+      w.sense(dispatcher.crossGroupManifolds(), [this, ri = ri](const btCollisionObject* o) { return linkOf(ri, o); }, linkPoseOf(ri, w.frame()).translation(),
               time, dt, def.sensor_period_s);
   }
   std::optional<std::vector<Contact>> last_scan;  // the tracked step's contacts (dropped when tracking is switched)
@@ -217,7 +221,7 @@ struct PhysicsWorld::Impl {
     return *contact_names[i];
   }
   std::vector<Contact> scan() {
-    return physics::scanContacts(dispatcher, [this](const btCollisionObject* o, int tri) -> const std::string& { return nameOf(o, tri); },
+    return physics::scanContacts(dispatcher.crossGroupManifolds(), [this](const btCollisionObject* o, int tri) -> const std::string& { return nameOf(o, tri); },
                                  last_dt);
   }
 
@@ -233,7 +237,10 @@ struct PhysicsWorld::Impl {
       const auto g = this->group(group);
       obj->setUserIndex2(g->second);
       contact_name = &g->first;
-      if (cohesion_n > 0.0) cohesion[g->second] = cohesion_n;
+      if (cohesion_n > 0.0) {
+        if (cohesion.size() <= static_cast<size_t>(g->second)) cohesion.resize(static_cast<size_t>(g->second) + 1, 0.0);
+        cohesion[static_cast<size_t>(g->second)] = cohesion_n;
+      }
       for (const std::string& l : links) cohesive_links[g->second].insert(l);
     }
     if (is_static) {

@@ -9,7 +9,7 @@
 
 namespace feedsim::physics {
 
-void WrenchSensor::sense(btCollisionDispatcher& d, const std::function<int(const btCollisionObject*)>& linkOf,
+void WrenchSensor::sense(const std::vector<btPersistentManifold*>& manifolds, const std::function<int(const btCollisionObject*)>& linkOf,
                          const Eigen::Vector3d& origin, double t, double dt, double period) {
   const btVector3 o(origin.x(), origin.y(), origin.z());
   btVector3 f(0, 0, 0), tau(0, 0, 0);
@@ -17,8 +17,7 @@ void WrenchSensor::sense(btCollisionDispatcher& d, const std::function<int(const
   // Only a link's collider or its proxy stands for a link: the food's thousands of manifolds
   // among themselves are passed over without asking `linkOf`.
   auto mayBeLink = [](const btCollisionObject* o) { return btMultiBodyLinkCollider::upcast(o) != nullptr || isProxy(o); };
-  for (int i = 0; i < d.getNumManifolds(); ++i) {
-    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+  for (const btPersistentManifold* m : manifolds) {
     if (!mayBeLink(m->getBody0()) && !mayBeLink(m->getBody1())) continue;
     const bool on0 = counts(linkOf(m->getBody0())), on1 = counts(linkOf(m->getBody1()));
     if (on0 == on1) continue;  // neither, or the robot against itself (never collides)

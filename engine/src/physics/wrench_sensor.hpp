@@ -22,8 +22,9 @@ class WrenchSensor {
 
   // After a step of `dt` ending at `t`: the step's impulses on the sensed links. `linkOf` gives
   // the URDF link of the robot a collision object stands for (-1: none); `origin` is the frame's
-  // origin in the world now (m).
-  void sense(btCollisionDispatcher& dispatcher, const std::function<int(const btCollisionObject*)>& linkOf,
+  // origin in the world now (m). `manifolds`: the world's manifolds not within one contact group
+  // (GroupDispatcher::crossGroupManifolds: a link is in none).
+  void sense(const std::vector<btPersistentManifold*>& manifolds, const std::function<int(const btCollisionObject*)>& linkOf,
              const Eigen::Vector3d& origin, double t, double dt, double period);
   // The impulses of the last period / the period: {force (N), torque (N m)}, world frame.
   std::pair<Eigen::Vector3d, Eigen::Vector3d> reading(double period) const;
