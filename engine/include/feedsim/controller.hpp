@@ -179,8 +179,9 @@ class ArmController {
   struct Sample {
     Eigen::VectorXd q;
     Eigen::MatrixXd J;
-    double smin = 0.0;
+    double smin = 0.0;  // J's smallest singular value (m); +inf where certainly above kSingularCertain × singular_slow
   };
+  static constexpr double kSingularCertain = 1.05;
   Sample sample() const;
   // The joint velocities for a world twist within the limits (docs/motion.md §5.3, steps 4-6);
   // `leaving`: near a singularity a command that leads away from it (the smallest singular value

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
 #include "motion/contact_push.hpp"
@@ -138,7 +139,10 @@ TraceRow ArmController::traceRow() const {
   return TraceRow{t_, state(), world_.jointPositions(robot_), tipPose(), tool_, world_.sensedWrench(robot_)};
 }
 
-double ArmController::smallestSingularValue() const { return sample().smin; }
+double ArmController::smallestSingularValue() const {
+  forwardKinematics(model_, world_.jointPositions(robot_), kin_);
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(jacobian(model_, kin_, tip_link_)).singularValues().minCoeff();
+}
 
 Eigen::Isometry3d ArmController::plannedEndPose() const {
   if (queue_.empty()) return tipPose();
@@ -365,7 +369,14 @@ ArmController::Sample ArmController::sample() const {
   s.q = world_.jointPositions(robot_);
   forwardKinematics(model_, s.q, kin_);
   s.J = jacobian(model_, kin_, tip_link_);
-  s.smin = Eigen::JacobiSVD<Eigen::MatrixXd>(s.J).singularValues().minCoeff();
+  // Far from a singularity the commands do not depend on the value (jointCommand): J J^T - s^2 I
+  // positive definite (a Cholesky factor exists) proves every singular value above s, with a
+  // margin far beyond the rounding of J J^T (~1e-15 against s^2 ~ 1e-4). Nearer, the exact value.
+  const double s_above = kSingularCertain * def_.limits.singular_slow;
+  Eigen::Matrix<double, 6, 6> M = s.J * s.J.transpose();
+  M.diagonal().array() -= s_above * s_above;
+  s.smin = s.J.cols() >= 6 && M.llt().info() == Eigen::Success ? HUGE_VAL
+                                                                 : Eigen::JacobiSVD<Eigen::MatrixXd>(s.J).singularValues().minCoeff();
   return s;
 }
 
