@@ -278,8 +278,9 @@ struct SteppedWorld {
   std::vector<std::unique_ptr<btRigidBody>> balls;
   std::unique_ptr<btRigidBody> floor;
 
-  SteppedWorld(bool own_iterations, int solver_mode) {
+  SteppedWorld(bool own_iterations, int solver_mode, bool own_motor_rows = true) {
     solver.setOwnIterations(own_iterations);
+    solver.setOwnMotorRows(own_motor_rows);
     world.setGravity(btVector3(0, 0, -9.81));
     world.getSolverInfo().m_solverMode |= solver_mode;
     const btVector3 inertia(0.004, 0.004, 0.001);
@@ -308,10 +309,16 @@ struct SteppedWorld {
         colliders.push_back(std::move(c));
       }
     }
-    constraints.push_back(std::make_unique<btMultiBodyJointMotor>(chain.get(), 0, 0.4, 5.0));
-    constraints.push_back(std::make_unique<btMultiBodyJointMotor>(chain.get(), 1, -0.3, 5.0));
-    constraints.push_back(std::make_unique<btMultiBodyJointMotor>(chain.get(), 2, 0.05, 2.0));
+    constraints.push_back(std::make_unique<JointMotor>(chain.get(), 0, 0.4, 5.0));
+    constraints.push_back(std::make_unique<JointMotor>(chain.get(), 1, -0.3, 5.0));
     constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(chain.get(), 1, -0.2, 0.2));
+    constraints.push_back(std::make_unique<JointMotor>(chain.get(), 2, 0.05, 2.0));  // prismatic
+    constraints.push_back(std::make_unique<JointMotor>(chain.get(), 0, 0.0, 0.0));   // no impulse: no row
+    auto held = std::make_unique<JointMotor>(chain.get(), 1, 0.1, 0.5);  // towards a position, clamped
+    held->setPositionTarget(0.15, 0.3);
+    held->setErp(0.4);
+    held->setRhsClamp(0.2);
+    constraints.push_back(std::move(held));
     for (auto& c : constraints) world.addMultiBodyConstraint(c.get());
     bodies.push_back(std::move(chain));
     bodies.push_back(std::move(floating));
@@ -383,6 +390,23 @@ TEST(MultiBodyRows, TheOwnIterationIsBulletsBitForBit) {
       ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(btScalar)), 0) << "differs at step " << step;
     }
     EXPECT_GT(touching_steps, 300);  // the links carried contacts for most of the run
+  }
+}
+
+// The motors' rows set up from the chain's cached response give Bullet's own results bit for
+// bit: revolute and prismatic joints, a velocity and a position target, the target clamped, a
+// motor without impulse, warm started or not.
+TEST(MultiBodyRows, TheOwnMotorRowsAreBulletsBitForBit) {
+  for (int mode : {int(SOLVER_USE_2_FRICTION_DIRECTIONS), SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_USE_ARTICULATED_WARMSTARTING}) {
+    SCOPED_TRACE(mode & SOLVER_USE_ARTICULATED_WARMSTARTING ? "warm started" : "cold");
+    SteppedWorld ours(true, mode, true), bullet(true, mode, false);
+    for (int step = 0; step < 600; ++step) {
+      ours.world.stepSimulation(0.0025, 0);
+      bullet.world.stepSimulation(0.0025, 0);
+      const std::vector<btScalar> a = ours.state(), b = bullet.state();
+      ASSERT_EQ(a.size(), b.size());
+      ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(btScalar)), 0) << "differs at step " << step;
+    }
   }
 }
 

@@ -86,6 +86,22 @@ void ChainResponse::jacobian(const btMultiBody& mb, int link, const btVector3& p
   for (int i = 0; i < n; ++i) jac[6 + i] = lin.dot(t.v[i]) + a.dot(t.w[i]);
 }
 
+const btScalar* ChainResponse::unitResponse(const btMultiBody& mb, int k, btMultiBodyJacobianData& s) {
+  const Inverse& m = inverse(mb, s);
+  return k >= m.first && k < m.size ? &m.cols[static_cast<size_t>(k) * m.size] : nullptr;
+}
+
+const btScalar* ChainResponse::zeroResponse(const btMultiBody& mb, btMultiBodyJacobianData& s) {
+  Inverse& m = inverse(mb, s);
+  if (m.zero_epoch != epoch_) {
+    m.zero_epoch = epoch_;
+    m.zero.assign(m.size, 0.0);
+    probe_.assign(m.size, 0.0);
+    mb.calcAccelerationDeltasMultiDof(probe_.data(), m.zero.data(), s.scratch_r, s.scratch_v);
+  }
+  return m.zero.data();
+}
+
 void ChainResponse::deltas(const btMultiBody& mb, const btScalar* jac, btScalar* out, btMultiBodyJacobianData& s) {
   const Inverse& m = inverse(mb, s);
   for (int j = 0; j < m.size; ++j) out[j] = 0;
@@ -116,7 +132,7 @@ void CachedRowSolver::convertContacts(btPersistentManifold** manifolds, int num_
     else
       convertCachedContact(m, info);
   }
-  btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);  // the multibody constraints' rows
+  convertMultiBodyConstraints(info);
 }
 
 void CachedRowSolver::initRow(btMultiBodySolverConstraint& c, const btPersistentManifold& m, int body_a, int body_b,
@@ -684,6 +700,128 @@ btScalar CachedRowSolver::solveSingleIteration(int iteration, btCollisionObject*
     solve_each(m_multiBodyFrictionContactConstraints);
   }
   return residual;
+}
+
+void CachedRowSolver::convertMultiBodyConstraints(const btContactSolverInfo& info) {
+  for (int i = 0; i < m_tmpNumMultiBodyConstraints; i++) {
+    btMultiBodyConstraint* c = m_tmpMultiBodyConstraints[i];
+    m_data.m_solverBodyPool = &m_tmpSolverBodyPool;
+    m_data.m_fixedBodyId = m_fixedBodyId;
+    auto* motor = own_motor_rows_ ? dynamic_cast<JointMotor*>(c) : nullptr;
+    if (!motor || !createMotorRows(*motor, info)) c->createConstraintRows(m_multiBodyNonContactConstraints, m_data, info);
+  }
+  // Warm start of the non-contact rows, as Bullet's
+  if (info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) {
+    for (int i = 0; i < m_multiBodyNonContactConstraints.size(); i++) {
+      btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
+      c.m_appliedImpulse = c.m_orgConstraint->getAppliedImpulse(c.m_orgDofIndex) * info.m_articulatedWarmstartingFactor;
+      auto warm = [&](btMultiBody* mb, int jac_index, int delta_index) {  // side A, then B
+        if (!mb) return;
+        btScalar* delta = &m_data.m_deltaVelocitiesUnitImpulse[jac_index];
+        const btScalar impulse = c.m_appliedImpulse;
+        mb->applyDeltaVeeMultiDof2(delta, impulse);
+        applyDeltaVee(delta, impulse, delta_index, mb->getNumDofs() + 6);
+      };
+      if (c.m_appliedImpulse) {
+        warm(c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex);
+        warm(c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex);
+      }
+    }
+  } else {
+    for (int i = 0; i < m_multiBodyNonContactConstraints.size(); i++) m_multiBodyNonContactConstraints[i].m_appliedImpulse = 0;
+  }
+}
+
+bool CachedRowSolver::createMotorRows(JointMotor& motor, const btContactSolverInfo& info) {
+  btMultiBody* mb = motor.m_bodyA;
+  if (!mb || motor.m_bodyB != mb || !ChainResponse::supports(*mb)) return false;
+  const auto type = mb->getLink(motor.m_linkA).m_jointType;
+  if (type != btMultibodyLink::eRevolute && type != btMultibodyLink::ePrismatic) return false;
+  if (motor.m_numDofsFinalized != motor.m_jacSizeBoth) motor.finalizeMultiDof();
+  if (motor.m_numDofsFinalized != motor.m_jacSizeBoth) return true;  // as Bullet: no row
+  if (motor.m_maxAppliedImpulse == 0.f) return true;
+  const int ndof = mb->getNumDofs() + 6;
+  const int k = 6 + mb->getLink(motor.m_linkA).m_dofOffset;  // the motor's one Jacobian entry (finalizeMultiDof)
+  const btScalar* unit = response_.unitResponse(*mb, k, m_data);
+  if (!unit) return false;
+  const btScalar* none = response_.zeroResponse(*mb, m_data);
+  for (int row = 0; row < motor.getNumRows(); row++) {
+    btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints.expandNonInitializing();
+    // btMultiBodyJointMotor::createConstraintRows
+    const int dof = 0;
+    const btScalar position = mb->getJointPosMultiDof(motor.m_linkA)[dof];
+    const btScalar velocity = mb->getJointVelMultiDof(motor.m_linkA)[dof];
+    const btScalar stabilization = motor.m_erp * (motor.m_desiredPosition - position) / info.m_timeStep;
+    const btScalar velocity_error = (motor.m_desiredVelocity - velocity);
+    btScalar rhs = motor.m_kp * stabilization + velocity + motor.m_kd * velocity_error;
+    if (rhs > motor.m_rhsClamp) rhs = motor.m_rhsClamp;
+    if (rhs < -motor.m_rhsClamp) rhs = -motor.m_rhsClamp;
+    // fillMultiBodyConstraint for two sides on one multibody, given Jacobians, no normals, no
+    // position error, relaxation 1, not friction, desired velocity rhs, damping 1
+    const btScalar* jac_a = motor.jacobianA(row);
+    const btScalar* jac_b = motor.jacobianB(row);
+    c.m_multiBodyA = motor.m_bodyA;
+    c.m_multiBodyB = motor.m_bodyB;
+    c.m_linkA = motor.m_linkA;
+    c.m_linkB = motor.m_linkB;
+    auto side = [&](const btScalar* jac, const btScalar* response, int& delta_index, int& jac_index) {
+      delta_index = mb->getCompanionId();
+      if (delta_index < 0) {
+        delta_index = m_data.m_deltaVelocities.size();
+        mb->setCompanionId(delta_index);
+        m_data.m_deltaVelocities.resize(m_data.m_deltaVelocities.size() + ndof);
+      }
+      jac_index = m_data.m_jacobians.size();
+      m_data.m_jacobians.resize(m_data.m_jacobians.size() + ndof);
+      for (int i = 0; i < ndof; i++) m_data.m_jacobians[jac_index + i] = jac[i];
+      m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + ndof);
+      for (int i = 0; i < ndof; i++) m_data.m_deltaVelocitiesUnitImpulse[jac_index + i] = response[i];
+    };
+    side(jac_a, unit, c.m_deltaVelAindex, c.m_jacAindex);
+    side(jac_b, none, c.m_deltaVelBindex, c.m_jacBindex);
+    const btScalar* ja = &m_data.m_jacobians[c.m_jacAindex];
+    const btScalar* jb = &m_data.m_jacobians[c.m_jacBindex];
+    const btScalar d = rowMass(*mb, ja, &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex]) +
+                       rowMass(*mb, jb, &m_data.m_deltaVelocitiesUnitImpulse[c.m_jacBindex]);
+    const btScalar relaxation = 1.f;
+    c.m_jacDiagABInv = d > SIMD_EPSILON ? relaxation / d : 0.f;
+    const btScalar penetration = 0;
+    btScalar rel_vel = 0.f;  // one sum over both sides, in Bullet's order
+    for (int i = 0; i < ndof; ++i) rel_vel += mb->getVelocityVector()[i] * ja[i];
+    for (int i = 0; i < ndof; ++i) rel_vel += mb->getVelocityVector()[i] * jb[i];
+    c.m_friction = 0.f;
+    c.m_appliedImpulse = 0.f;
+    c.m_appliedPushImpulse = 0.f;
+    const btScalar damping = 1.0;
+    const btScalar velocity_error_row = (rhs - rel_vel) * damping;
+    const btScalar erp = info.m_erp;
+    const btScalar positional_error = -penetration * erp / info.m_timeStep;
+    const btScalar penetration_impulse = positional_error * c.m_jacDiagABInv;
+    const btScalar velocity_impulse = velocity_error_row * c.m_jacDiagABInv;
+    c.m_rhs = penetration_impulse + velocity_impulse;
+    c.m_rhsPenetration = 0.f;
+    c.m_cfm = 0.f;
+    c.m_lowerLimit = -motor.m_maxAppliedImpulse;
+    c.m_upperLimit = motor.m_maxAppliedImpulse;
+    // back in createConstraintRows
+    c.m_orgConstraint = &motor;
+    c.m_orgDofIndex = row;
+    const btMultibodyLink& link = mb->getLink(motor.m_linkA);
+    if (type == btMultibodyLink::eRevolute) {
+      c.m_contactNormal1.setZero();
+      c.m_contactNormal2.setZero();
+      const btVector3 axis = quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_topVec);
+      c.m_relpos1CrossNormal = axis;
+      c.m_relpos2CrossNormal = -axis;
+    } else {
+      const btVector3 axis = quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_bottomVec);
+      c.m_contactNormal1 = axis;
+      c.m_contactNormal2 = -axis;
+      c.m_relpos1CrossNormal.setZero();
+      c.m_relpos2CrossNormal.setZero();
+    }
+  }
+  return true;
 }
 
 }  // namespace feedsim::physics

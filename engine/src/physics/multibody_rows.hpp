@@ -14,6 +14,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 
 namespace feedsim::physics {
 
@@ -31,6 +32,11 @@ class ChainResponse {
                 btScalar* jac, btMultiBodyJacobianData& scratch);
   // The response to a unit impulse along `jac` (6 + dofs entries, as calcAccelerationDeltasMultiDof).
   void deltas(const btMultiBody& mb, const btScalar* jac, btScalar* out, btMultiBodyJacobianData& scratch);
+  // calcAccelerationDeltasMultiDof's own result (6 + dofs entries, bit for bit: the same call)
+  // for a unit impulse on generalized coordinate k (the base's six first; a fixed base's never
+  // respond: k >= 6 there) and for no impulse at all (its zeros keep their signs).
+  const btScalar* unitResponse(const btMultiBody& mb, int k, btMultiBodyJacobianData& scratch);
+  const btScalar* zeroResponse(const btMultiBody& mb, btMultiBodyJacobianData& scratch);
 
  private:
   struct LinkTwists {
@@ -46,6 +52,8 @@ class ChainResponse {
     int size = 0;                        // 6 + dofs
     int first = 6;                       // first column that responds (0 with a moving base)
     std::vector<btScalar> cols;          // column k: the response to a unit generalized force k
+    unsigned zero_epoch = 0;
+    std::vector<btScalar> zero;          // the response to no force (zeroResponse)
   };
   LinkTwists& twists(const btMultiBody& mb, int link, btMultiBodyJacobianData& scratch);
   Inverse& inverse(const btMultiBody& mb, btMultiBodyJacobianData& scratch);
@@ -56,14 +64,27 @@ class ChainResponse {
   std::vector<btScalar> probe_;
 };
 
+// Bullet's joint motor; CachedRowSolver sets up its row with the chain's walks from a
+// ChainResponse, bit for bit Bullet's row (it reads the motor's targets).
+class JointMotor : public btMultiBodyJointMotor {
+ public:
+  using btMultiBodyJointMotor::btMultiBodyJointMotor;
+
+ private:
+  friend class CachedRowSolver;
+};
+
 // Bullet's multibody solver with the contacts of one multibody against a rigid or static body
 // set up from a ChainResponse (the same rows, up to rounding); other contacts as Bullet does.
+// A JointMotor's row is Bullet's own, its two walks along the chain taken from the ChainResponse.
 class CachedRowSolver : public btMultiBodyConstraintSolver {
  public:
   // Off: every row as Bullet sets it up (for comparisons).
   void setCached(bool on) { cached_ = on; }
   // Off: Bullet's own iteration over the multibody rows (for comparisons; the results are the same bit for bit).
   void setOwnIterations(bool on) { own_iterations_ = on; }
+  // Off: JointMotor rows as Bullet sets them up (for comparisons; the rows are the same bit for bit).
+  void setOwnMotorRows(bool on) { own_motor_rows_ = on; }
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int num_manifolds, const btContactSolverInfo& info) override;
@@ -98,8 +119,16 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
   void fillMultiBodySide(btMultiBody& mb, int link, const btVector3& p, const btVector3& ang, const btVector3& lin,
                          int& delta_index, int& jac_index);
 
+  // btMultiBodyJointMotor::createConstraintRows (Bullet 3.24) for `motor`, with
+  // fillMultiBodyConstraint's two calcAccelerationDeltasMultiDof walks from the cache; false
+  // (nothing done) for a motor whose rows this cannot set up.
+  bool createMotorRows(JointMotor& motor, const btContactSolverInfo& info);
+  // The multibody constraints' rows and their warm start: the end of Bullet 3.24's convertContacts.
+  void convertMultiBodyConstraints(const btContactSolverInfo& info);
+
   bool cached_ = true;
   bool own_iterations_ = true;
+  bool own_motor_rows_ = true;
   ChainResponse response_;
 };
 

@@ -70,7 +70,7 @@ Result<RobotId> PhysicsWorld::addRobot(const RobotModel& m, const Eigen::Isometr
   for (int i = 1; i <= links; ++i) {
     const Joint& j = m.joints[static_cast<size_t>(m.links[static_cast<size_t>(i)].parent_joint)];
     if (j.q_index < 0) continue;
-    auto motor = std::make_unique<btMultiBodyJointMotor>(r.body.get(), L.bt_link[static_cast<size_t>(i)], 0.0, 0.0);
+    auto motor = std::make_unique<physics::JointMotor>(r.body.get(), L.bt_link[static_cast<size_t>(i)], 0.0, 0.0);
     impl_->world.addMultiBodyConstraint(motor.get());
     r.motor_force[static_cast<size_t>(j.q_index)] = j.effort > 0.0 ? j.effort : 100.0;
     r.velocity_limit[static_cast<size_t>(j.q_index)] = j.velocity;
