@@ -56,6 +56,12 @@ void freezeInPlace(btRigidBody& body, RiderWorld& world, SweepBroadphase& sweep)
   sweep.overlapping(p, near);
   for (int i = 0; i < near.size(); ++i)
     if (!pairs->needsBroadphaseCollision(p, near[i])) pairs->removeOverlappingPair(p, near[i], dispatcher);
+  // What the next step's walks over the objects give a static one (nothing reads them before):
+  // settled, the world's walks pass over it from then on (RiderWorld::walked).
+  body.setIslandTag(-1);
+  body.setCompanionId(-2);
+  body.setHitFraction(1.);
+  world.changedObjects();
 }
 
 void thawInPlace(btRigidBody& body, double mass, RiderWorld& world, SweepBroadphase& sweep) {
@@ -74,6 +80,7 @@ void thawInPlace(btRigidBody& body, double mass, RiderWorld& world, SweepBroadph
   sweep.overlapping(p, near);
   for (int i = 0; i < near.size(); ++i) pairs->addOverlappingPair(p, near[i]);  // filtered; an existing pair stays as it is
   body.activate(true);
+  world.changedObjects();  // walked again
 }
 
 }  // namespace feedsim::physics

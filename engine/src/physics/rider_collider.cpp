@@ -4,10 +4,94 @@
 
 namespace feedsim::physics {
 
+bool settledStatic(const btCollisionObject& o) {
+  const int flags = o.getCollisionFlags();
+  return (flags & btCollisionObject::CF_STATIC_OBJECT) && !(flags & btCollisionObject::CF_KINEMATIC_OBJECT) && !o.isActive() &&
+         o.getIslandTag() == -1 && o.getCompanionId() == -2 && o.getHitFraction() == btScalar(1.);
+}
+
 void RiderIslands::updateActivationState(btCollisionWorld* world, btDispatcher* dispatcher) {
-  btSimulationIslandManager::updateActivationState(world, dispatcher);  // each object its own island, then touching pairs united
+  // Each object its own island (Bullet 3.24's walk with STATIC_SIMULATION_ISLAND_OPTIMIZATION),
+  // then the touching pairs united
+  if (auto* rw = dynamic_cast<RiderWorld*>(world)) {
+    int index = 0;
+    for (btCollisionObject* o : rw->walked()) {
+      if (!o->isStaticOrKinematicObject()) o->setIslandTag(index++);
+      o->setCompanionId(-1);
+      o->setHitFraction(btScalar(1.));
+    }
+    initUnionFind(index);
+    findUnions(dispatcher, world);
+  } else {
+    btSimulationIslandManager::updateActivationState(world, dispatcher);
+  }
   for (const auto& [rider, body] : riders)
     if (rider->getIslandTag() >= 0 && body->getIslandTag() >= 0) getUnionFind().unite(rider->getIslandTag(), body->getIslandTag());
+}
+
+void RiderIslands::storeIslandActivationState(btCollisionWorld* world) {
+  auto* rw = dynamic_cast<RiderWorld*>(world);
+  if (!rw) {
+    btSimulationIslandManager::storeIslandActivationState(world);
+    return;
+  }
+  int index = 0;  // Bullet 3.24's walk: the island ids ('find' values) into the tags
+  for (btCollisionObject* o : rw->walked()) {
+    if (!o->isStaticOrKinematicObject()) {
+      o->setIslandTag(getUnionFind().find(index));
+      getUnionFind().getElement(index).m_sz = o->getWorldArrayIndex();  // the object's place in the world's array
+      o->setCompanionId(-1);
+      index++;
+    } else {
+      o->setIslandTag(-1);
+      o->setCompanionId(-2);
+    }
+  }
+}
+
+const std::vector<btCollisionObject*>& RiderWorld::walked() {
+  if (walked_stale_) {
+    walked_.clear();
+    for (int i = 0; i < m_collisionObjects.size(); i++)
+      if (!settledStatic(*m_collisionObjects[i])) walked_.push_back(m_collisionObjects[i]);
+    walked_stale_ = false;
+  }
+  return walked_;
+}
+
+void RiderWorld::addCollisionObject(btCollisionObject* o, int group, int mask) {
+  btMultiBodyDynamicsWorld::addCollisionObject(o, group, mask);
+  walked_stale_ = true;
+}
+
+void RiderWorld::removeCollisionObject(btCollisionObject* o) {
+  btMultiBodyDynamicsWorld::removeCollisionObject(o);
+  walked_stale_ = true;
+}
+
+void RiderWorld::removeRigidBody(btRigidBody* body) {
+  btMultiBodyDynamicsWorld::removeRigidBody(body);
+  walked_stale_ = true;
+}
+
+void RiderWorld::updateAabbs() {
+  if (m_forceUpdateAllAabbs) {  // every box, static ones too
+    btMultiBodyDynamicsWorld::updateAabbs();
+    return;
+  }
+  for (btCollisionObject* o : walked())  // only active objects' boxes (a settled static one is not active)
+    if (o->isActive()) updateSingleAabb(o);
+}
+
+void RiderWorld::saveKinematicState(btScalar dt) {
+  for (btCollisionObject* o : walked()) {  // Bullet 3.24's btDiscreteDynamicsWorld walk
+    btRigidBody* body = btRigidBody::upcast(o);
+    if (body && body->getActivationState() != ISLAND_SLEEPING && body->isKinematicObject()) body->saveKinematicState(dt);
+  }
+  for (int i = 0; i < m_multiBodies.size(); i++) {  // and btMultiBodyDynamicsWorld's
+    btMultiBody* mb = m_multiBodies[i];
+    if (mb->isBaseKinematic()) mb->saveKinematicState(dt);
+  }
 }
 
 RiderWorld::RiderWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btMultiBodyConstraintSolver* solver,
