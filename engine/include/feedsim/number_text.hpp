@@ -9,5 +9,7 @@ namespace feedsim {
 
 // Shortest round-trip text of v: "0.105", "1e-07", "0" for +0 and -0. Non-finite: "inf", "-inf", "nan".
 std::string shortestNumber(double v);
+// Appends shortestNumber(v) to `out` (no string made on the way: a trace row has ~30 numbers).
+void appendNumber(std::string& out, double v);
 
 }  // namespace feedsim

@@ -5,10 +5,19 @@
 namespace feedsim {
 
 std::string shortestNumber(double v) {
-  if (v == 0.0) return "0";  // also folds -0
+  std::string s;
+  appendNumber(s, v);
+  return s;
+}
+
+void appendNumber(std::string& out, double v) {
+  if (v == 0.0) {  // also folds -0
+    out += '0';
+    return;
+  }
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
+  out.append(buf, r.ptr);
 }
 
 }  // namespace feedsim
