@@ -278,9 +278,10 @@ struct SteppedWorld {
   std::vector<std::unique_ptr<btRigidBody>> balls;
   std::unique_ptr<btRigidBody> floor;
 
-  SteppedWorld(bool own_iterations, int solver_mode, bool own_motor_rows = true) {
+  SteppedWorld(bool own_iterations, int solver_mode, bool own_motor_rows = true, bool exact_cone = true) {
     solver.setOwnIterations(own_iterations);
     solver.setOwnMotorRows(own_motor_rows);
+    solver.setExactCone(exact_cone);
     world.setGravity(btVector3(0, 0, -9.81));
     world.getSolverInfo().m_solverMode |= solver_mode;
     const btVector3 inertia(0.004, 0.004, 0.001);
@@ -391,6 +392,28 @@ TEST(MultiBodyRows, TheOwnIterationIsBulletsBitForBit) {
     }
     EXPECT_GT(touching_steps, 300);  // the links carried contacts for most of the run
   }
+}
+
+// The friction cone's direction from the sums over their length instead of Bullet's atan2 and
+// sincos: the same motion to rounding over the first steps of impacts and sliding (afterwards
+// the contacts' chaos grows the differences, as any rounding does).
+constexpr int kRoundingSteps = 100;  // ~3e-10 m apart by then; ~0.2 m by step 200, where a contact went otherwise
+TEST(MultiBodyRows, TheConeWithoutTrigonometryIsBulletsToRounding) {
+  SteppedWorld ours(true, SOLVER_USE_2_FRICTION_DIRECTIONS, true, false), bullet(true, SOLVER_USE_2_FRICTION_DIRECTIONS, true, true);
+  double largest = 0.0;
+  bool differed = false;
+  for (int step = 0; step < kRoundingSteps; ++step) {
+    ours.world.stepSimulation(0.0025, 0);
+    bullet.world.stepSimulation(0.0025, 0);
+    const std::vector<btScalar> a = ours.state(), b = bullet.state();
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      largest = std::max(largest, std::abs(a[i] - b[i]));
+      differed = differed || a[i] != b[i];
+    }
+  }
+  EXPECT_TRUE(differed);  // the cone rows were solved, not left to Bullet's trigonometry
+  EXPECT_LT(largest, 1e-8) << "over " << kRoundingSteps << " steps";
 }
 
 // The motors' rows set up from the chain's cached response give Bullet's own results bit for

@@ -610,10 +610,19 @@ btScalar CachedRowSolver::resolveConeRows(const btMultiBodySolverConstraint& a, 
       c.m_appliedImpulse = sum;
     }
   };
-  if (sum_a * sum_a + sum_b * sum_b >= a.m_lowerLimit * b.m_lowerLimit) {
-    const btScalar angle = std::atan2(sum_a, sum_b);
-    btScalar sin_angle, cos_angle;
-    ::sincos(angle, &sin_angle, &cos_angle);  // as Bullet's build computes the two (one call)
+  const btScalar sum2 = sum_a * sum_a + sum_b * sum_b;
+  if (sum2 >= a.m_lowerLimit * b.m_lowerLimit) {
+    btScalar sin_angle, cos_angle;  // of the sum's angle atan2(sum_a, sum_b)
+    if (exact_cone_) {
+      ::sincos(std::atan2(sum_a, sum_b), &sin_angle, &cos_angle);  // as Bullet's build computes the two (one call)
+    } else if (sum2 > 0) {  // the same to rounding, without the three transcendental calls
+      const btScalar norm = std::sqrt(sum2);
+      sin_angle = sum_a / norm;
+      cos_angle = sum_b / norm;
+    } else {  // atan2(0, 0) = 0
+      sin_angle = 0;
+      cos_angle = 1;
+    }
     clip(a, sum_a, std::fabs(a.m_lowerLimit * sin_angle), impulse_a);
     clip(b, sum_b, std::fabs(b.m_lowerLimit * cos_angle), impulse_b);
   } else {

@@ -85,12 +85,15 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
   void setOwnIterations(bool on) { own_iterations_ = on; }
   // Off: JointMotor rows as Bullet sets them up (for comparisons; the rows are the same bit for bit).
   void setOwnMotorRows(bool on) { own_motor_rows_ = on; }
+  // On: a friction cone's direction by Bullet's atan2 and sincos (bit for bit Bullet's iteration);
+  // off (the default): by the sums over their length, the same to rounding.
+  void setExactCone(bool on) { exact_cone_ = on; }
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int num_manifolds, const btContactSolverInfo& info) override;
   // Bullet 3.24's iteration over the multibody rows, each row's dot product and impulse over the
   // dof entries alone where the base is fixed (its six entries meet zero velocity changes and
-  // zero responses there): bit for bit Bullet's (the rigid rows stay Bullet's own).
+  // zero responses there): bit for bit Bullet's with setExactCone (the rigid rows stay Bullet's own).
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
                                 int num_manifolds, btTypedConstraint** constraints, int num_constraints,
                                 const btContactSolverInfo& info, btIDebugDraw* debug_draw) override;
@@ -129,6 +132,7 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
   bool cached_ = true;
   bool own_iterations_ = true;
   bool own_motor_rows_ = true;
+  bool exact_cone_ = false;
   ChainResponse response_;
 };
 

@@ -36,6 +36,9 @@ BodyId PhysicsWorld::addDynamicSphere(const std::string& name, const SphereDef& 
   info.m_linearSleepingThreshold = d.sleep_linear;
   info.m_angularSleepingThreshold = d.sleep_angular;
   auto body = std::make_unique<btRigidBody>(info);
+  // A sphere's inertia is the same about every axis, so its gyroscopic torque w x Iw is zero:
+  // Bullet's implicit gyroscopic step (on by default) would only add rounding.
+  body->setFlags(body->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
   if (!d.contact_group.empty() && !d.proxy_links.empty()) {  // before the first of the group: its ids stay contiguous
     impl_->addProxies(impl_->group(d.contact_group)->second, d.proxy_links);
   }
