@@ -3,12 +3,14 @@
 // back in as a static body) leaves; thawed, it moves and collides again.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <set>
 #include <utility>
 #include <vector>
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
 #include "physics/body_freeze.hpp"
@@ -165,6 +167,38 @@ TEST(BodyFreeze, AThawedBodyFallsAndRestsOnTheFrozenHeap) {
     if (i == 22) continue;
     EXPECT_TRUE(h.balls[static_cast<size_t>(i)]->isStaticObject()) << i;
   }
+}
+
+// The world's per-step walks over its objects (RiderWorld::walked) pass over the frozen bodies
+// once a freeze has given them a static body's island values, visit them again when thawed, and
+// keep the world's array order; a link's collider is never passed over.
+TEST(BodyFreeze, TheWorldsWalksPassOverFrozenBodiesOnly) {
+  Heap h;
+  h.world.stepSimulation(0.0025, 0, 0.0025);
+  for (int i = 0; i < 10; ++i) freezeInPlace(*h.balls[static_cast<size_t>(i)], h.world, h.sweep);
+  auto walked = [&](int i) {
+    const auto& w = h.world.walked();
+    return std::find(w.begin(), w.end(), h.balls[static_cast<size_t>(i)].get()) != w.end();
+  };
+  for (int i = 0; i < 27; ++i) EXPECT_EQ(walked(i), i >= 10) << i;
+  thawInPlace(*h.balls[3], kMass, h.world, h.sweep);
+  EXPECT_TRUE(walked(3));
+  EXPECT_FALSE(walked(4));
+  for (int k = 0; k < 40; ++k) h.world.stepSimulation(0.0025, 0, 0.0025);
+  const auto& w = h.world.walked();
+  for (size_t k = 1; k < w.size(); ++k) EXPECT_LT(w[k - 1]->getWorldArrayIndex(), w[k]->getWorldArrayIndex());
+  for (int i = 0; i < 10; ++i)
+    if (i != 3) EXPECT_EQ(h.balls[static_cast<size_t>(i)]->getIslandTag(), -1) << i;  // as Bullet's walk would leave it
+
+  // The same marks on a fixed base's collider, which Bullet wakes with its body: never passed over
+  btMultiBody base(0, 0.0, btVector3(0, 0, 0), true, false);
+  btMultiBodyLinkCollider collider(&base, -1);
+  collider.setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+  collider.forceActivationState(FIXED_BASE_MULTI_BODY);
+  collider.setIslandTag(-1);
+  collider.setCompanionId(-2);
+  EXPECT_FALSE(settledStatic(collider));
+  EXPECT_TRUE(settledStatic(*h.balls[4]));
 }
 
 }  // namespace

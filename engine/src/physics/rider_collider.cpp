@@ -5,6 +5,9 @@
 namespace feedsim::physics {
 
 bool settledStatic(const btCollisionObject& o) {
+  // Not a multibody's link collider: Bullet switches a fixed base's collider between active and
+  // FIXED_BASE_MULTI_BODY as the body wakes and sleeps, and nothing would mark the change.
+  if (btMultiBodyLinkCollider::upcast(&o)) return false;
   const int flags = o.getCollisionFlags();
   return (flags & btCollisionObject::CF_STATIC_OBJECT) && !(flags & btCollisionObject::CF_KINEMATIC_OBJECT) && !o.isActive() &&
          o.getIslandTag() == -1 && o.getCompanionId() == -2 && o.getHitFraction() == btScalar(1.);

@@ -26,9 +26,11 @@ class RiderIslands : public btSimulationIslandManager {
 
 // Bullet's multibody world with RiderIslands as its island manager, whose walks over every
 // collision object each step (the boxes, the kinematic state, the islands' activation state)
-// pass over the settled static ones: a static, not kinematic, inactive object whose island tag,
-// companion and hit fraction already hold the values those walks give a static object (-1, -2,
-// 1) is left exactly as they would leave it (the food's frozen heap: body_freeze.hpp).
+// pass over the settled static ones: a static, not kinematic, inactive object (not a link's
+// collider) whose island tag, companion and hit fraction already hold the values those walks
+// give a static object (-1, -2, 1) is left exactly as they would leave it (the food's frozen
+// heap: body_freeze.hpp). Only freezing and thawing (changedObjects), adding and removing change
+// which objects those are: Bullet activates no static rigid body unless forced.
 class RiderWorld : public btMultiBodyDynamicsWorld {
  public:
   RiderWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btMultiBodyConstraintSolver* solver,
