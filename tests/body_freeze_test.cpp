@@ -187,8 +187,11 @@ TEST(BodyFreeze, TheWorldsWalksPassOverFrozenBodiesOnly) {
   for (int k = 0; k < 40; ++k) h.world.stepSimulation(0.0025, 0, 0.0025);
   const auto& w = h.world.walked();
   for (size_t k = 1; k < w.size(); ++k) EXPECT_LT(w[k - 1]->getWorldArrayIndex(), w[k]->getWorldArrayIndex());
-  for (int i = 0; i < 10; ++i)
-    if (i != 3) EXPECT_EQ(h.balls[static_cast<size_t>(i)]->getIslandTag(), -1) << i;  // as Bullet's walk would leave it
+  for (int i = 0; i < 10; ++i) {
+    if (i != 3) {
+      EXPECT_EQ(h.balls[static_cast<size_t>(i)]->getIslandTag(), -1) << i;  // as Bullet's walk would leave it
+    }
+  }
 
   // The same marks on a fixed base's collider, which Bullet wakes with its body: never passed over
   btMultiBody base(0, 0.0, btVector3(0, 0, 0), true, false);

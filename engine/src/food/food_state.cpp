@@ -274,14 +274,13 @@ int FoodState::update(PhysicsWorld& world, const FoodView& view, double dt) {
   // the thawing rule is then judged on each.
   std::vector<size_t>& thaw = scratch_.thaw;
   thaw.clear();
-  auto gather = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) { gatherColumns(lo, hi, thaw); };
   // (A link's test is reachesLinkBox's: strictly inside its box widened by the margin. A fast
   // particle's reach is widened by 1 % against the rounding of the wake distance.)
   const Eigen::Vector3d wake = Eigen::Vector3d::Constant(1.01 * cell);
   for (const FoodView::Link* l : near_frozen)
-    gather((l->min.array() - kLinkMargin).max(frozen_lo_.array()).matrix(),
-           (l->max.array() + kLinkMargin).min(frozen_hi_.array()).matrix());
-  for (size_t j : fast) gather(pos[j] - wake, pos[j] + wake);
+    gatherColumns((l->min.array() - kLinkMargin).max(frozen_lo_.array()).matrix(),
+                  (l->max.array() + kLinkMargin).min(frozen_hi_.array()).matrix(), thaw);
+  for (size_t j : fast) gatherColumns(pos[j] - wake, pos[j] + wake, thaw);
   // Each candidate judged once (the columns of the links and the fast particles overlap), then
   // the ones that thaw put in particle order.
   if (++generation_ == 0) std::fill(seen_.begin(), seen_.end(), 0u);  // (after 2^32 updates)
@@ -370,7 +369,6 @@ void FoodState::removeColumn(size_t i) {
   auto& list = it->second;
   list.erase(std::remove(list.begin(), list.end(), i), list.end());
 }
-
 
 double FoodState::centralShare(const PhysicsWorld& world) const {
   const Eigen::Isometry3d T_plate_world = T_world_plate_.inverse();

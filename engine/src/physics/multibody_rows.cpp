@@ -225,8 +225,7 @@ void CachedRowSolver::convertCachedContact(btPersistentManifold* manifold, const
   }
 }
 
-void CachedRowSolver::fillMultiBodySide(btMultiBody& mb, int link, const btVector3& p, const btVector3& ang,
-                                        const btVector3& lin, int& delta_index, int& jac_index) {
+void CachedRowSolver::allocateMultiBodySide(btMultiBody& mb, int& delta_index, int& jac_index) {
   const int ndof = mb.getNumDofs() + 6;
   delta_index = mb.getCompanionId();
   if (delta_index < 0) {
@@ -237,6 +236,11 @@ void CachedRowSolver::fillMultiBodySide(btMultiBody& mb, int link, const btVecto
   jac_index = m_data.m_jacobians.size();
   m_data.m_jacobians.resize(m_data.m_jacobians.size() + ndof);
   m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + ndof);
+}
+
+void CachedRowSolver::fillMultiBodySide(btMultiBody& mb, int link, const btVector3& p, const btVector3& ang,
+                                        const btVector3& lin, int& delta_index, int& jac_index) {
+  allocateMultiBodySide(mb, delta_index, jac_index);
   btScalar* jac = &m_data.m_jacobians[jac_index];
   response_.jacobian(mb, link, p, ang, lin, jac, m_data);
   response_.deltas(mb, jac, &m_data.m_deltaVelocitiesUnitImpulse[jac_index], m_data);
@@ -774,16 +778,8 @@ bool CachedRowSolver::createMotorRows(JointMotor& motor, const btContactSolverIn
     c.m_linkA = motor.m_linkA;
     c.m_linkB = motor.m_linkB;
     auto side = [&](const btScalar* jac, const btScalar* response, int& delta_index, int& jac_index) {
-      delta_index = mb->getCompanionId();
-      if (delta_index < 0) {
-        delta_index = m_data.m_deltaVelocities.size();
-        mb->setCompanionId(delta_index);
-        m_data.m_deltaVelocities.resize(m_data.m_deltaVelocities.size() + ndof);
-      }
-      jac_index = m_data.m_jacobians.size();
-      m_data.m_jacobians.resize(m_data.m_jacobians.size() + ndof);
+      allocateMultiBodySide(*mb, delta_index, jac_index);
       for (int i = 0; i < ndof; i++) m_data.m_jacobians[jac_index + i] = jac[i];
-      m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + ndof);
       for (int i = 0; i < ndof; i++) m_data.m_deltaVelocitiesUnitImpulse[jac_index + i] = response[i];
     };
     side(jac_a, unit, c.m_deltaVelAindex, c.m_jacAindex);

@@ -119,6 +119,9 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
   // An impulse change along a row applied to both sides' velocity changes (the solver's and the multibody's).
   void applyRowImpulse(const btMultiBodySolverConstraint& c, btScalar impulse);
   // The multibody side of a row: its delta-velocity slot, Jacobian and response.
+  // A multibody side's places in the solver's data, as Bullet's fillMultiBodyConstraint makes them:
+  // the body's delta-velocity block (one a solve) and a new Jacobian and response (6 + dofs each).
+  void allocateMultiBodySide(btMultiBody& mb, int& delta_index, int& jac_index);
   void fillMultiBodySide(btMultiBody& mb, int link, const btVector3& p, const btVector3& ang, const btVector3& lin,
                          int& delta_index, int& jac_index);
 

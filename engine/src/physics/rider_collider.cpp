@@ -15,31 +15,22 @@ bool settledStatic(const btCollisionObject& o) {
 
 void RiderIslands::updateActivationState(btCollisionWorld* world, btDispatcher* dispatcher) {
   // Each object its own island (Bullet 3.24's walk with STATIC_SIMULATION_ISLAND_OPTIMIZATION),
-  // then the touching pairs united
-  if (auto* rw = dynamic_cast<RiderWorld*>(world)) {
-    int index = 0;
-    for (btCollisionObject* o : rw->walked()) {
-      if (!o->isStaticOrKinematicObject()) o->setIslandTag(index++);
-      o->setCompanionId(-1);
-      o->setHitFraction(btScalar(1.));
-    }
-    initUnionFind(index);
-    findUnions(dispatcher, world);
-  } else {
-    btSimulationIslandManager::updateActivationState(world, dispatcher);
+  // then the touching pairs united. The world is the RiderWorld that installed these islands.
+  int index = 0;
+  for (btCollisionObject* o : static_cast<RiderWorld*>(world)->walked()) {
+    if (!o->isStaticOrKinematicObject()) o->setIslandTag(index++);
+    o->setCompanionId(-1);
+    o->setHitFraction(btScalar(1.));
   }
+  initUnionFind(index);
+  findUnions(dispatcher, world);
   for (const auto& [rider, body] : riders)
     if (rider->getIslandTag() >= 0 && body->getIslandTag() >= 0) getUnionFind().unite(rider->getIslandTag(), body->getIslandTag());
 }
 
 void RiderIslands::storeIslandActivationState(btCollisionWorld* world) {
-  auto* rw = dynamic_cast<RiderWorld*>(world);
-  if (!rw) {
-    btSimulationIslandManager::storeIslandActivationState(world);
-    return;
-  }
   int index = 0;  // Bullet 3.24's walk: the island ids ('find' values) into the tags
-  for (btCollisionObject* o : rw->walked()) {
+  for (btCollisionObject* o : static_cast<RiderWorld*>(world)->walked()) {
     if (!o->isStaticOrKinematicObject()) {
       o->setIslandTag(getUnionFind().find(index));
       getUnionFind().getElement(index).m_sz = o->getWorldArrayIndex();  // the object's place in the world's array

@@ -15,7 +15,7 @@ namespace feedsim::physics {
 // Bullet's island manager that also keeps each rider in its body's simulation island, so the arm
 // and everything touching any of its colliders are solved together. (Not a multibody constraint:
 // the solver's row order follows the world's multibody constraints, and the arm's motors with it.)
-// In a RiderWorld its two walks over the objects visit RiderWorld::walked() alone.
+// Installed by RiderWorld alone; its two walks over the objects visit RiderWorld::walked().
 class RiderIslands : public btSimulationIslandManager {
  public:
   // Every rider of the world, with the collider Bullet moves for its link.
