@@ -82,7 +82,7 @@ TEST(BenchCommand, QuickWritesEveryFigure) {
   for (const char* k : {"meal_rtf", "floor_rtf", "overhead_ratio", "scaling_exponent", "load_ms", "contacts_idle_us",
                         "contacts_scoop_us", "physics_step_s", "meal_rtf_cpu", "overhead_ratio_cpu"})
     EXPECT_TRUE(std::regex_match(value(text, k), number)) << k << ": " << value(text, k);
-  EXPECT_EQ(value(text, "physics_step_s"), "0.0025,");
+  EXPECT_EQ(value(text, "physics_step_s"), "0.0033333333333333335,");
   EXPECT_EQ(value(text, "step_us"), "{");
   for (const char* n : {"0", "100", "300"})
     EXPECT_TRUE(std::regex_search(text, std::regex("\"step_us\": \\{[^}]*\"" + std::string(n) + "\": -?[0-9]"))) << n;

@@ -607,9 +607,10 @@ TEST(Motion, PauseStopsWithinTheAccelerationLimitAndResumeFinishesTheSamePath) {
 }
 
 // The safety monitor's reaction within a tick (ArmController::setStepWatch): a watch that fires
-// in the second physics step of a tick (of four at 2.5 ms) brakes the arm there - the motion cleared, no
-// acceleration-limited ramp - where a stop() at the tick's end decelerates at 0.64 m/s^2 for
-// ~0.15 s more.
+// in the first physics step of a tick (of three at 3⅓ ms) brakes the arm there - the motion cleared, no
+// acceleration-limited ramp; the joints' zero targets act from the step after the next, as any
+// new target does (2/3 of the tick's travel instead of all of it) - where a stop() at the tick's
+// end decelerates at 0.64 m/s^2 for ~0.15 s more.
 TEST(Motion, AStepWatchBrakesTheArmInTheStepItFires) {
   auto moving = [](Bench& b) {
     Eigen::Isometry3d goal = b.arm.tipPose();
@@ -623,9 +624,9 @@ TEST(Motion, AStepWatchBrakesTheArmInTheStepItFires) {
   const Eigen::Vector3d p0 = braked.arm.tipPose().translation();
   ASSERT_LT((p0 - stopped.arm.tipPose().translation()).norm(), 1e-12) << "the same run";
   int calls = 0;
-  braked.arm.setStepWatch([&] { return ++calls == 2; });
+  braked.arm.setStepWatch([&] { return ++calls == 1; });
   braked.arm.tick();
-  EXPECT_EQ(calls, 2) << "called after each physics step until it fires";
+  EXPECT_EQ(calls, 1) << "called after each physics step until it fires";
   EXPECT_FALSE(braked.arm.busy()) << "the motion is cleared";
   ASSERT_TRUE(braked.arm.stopReason().has_value());
   EXPECT_EQ(*braked.arm.stopReason(), "protective stop");
@@ -633,7 +634,7 @@ TEST(Motion, AStepWatchBrakesTheArmInTheStepItFires) {
   stopped.arm.tick();
   stopped.arm.stop("at the tick's end");
   const Eigen::Vector3d q1 = stopped.arm.tipPose().translation();
-  EXPECT_LT((p1 - p0).norm(), 0.8 * (q1 - p0).norm()) << "braked from the second step on: less travel in the tick";
+  EXPECT_LT((p1 - p0).norm(), 0.8 * (q1 - p0).norm()) << "braked from the first step on: less travel in the tick";
   braked.arm.setStepWatch({});
   double after_brake = 0.0, after_stop = 0.0;  // the farthest each tip gets in the next 0.3 s (m)
   for (int k = 0; k < 30; ++k) {

@@ -433,5 +433,55 @@ TEST(MultiBodyRows, TheOwnMotorRowsAreBulletsBitForBit) {
   }
 }
 
+// A ball pressed into an arm's link: with Bullet's split impulse for that depth, the solver pushes
+// it out by position alone (it stays at rest); without, the depth is corrected by a velocity
+// (Bullet's ERP), which throws it off the link.
+TEST(MultiBodyRows, TheArmsContactsPushDeepBodiesOutByPositionAlone) {
+  constexpr double kDepth = 0.001;  // m into the link's top face
+  for (const bool split : {false, true}) {
+    SCOPED_TRACE(split ? "split impulse" : "velocity correction");
+    btDefaultCollisionConfiguration config;
+    btCollisionDispatcher dispatcher{&config};
+    btDbvtBroadphase broadphase;
+    CachedRowSolver solver;
+    btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+    world.setGravity(btVector3(0, 0, 0));
+    world.getSolverInfo().m_splitImpulsePenetrationThreshold = split ? -1e-4 : -0.04;
+    btBoxShape link_shape{btVector3(0.05, 0.05, 0.01)};
+    link_shape.setMargin(0.001);
+    btSphereShape ball_shape{0.006};
+    btMultiBody arm(1, 0.0, btVector3(0, 0, 0), true, false);
+    arm.setBasePos(btVector3(0, 0, 0));
+    arm.setupRevolute(0, 1.0, btVector3(0.004, 0.004, 0.004), -1, btQuaternion::getIdentity(), btVector3(0, 0, 1),
+                      btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+    arm.finalizeMultiDof();
+    world.addMultiBody(&arm);
+    btMultiBodyLinkCollider link(&arm, 0);
+    link.setCollisionShape(&link_shape);
+    link.setWorldTransform(btTransform::getIdentity());
+    world.addCollisionObject(&link, btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+    arm.getLink(0).m_collider = &link;
+    JointMotor hold(&arm, 0, 0.0, 10.0);
+    world.addMultiBodyConstraint(&hold);
+    btVector3 inertia;
+    ball_shape.calculateLocalInertia(2e-4, inertia);
+    btRigidBody ball(2e-4, nullptr, &ball_shape, inertia);
+    ball.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.01, 0.02, 0.01 + 0.006 - kDepth)));
+    world.addRigidBody(&ball);
+    world.stepSimulation(0.0025, 0);
+    const double z = ball.getWorldTransform().getOrigin().z() - (0.01 + 0.006 - kDepth);
+    if (split) {
+      EXPECT_LT(ball.getLinearVelocity().length(), 1e-3);  // m/s: at rest
+      EXPECT_GT(z, 1e-5);                                   // m: pushed out
+    } else {
+      EXPECT_GT(ball.getLinearVelocity().z(), 0.04);  // m/s: thrown (Bullet's ERP 0.2 of the depth a step: 0.08 m/s)
+    }
+    world.removeRigidBody(&ball);
+    world.removeMultiBodyConstraint(&hold);
+    world.removeCollisionObject(&link);
+    world.removeMultiBody(&arm);
+  }
+}
+
 }  // namespace
 }  // namespace feedsim::physics

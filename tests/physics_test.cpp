@@ -18,6 +18,13 @@ namespace feedsim {
 namespace {
 
 struct SpoonWorld : ::testing::Test {
+  // `split_impulse_depth` (m): PhysicsDef's by default.
+  explicit SpoonWorld(double split_impulse_depth = PhysicsDef{}.split_impulse_depth) : def(splitAt(split_impulse_depth)) {}
+  static PhysicsDef splitAt(double depth) {
+    PhysicsDef d;
+    d.split_impulse_depth = depth;
+    return d;
+  }
   RobotModel model = loadUrdfFile(test::kOurUrdf).value();
   PhysicsDef def;
   PhysicsWorld world{def};
@@ -169,7 +176,13 @@ TEST_F(SpoonWorld, MergedFixedLinksMoveAsTheUnmergedArm) {
 // SphereDef::proxy_links: food touches the spoon only through a rigid body welded to it. The
 // bowl still holds the food while the arm moves, the contacts still name the spoon, the proxy
 // is a body of its own (created before the group's first), and the wrist sensor feels the food.
-TEST_F(SpoonWorld, FoodTouchesTheSpoonThroughItsProxy) {
+// The proxies are rigid bodies, so Bullet's split impulse pushes them as it pushes the food (the
+// arm's own contacts push the food alone); measured, and meant, with Bullet's depth (0.04 m).
+struct ProxySpoonWorld : SpoonWorld {
+  ProxySpoonWorld() : SpoonWorld(0.04) {}
+};
+
+TEST_F(ProxySpoonWorld, FoodTouchesTheSpoonThroughItsProxy) {
   world.trackContacts(true);
   world.setJointPositions(robot, levelSpoonAt({0.5, 0.0, 0.1}));
   addToolSensor();

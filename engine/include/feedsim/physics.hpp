@@ -26,6 +26,7 @@ struct PhysicsDef {
   double contact_breaking_threshold = 0.001; // m: AABB padding and manifold breaking distance (process-wide in Bullet; docs/performance.md §4)
   int max_hull_vertices = 64;                // convex hulls of meshes are simplified to this
   int solver_iterations = 10;                // constraint solver iterations per step
+  double split_impulse_depth = 0.0001;       // m: a contact deeper than this has its depth corrected by position alone (Bullet's split impulse, also for the arm's contacts with moving bodies: physics/multibody_rows.hpp); Bullet's default is 0.04
   bool merge_fixed_links = true;             // a link welded by a fixed joint is part of its parent's Bullet body (a row along the arm walks half the links; physics/link_layout.hpp)
   bool cached_arm_rows = true;               // the arm's contact rows from each touched link's dof twists and M⁻¹, taken once a solve (physics/multibody_rows.hpp); false: Bullet's walk along the arm for every row
   bool gravity_compensation = true;          // robots' joints get gravity-cancelling torques, as on the real arm

@@ -110,13 +110,15 @@ struct SafetyDef {
 // The physics simulation of the scene (docs/performance.md §2).
 struct PhysicsSceneDef {
   // s: one physics step; the 10 ms control tick must be a whole number of steps. Forces are
-  // sensor-style (contacts.hpp), so they do not depend on it. 2.5 ms: docs/performance.md §2.
-  double step_s = 0.0025;
+  // sensor-style (contacts.hpp), so they do not depend on it. 3⅓ ms (three a tick):
+  // docs/performance.md §2.
+  double step_s = 0.01 / 3;
   // The Bullet settings a scene may change; their defaults are PhysicsDef's (physics.hpp).
   double contact_breaking_threshold = PhysicsDef{}.contact_breaking_threshold;  // m
   bool merge_fixed_links = PhysicsDef{}.merge_fixed_links;
   bool cached_arm_rows = PhysicsDef{}.cached_arm_rows;
   int solver_iterations = PhysicsDef{}.solver_iterations;
+  double split_impulse_depth = PhysicsDef{}.split_impulse_depth;  // m
 };
 constexpr double kControlTick = 0.01;  // s: the controller's tick (100 Hz, as Kinova's Cartesian velocity interface)
 

@@ -555,7 +555,7 @@ void ArmController::tick() {
   }
   // Speed, then acceleration limits on the commanded tip twist; the accelerations at 98 % of the
   // limits, as the arm's joints follow a change of their velocity targets with a little
-  // overshoot (a command at the full 0.64 m/s² was executed at 0.643 m/s² with 2.5 ms steps).
+  // overshoot (a command at the full 0.64 m/s² was executed at 0.643 m/s² with 2.5 ms steps; docs/motion.md §5.1).
   constexpr double kCommandedAccelShare = 0.98;
   cmd.v = clampNorm(cmd.v, L.linear_speed);
   cmd.w = clampNorm(cmd.w, L.angular_speed);

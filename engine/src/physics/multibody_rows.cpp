@@ -121,6 +121,7 @@ void CachedRowSolver::convertContacts(btPersistentManifold** manifolds, int num_
     return;
   }
   response_.reset();
+  push_rows_.clear();
   for (int i = 0; i < num_manifolds; ++i) {
     btPersistentManifold* m = manifolds[i];
     const auto* a = btMultiBodyLinkCollider::upcast(m->getBody0());
@@ -374,7 +375,22 @@ void CachedRowSolver::setupContactRow(btMultiBodySolverConstraint& c, const btVe
   } else {
     positional_error = -distance * erp / info.m_timeStep;
   }
-  c.m_rhs = positional_error * c.m_jacDiagABInv + velocity_error * c.m_jacDiagABInv;
+  // Split impulse (as Bullet's rigid contacts): a moving rigid side deeper than the threshold is
+  // pushed out by position alone.
+  btSolverBody* pushed = !is_friction && info.m_splitImpulse && distance <= info.m_splitImpulsePenetrationThreshold
+                             ? (mb_a && rb1 ? body_b : mb_b && rb0 ? body_a : nullptr)
+                             : nullptr;
+  if (pushed) {
+    const bool b_side = pushed == body_b;
+    const btScalar denom = b_side ? denom1 : denom0;
+    const btScalar jac = denom + cfm > SIMD_EPSILON ? relaxation / (denom + cfm) : 0;
+    push_rows_.push_back({b_side ? c.m_solverBodyIdB : c.m_solverBodyIdA, b_side ? c.m_contactNormal2 : c.m_contactNormal1,
+                          b_side ? c.m_relpos2CrossNormal : c.m_relpos1CrossNormal,
+                          b_side ? c.m_angularComponentB : c.m_angularComponentA, positional_error * jac, cfm * jac, jac, 0});
+    c.m_rhs = velocity_error * c.m_jacDiagABInv;
+  } else {
+    c.m_rhs = positional_error * c.m_jacDiagABInv + velocity_error * c.m_jacDiagABInv;
+  }
   c.m_rhsPenetration = 0;
   c.m_lowerLimit = is_friction ? -c.m_friction : 0;
   c.m_upperLimit = is_friction ? c.m_friction : 1e10f;
@@ -636,6 +652,46 @@ btScalar CachedRowSolver::resolveConeRows(const btMultiBodySolverConstraint& a, 
   applyRowImpulse(a, impulse_a);
   applyRowImpulse(b, impulse_b);
   return impulse_a / a.m_jacDiagABInv + impulse_b / b.m_jacDiagABInv;
+}
+
+btScalar CachedRowSolver::resolvePushRow(PushRow& p) {
+  btSolverBody& b = m_tmpSolverBodyPool[p.body];
+  btScalar impulse = p.rhs - p.applied * p.cfm;
+  impulse -= (p.normal.dot(b.internalGetPushVelocity()) + p.rxn.dot(b.internalGetTurnVelocity())) * p.jac;
+  const btScalar sum = p.applied + impulse;
+  if (sum < 0) {
+    impulse = -p.applied;
+    p.applied = 0;
+  } else {
+    p.applied = sum;
+  }
+  b.internalApplyPushImpulse(p.normal * b.internalGetInvMass(), p.angular, impulse);
+  return p.jac > 0 ? impulse / p.jac : 0;
+}
+
+void CachedRowSolver::solveGroupCacheFriendlySplitImpulseIterations(btCollisionObject** bodies, int num_bodies,
+                                                                    btPersistentManifold** manifolds, int num_manifolds,
+                                                                    btTypedConstraint** constraints, int num_constraints,
+                                                                    const btContactSolverInfo& info, btIDebugDraw* debug_draw) {
+  if (push_rows_.empty() || !info.m_splitImpulse) {
+    btMultiBodyConstraintSolver::solveGroupCacheFriendlySplitImpulseIterations(
+        bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_draw);
+    return;
+  }
+  // Bullet 3.24's loop (in its contacts' order), then the arm's push rows, each iteration.
+  for (int iteration = 0; iteration < info.m_numIterations; ++iteration) {
+    btScalar residual = 0;
+    for (int j = 0; j < m_tmpSolverContactConstraintPool.size(); ++j) {
+      const btSolverConstraint& c = m_tmpSolverContactConstraintPool[m_orderTmpConstraintPool[j]];
+      const btScalar r = resolveSplitPenetrationImpulse(m_tmpSolverBodyPool[c.m_solverBodyIdA], m_tmpSolverBodyPool[c.m_solverBodyIdB], c);
+      residual = btMax(residual, r * r);
+    }
+    for (PushRow& p : push_rows_) {
+      const btScalar r = resolvePushRow(p);
+      residual = btMax(residual, r * r);
+    }
+    if (residual <= info.m_leastSquaresResidualThreshold || iteration >= info.m_numIterations - 1) break;
+  }
 }
 
 btScalar CachedRowSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,

@@ -99,6 +99,12 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
                                 const btContactSolverInfo& info, btIDebugDraw* debug_draw) override;
   // convertMultiBodyContact's rows, from the cache (exactly one body a supported multibody link).
   void convertCachedContact(btPersistentManifold* manifold, const btContactSolverInfo& info);
+  // Bullet's split-impulse iterations over the rigid contacts, with the push rows of the arm's
+  // contacts (below) in the same iterations.
+  void solveGroupCacheFriendlySplitImpulseIterations(btCollisionObject** bodies, int num_bodies,
+                                                     btPersistentManifold** manifolds, int num_manifolds,
+                                                     btTypedConstraint** constraints, int num_constraints,
+                                                     const btContactSolverInfo& info, btIDebugDraw* debug_draw) override;
 
  private:
   void initRow(btMultiBodySolverConstraint& c, const btPersistentManifold& m, int body_a, int body_b, int friction_index,
@@ -107,6 +113,19 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
                        const btContactSolverInfo& info, btScalar& relaxation, bool is_friction);
   void setupTorsionalRow(btMultiBodySolverConstraint& c, const btVector3& axis, btManifoldPoint& cp,
                          btScalar friction, const btContactSolverInfo& info, btScalar& relaxation);
+  // Split impulse for the arm's contacts with rigid bodies (Bullet gives multibody rows none):
+  // where a contact of the arm with a moving rigid body is deeper than Bullet's split-impulse
+  // threshold (info.m_splitImpulse on), its depth is corrected as Bullet corrects a rigid pair's,
+  // by a push on the rigid body's position alone, without velocity, in the split-impulse
+  // iterations; the arm is not pushed (its joints follow their motors). The velocity row keeps
+  // only its velocity error.
+  struct PushRow {
+    int body;                        // the rigid side's solver body
+    btVector3 normal, rxn, angular;  // its side of the row: n, r×n, I⁻¹(r×n)
+    btScalar rhs, cfm, jac, applied; // push impulse: target, softness, 1 / (its effective inverse mass + cfm), so far
+  };
+  btScalar resolvePushRow(PushRow& p);
+
   // One row's impulse update (Bullet's resolveSingleConstraintRowGeneric); returns its residual.
   btScalar resolveRow(const btMultiBodySolverConstraint& c);
   // Two friction rows of one point within their cone (Bullet's resolveConeFrictionConstraintRows).
@@ -137,6 +156,7 @@ class CachedRowSolver : public btMultiBodyConstraintSolver {
   bool own_motor_rows_ = true;
   bool exact_cone_ = false;
   ChainResponse response_;
+  std::vector<PushRow> push_rows_;  // this solve's (convertContacts clears them)
 };
 
 }  // namespace feedsim::physics

@@ -272,6 +272,7 @@ struct PhysicsWorld::Impl {
     gContactAddedCallback = physics::contactMaterial;  // for bodies with CF_CUSTOM_MATERIAL_CALLBACK
     world.setGravity(bt(d.gravity));
     world.getSolverInfo().m_numIterations = d.solver_iterations;
+    world.getSolverInfo().m_splitImpulsePenetrationThreshold = -d.split_impulse_depth;  // Bullet's default: -0.04
     solver.setCached(d.cached_arm_rows);
     world.setForceUpdateAllAabbs(false);  // static bodies never move: only active bodies' AABBs are updated
   }

@@ -57,6 +57,7 @@ PhysicsDef physicsDef(const SceneDef& def) {
   p.merge_fixed_links = def.physics.merge_fixed_links;
   p.cached_arm_rows = def.physics.cached_arm_rows;
   p.solver_iterations = def.physics.solver_iterations;
+  p.split_impulse_depth = def.physics.split_impulse_depth;
   // a heap of particles touches ~4 neighbours each (the default meal's 1,857: up to ~7,600 pairs)
   if (def.food.volume_ml > 0.0) p.contact_pool_size = std::max(p.contact_pool_size, 4 * foodParticleCount(def.food) + 1024);
   return p;
