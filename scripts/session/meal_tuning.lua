@@ -8,9 +8,11 @@
 -- (nil: the scene's).
 return function(opts)
   set_scene("user.scoop_clearance", 0.0005)
-  -- The scoop rigid (docs/motion.md §5.7): riding the floor it takes 26-30 particles a bite instead
-  -- of 19 and the default meal spills 5.8-11.5 % at seed 1 (5 % is its limit), with any clearance,
-  -- reaching speed, carrying speed, acceleration or curve tried (docs/performance.md §7).
+  -- The scoop rigid (docs/motion.md §5.7): at the 2.5 ms step, riding the floor, it took 26-30
+  -- particles a bite instead of 19 and the default meal spilled 5.8-11.5 % at seed 1 (5 % is its
+  -- limit), with any clearance, reaching speed, carrying speed, acceleration or curve tried; at
+  -- 3 1/3 ms with split impulse it holds at two seeds (2.2-2.5 %, 38 particles a bite) but halves
+  -- the meal's simulated time, its real-time factor with it (docs/performance.md §7).
   set_scene("user.scoop_compliant", false)
   set_scene("user.regroup_blade_angle_deg", 45)
   set_scene("user.regroup_clearance", 0.0226)
