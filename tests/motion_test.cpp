@@ -608,9 +608,9 @@ TEST(Motion, PauseStopsWithinTheAccelerationLimitAndResumeFinishesTheSamePath) {
 
 // The safety monitor's reaction within a tick (ArmController::setStepWatch): a watch that fires
 // in the first physics step of a tick (of three at 3⅓ ms) brakes the arm there - the motion cleared, no
-// acceleration-limited ramp; the joints' zero targets act from the step after the next, as any
-// new target does (2/3 of the tick's travel instead of all of it) - where a stop() at the tick's
-// end decelerates at 0.64 m/s^2 for ~0.15 s more.
+// acceleration-limited ramp; the tip still travels the next step and stops in the one after, as
+// with any new target (2/3 of the tick's travel instead of all of it) - where a stop() at the
+// tick's end decelerates at 0.64 m/s^2 for ~0.15 s more.
 TEST(Motion, AStepWatchBrakesTheArmInTheStepItFires) {
   auto moving = [](Bench& b) {
     Eigen::Isometry3d goal = b.arm.tipPose();
