@@ -155,6 +155,19 @@ add_test(NAME Collision.plate_moved_half_step
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Collision.plate_moved_half_step PROPERTIES LABELS scenario)
 
+# A configuration of the workspace sweep (docs/sweeps.md §7) that stopped on its tracking error
+# (2026-12-25): the 8 cm plate at (0.40, -0.30), the head turned -12 deg. Bite 2's carry to the
+# mouth meets joint 3's position-limit margin, then joint 6's velocity limit; at the ticks the
+# feedback alone kept the command within the limits the controller took the tip's lag for a
+# block's and let the reference run on, 10.5 mm ahead. Now the controller waits (docs/motion.md §5.3).
+add_test(NAME Sweep.TheCarryWaitsForATipTheWristHoldsBack
+         COMMAND $<TARGET_FILE:feedsim> run scripts/sweeps/short_meal.lua --seed 1 --quiet
+                 --set "plate.inner_radius = 0.08" --set "plate.pose.xyz = {0.4, -0.3, 0.746}"
+                 --set "head.pose.rpy = {0, 0, -0.21436}" --set "head.pose.xyz = {-0.089745, -0.0098, 1.237182}"
+                 --set "user.record_error = {-0.008729, 0.005781, -0.004801}"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sweep.TheCarryWaitsForATipTheWristHoldsBack PROPERTIES LABELS scenario)
+
 # Golden trace hashes (tests/goldens/trace_hashes.txt, `make goldens` rewrites them): one test a
 # line, TraceHash.NAME.SEED, runs the scenario and compares its trace hash with the file's.
 set(FEEDSIM_TRACE_HASHES ${CMAKE_CURRENT_SOURCE_DIR}/goldens/trace_hashes.txt)

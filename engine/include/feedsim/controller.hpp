@@ -202,6 +202,7 @@ class ArmController {
   double motion_time_ = 0.0;   // time inside the running motion (s), advanced by sigma * dt
   double sigma_ = 1.0;         // time scaling: 1 running, 0 paused
   double last_scale_ = 1.0;
+  bool arm_lag_ = false;       // the running motion's lag behind its reference is the arm's own limits' (tick)
   Status def_error_;           // the ControllerDef given was invalid: run() refuses with this
   std::string last_limit_;
   bool pausing_ = false;

@@ -311,6 +311,7 @@ Status ArmController::run(std::vector<motion::Motion> motions) {
   }
   queue_ = std::move(motions);
   motion_time_ = 0.0;
+  arm_lag_ = false;
   jog_ff_ = Twist{};
   sigma_ = pausing_ ? 0.0 : 1.0;
   stop_reason_.reset();
@@ -352,6 +353,7 @@ void ArmController::stop(const std::string& reason) {
   press_z_ = 0.0;
   stalled_s_ = 0.0;
   motion_time_ = 0.0;
+  arm_lag_ = false;
   stop_reason_ = reason;
   hold_pose_ = tipPose();
 }
@@ -438,7 +440,12 @@ void ArmController::tick() {
   // along it, while the arm's own limits scaled it down.
   const Eigen::Vector3d moved = (T.translation() - last_tip_) / dt;
   const double executed = last_cmd_.v.norm();
-  const bool self_limited = last_scale_ < 1.0 && executed > 0.0 && moved.dot(last_cmd_.v) >= 0.5 * executed * executed;
+  // The lag is the arm's own from a tick its limits scaled the command down while the tip followed
+  // what was executed, until the tip fails to follow (blocked, pushed) or the lag is gone: a tick
+  // at the full command (the feedback alone can pass a limit, or not) keeps it the arm's.
+  const bool followed = moved.dot(last_cmd_.v) >= 0.5 * executed * executed;
+  if (executed > 0.0 && !followed) arm_lag_ = false;
+  else if (executed > 0.0 && last_scale_ < 1.0) arm_lag_ = true;
   last_tip_ = T.translation();
   Twist cmd;
   bool running = !queue_.empty();
@@ -473,12 +480,14 @@ void ArmController::tick() {
       double ff_scale = 1.0;
       std::string ff_reason;
       jointCommand(arm, cmd, ff_scale, ff_reason);
-      // And it waits for the tip when the arm's own limits hold it back: the last tick's command
-      // was scaled down (a joint at its velocity or position limit, a singularity) and the tip
-      // followed what was executed, so the lag is the arm's, not a block's (which still stops the
-      // motion on its tracking error). From 30 % of max_tracking_error it slows, at 80 % it waits.
+      // And it waits for the tip when the arm's own limits hold it back: since a tick whose command
+      // was scaled down (a joint at its velocity or position limit, a singularity) the tip has
+      // followed what was executed (arm_lag_), so the lag is the arm's, not a block's (which still
+      // stops the motion on its tracking error). From 30 % of max_tracking_error it slows, at 80 %
+      // it waits.
       const double lag_share = err / def_.max_tracking_error;
-      const double wait = self_limited && lag_share > kLagSlow
+      if (lag_share <= kLagSlow) arm_lag_ = false;
+      const double wait = arm_lag_ && lag_share > kLagSlow
                               ? std::clamp((kLagWait - lag_share) / (kLagWait - kLagSlow), 0.0, 1.0)
                               : 1.0;
       const double rate = sigma_ * ff_scale * wait;
