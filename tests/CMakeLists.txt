@@ -55,6 +55,8 @@ feedsim_add_test(body_freeze_test LABEL unit SOURCES body_freeze_test.cpp INCLUD
 target_link_libraries(body_freeze_test PRIVATE PkgConfig::BULLET)
 feedsim_add_test(multibody_rows_test LABEL unit SOURCES multibody_rows_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(multibody_rows_test PRIVATE PkgConfig::BULLET)
+feedsim_add_test(shapes_test LABEL unit SOURCES shapes_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
+target_link_libraries(shapes_test PRIVATE PkgConfig::BULLET)
 feedsim_add_test(group_dispatcher_test LABEL unit SOURCES group_dispatcher_test.cpp INCLUDES ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(group_dispatcher_test PRIVATE PkgConfig::BULLET)
 feedsim_add_test(food_test LABEL unit SOURCES food_test.cpp)

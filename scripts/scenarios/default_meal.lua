@@ -3,10 +3,12 @@
 -- edge points, mouth) and then presses only Eat, one step per press, held until the step ends
 -- (hold-to-move), waiting 2 s at the mouth for each bite. When the centre of the plate runs low
 -- (less food there than about three spoonfuls) or two bites in a row brought almost nothing, three Gather
--- presses regroup the food from the edge. The meal ends when at most 10 % of the food is left
--- on the plate, or after MAX_BITES. The scoop scrapes the floor (user.scoop_clearance = 0.5 mm)
--- to reach the food's bottom layer. The regroup (docs/feeding-mode.md §6) ploughs the food inwards
--- (the blade's outer end 45° ahead, its corner 3 mm off the wall), twice (the second pass 1.5 cm
+-- presses regroup the food from the edge; after a regroup that brought almost nothing into the
+-- centre the user eats on (the scoop pattern goes on outwards) until a bite brings food again.
+-- The meal ends when at most 10 % of the food is left (on the plate or the spoon), or after
+-- MAX_BITES. The scoop reaches down for the floor and scrapes it (user.scoop_compliant,
+-- user.scoop_clearance 0). The regroup (docs/feeding-mode.md §6) ploughs the food inwards (the
+-- blade's outer end 45° ahead, its corner 3 mm off the wall), twice (the second pass 1.5 cm
 -- further in), and pushes the pile left past the plate's far end into the centre.
 set_scene("food.volume_ml", 350)
 require("session.meal_tuning")({ passes = 2 })  -- the scoop and regroup tuning (twice)
@@ -48,18 +50,24 @@ end
 
 local function regroup() steps("gather", { "go_back", "to_bottom", "regroup" }, 120) end
 
-local regroups, meagre = 0, 0
+-- futile: the last regroup brought fewer than MEAGRE particles into the centre. Regrouping again
+-- would only start the scoop pattern at the centre again (docs/feeding-mode.md §6), where there is
+-- nothing: the food left lies further out, where the pattern's later scoops reach.
+local regroups, meagre, futile = 0, 0, false
 for n = 1, MAX_BITES do
   local f = food()
-  if f.on_plate <= 0.10 * f.initial then break end
-  if central_count() < SPOONFUL or meagre >= 2 then
+  if f.initial - f.delivered - f.spilled <= 0.10 * f.initial then break end  -- as expect.max_left counts
+  if not futile and (central_count() < SPOONFUL or meagre >= 2) then
+    local centre = central_count()
     regroup()
     regroups, meagre = regroups + 1, 0
+    futile = central_count() - centre < MEAGRE
   end
   local before = food().delivered
   bite()
   f = food()
   meagre = f.delivered - before < MEAGRE and meagre + 1 or 0
+  if meagre == 0 then futile = false end
   log(string.format("bite %d: %d particles (%d eaten, %d on the plate, %.0f in the centre, %d spilled, %d awake)", n,
                     f.delivered - before, f.delivered, f.on_plate, central_count(), f.spilled, f.awake))
 end

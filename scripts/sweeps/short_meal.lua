@@ -6,9 +6,8 @@
 -- the safety monitor never stops the arm, and neither utensil presses the plate harder than 20 N.
 -- The scoop and regroup settings are the default meal's (scripts/scenarios/default_meal.lua).
 set_scene("food.volume_ml", 100)
-require("session.meal_tuning")()  -- the default meal's scoop and regroup tuning (one pass)
--- but the scoop compliant: it reaches down for the floor of a centre recorded too high
-set_scene("user.scoop_compliant", true)
+require("session.meal_tuning")()  -- the default meal's scoop and regroup tuning (one pass); its
+-- scoop reaches down for the floor, so a centre recorded too high still scoops the bottom layer
 local user = require("session.user")
 
 -- The force limit (limits.contact_force_n, docs/motion.md §5.3) at 20 N, and no utensil pressing

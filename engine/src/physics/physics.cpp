@@ -145,7 +145,7 @@ BodyId PhysicsWorld::addStaticMesh(const std::string& name, const geom::TriMesh&
 BodyId PhysicsWorld::addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& T) {
   auto obj = std::make_unique<btCollisionObject>();
   auto* shape = impl_->shapes.keep(new btBoxShape(bt(size / 2)));
-  shape->setMargin(impl_->def.collision_margin);
+  shape->setMargin(physics::marginInside(bt(size / 2), impl_->def.collision_margin));
   obj->setCollisionShape(shape);
   obj->setWorldTransform(toBt(T));
   return BodyId(impl_->addBody(name, std::move(obj), true), impl_->stamp);
@@ -154,7 +154,7 @@ BodyId PhysicsWorld::addStaticBox(const std::string& name, const Eigen::Vector3d
 BodyId PhysicsWorld::addStaticCylinder(const std::string& name, double radius, double height, const Eigen::Isometry3d& T) {
   auto obj = std::make_unique<btCollisionObject>();
   auto* shape = impl_->shapes.keep(new btCylinderShapeZ(btVector3(radius, radius, height / 2)));
-  shape->setMargin(impl_->def.collision_margin);
+  shape->setMargin(physics::marginInside(btVector3(radius, radius, height / 2), impl_->def.collision_margin));
   obj->setCollisionShape(shape);
   obj->setWorldTransform(toBt(T));
   return BodyId(impl_->addBody(name, std::move(obj), true), impl_->stamp);

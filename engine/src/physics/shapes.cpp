@@ -24,13 +24,19 @@ btCollisionShape* makeConvexShape(const Geometry& g, const RobotModel& model, do
                                   int max_hull_vertices, ShapeStore& store, int& hull_vertices) {
   btCollisionShape* s = nullptr;
   switch (g.type) {
-    case ShapeType::Box:
-      s = store.keep(new btBoxShape(btVector3(g.size.x() / 2, g.size.y() / 2, g.size.z() / 2)));
+    case ShapeType::Box: {
+      const btVector3 half(g.size.x() / 2, g.size.y() / 2, g.size.z() / 2);
+      s = store.keep(new btBoxShape(half));
+      margin = marginInside(half, margin);
       break;
+    }
     case ShapeType::Sphere: s = store.keep(new btSphereShape(g.radius)); break;
-    case ShapeType::Cylinder:
-      s = store.keep(new btCylinderShapeZ(btVector3(g.radius, g.radius, g.length / 2)));
+    case ShapeType::Cylinder: {
+      const btVector3 half(g.radius, g.radius, g.length / 2);
+      s = store.keep(new btCylinderShapeZ(half));
+      margin = marginInside(half, margin);
       break;
+    }
     case ShapeType::Mesh: {
       if (g.mesh < 0) return nullptr;  // meshes not loaded
       const geom::TriMesh& m = model.meshes[static_cast<size_t>(g.mesh)].mesh;

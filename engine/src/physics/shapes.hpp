@@ -1,6 +1,7 @@
 // Geometry -> Bullet collision shapes (private to the engine).
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -24,6 +25,12 @@ struct ShapeStore {
     return s;
   }
 };
+
+// The collision margin (m) for a box or cylinder of half extents `half` (m): `margin`, or its
+// thinnest half extent if that is less. Bullet keeps these shapes' margin inside their extents; a
+// larger one turns the core inside out (the spoon's 1.5 mm plates against a 1 mm margin: GJK puts
+// one face 0.25 mm out, its normal tilted by ~2 deg; docs/performance.md §4).
+inline double marginInside(const btVector3& half, double margin) { return std::min(margin, half[half.minAxis()]); }
 
 // A convex shape for one collision element of a link (primitive, or simplified hull of a mesh).
 // `hull_vertices` is increased by the vertex count of a mesh hull.

@@ -28,6 +28,7 @@
 #include "physics/link_proxy.hpp"
 #include "physics/rider_collider.hpp"
 #include "physics/wrench_sensor.hpp"
+#include <BulletCollision/CollisionDispatch/btSphereBoxCollisionAlgorithm.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
@@ -65,6 +66,11 @@ struct PhysicsWorld::Impl {
     return ++worlds;
   }();
   btDefaultCollisionConfiguration config{physics::poolInfo(def)};
+  // Sphere-box pairs (the food against the utensils' boxes) in closed form, with Bullet's own
+  // algorithm, which its default configuration leaves unregistered: the same rounded box as its
+  // GJK (on boxes with their margin inside, physics::marginInside), ~5 % of a meal's time less
+  // (docs/performance.md §4).
+  btSphereBoxCollisionAlgorithm::CreateFunc sphere_box, box_sphere;
   physics::GroupDispatcher dispatcher{&config};
   // Sweep and prune over ±5 m: btDbvtBroadphase pads its leaves with a fixed 5 cm margin, so
   // millimetre food particles would pair with every particle within ~10 cm (docs/conventions.md §7).
@@ -270,6 +276,9 @@ struct PhysicsWorld::Impl {
     dispatcher.setDispatcherFlags(dispatcher.getDispatcherFlags() &
                                   ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
     gContactAddedCallback = physics::contactMaterial;  // for bodies with CF_CUSTOM_MATERIAL_CALLBACK
+    box_sphere.m_swapped = true;
+    dispatcher.registerCollisionCreateFunc(SPHERE_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, &sphere_box);
+    dispatcher.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE, &box_sphere);
     world.setGravity(bt(d.gravity));
     world.getSolverInfo().m_numIterations = d.solver_iterations;
     world.getSolverInfo().m_splitImpulsePenetrationThreshold = -d.split_impulse_depth;  // Bullet's default: -0.04
