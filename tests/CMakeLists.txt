@@ -169,6 +169,16 @@ add_test(NAME Sweep.TheCarryWaitsForATipTheWristHoldsBack
                  --set "user.record_error = {-0.008729, 0.005781, -0.004801}"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Sweep.TheCarryWaitsForATipTheWristHoldsBack PROPERTIES LABELS scenario)
+# Another (2026-12-25): the 13 cm plate at (0.55, 0.20). Initialization reached 2 edge points: of
+# the others, three jogs down to the edge stalled with the bowl on the plate's rim (12.7 N). The
+# simulated user now backs up and comes straight down over the edge (session.user's record_edges).
+add_test(NAME Sweep.AnEdgeJogHeldByTheRimComesStraightDown
+         COMMAND $<TARGET_FILE:feedsim> run scripts/sweeps/short_meal.lua --seed 1 --quiet
+                 --set "plate.inner_radius = 0.13" --set "plate.pose.xyz = {0.55, 0.2, 0.746}"
+                 --set "head.pose.rpy = {0, 0, -0.039177}" --set "head.pose.xyz = {-0.069918, -0.033432, 1.203554}"
+                 --set "user.record_error = {-0.000445, -0.005511, 0.004639}"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sweep.AnEdgeJogHeldByTheRimComesStraightDown PROPERTIES LABELS scenario)
 
 # Golden trace hashes (tests/goldens/trace_hashes.txt, `make goldens` rewrites them): one test a
 # line, TraceHash.NAME.SEED, runs the scenario and compares its trace hash with the file's.

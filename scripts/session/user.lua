@@ -319,7 +319,15 @@ function user.record_edges(points, height)
     local dir, head = { math.cos(a), math.sin(a), 0 }, { math.cos(hd), math.sin(hd), 0 }
     local above = { c[1] + (R - 0.02) * dir[1], c[2] + (R - 0.02) * dir[2], fz + h + 0.035 }
     user.move_along("spoon", above, head, { 0, 0, 1 }, 0.002)
-    user.jog_to({ c[1] + R * dir[1], c[2] + R * dir[2], fz + h }, "spoon", 0.0003)
+    local edge = { c[1] + R * dir[1], c[2] + R * dir[2], fz + h }
+    if not pcall(user.jog_to, edge, "spoon", 0.0003) then
+      -- Held on the way down (the bowl, reaching further than its tip, on the rim or the wall):
+      -- back up, out over the edge at that height, then straight down.
+      wait(0.05)  -- the keys released on the error reach the arm
+      user.jog_to(above, "spoon", 0.002)
+      user.jog_to({ edge[1], edge[2], above[3] }, "spoon", 0.001)
+      user.jog_to(edge, "spoon", 0.0003)
+    end
     for _, e in ipairs(select(2, user.record())) do out[#out + 1] = e end
     user.jog_to(above, "spoon", 0.002)
   end
