@@ -157,28 +157,30 @@ add_test(NAME Collision.plate_moved_half_step
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Collision.plate_moved_half_step PROPERTIES LABELS scenario)
 
-# A configuration of the workspace sweep (docs/sweeps.md §7) that stopped on its tracking error
-# (2026-12-25): the 8 cm plate at (0.40, -0.30), the head turned -12 deg. Bite 2's carry to the
-# mouth meets joint 3's position-limit margin, then joint 6's velocity limit; at the ticks the
-# feedback alone kept the command within the limits the controller took the tip's lag for a
-# block's and let the reference run on, 10.5 mm ahead. Now the controller waits (docs/motion.md §5.3).
-add_test(NAME Sweep.TheCarryWaitsForATipTheWristHoldsBack
-         COMMAND $<TARGET_FILE:feedsim> run scripts/sweeps/short_meal.lua --seed 1 --quiet
-                 --set "plate.inner_radius = 0.08" --set "plate.pose.xyz = {0.4, -0.3, 0.746}"
-                 --set "head.pose.rpy = {0, 0, -0.21436}" --set "head.pose.xyz = {-0.089745, -0.0098, 1.237182}"
-                 --set "user.record_error = {-0.008729, 0.005781, -0.004801}"
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(Sweep.TheCarryWaitsForATipTheWristHoldsBack PROPERTIES LABELS scenario)
-# Another (2026-12-25): the 13 cm plate at (0.55, 0.20). Initialization reached 2 edge points: of
-# the others, three jogs down to the edge stalled with the bowl on the plate's rim (12.7 N). The
-# simulated user now backs up and comes straight down over the edge (session.user's record_edges).
-add_test(NAME Sweep.AnEdgeJogHeldByTheRimComesStraightDown
-         COMMAND $<TARGET_FILE:feedsim> run scripts/sweeps/short_meal.lua --seed 1 --quiet
-                 --set "plate.inner_radius = 0.13" --set "plate.pose.xyz = {0.55, 0.2, 0.746}"
-                 --set "head.pose.rpy = {0, 0, -0.039177}" --set "head.pose.xyz = {-0.069918, -0.033432, 1.203554}"
-                 --set "user.record_error = {-0.000445, -0.005511, 0.004639}"
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(Sweep.AnEdgeJogHeldByTheRimComesStraightDown PROPERTIES LABELS scenario)
+# Configurations of the workspace sweep (docs/sweeps.md §7) that once failed: Sweep.NAME runs its
+# short meal at seed 1 with the given scene settings (FIELD=VALUE, as `--set`).
+function(feedsim_add_sweep_case name)
+  set(sets)
+  foreach(setting ${ARGN})
+    list(APPEND sets --set "${setting}")
+  endforeach()
+  add_test(NAME Sweep.${name} COMMAND $<TARGET_FILE:feedsim> run scripts/sweeps/short_meal.lua --seed 1 --quiet ${sets}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Sweep.${name} PROPERTIES LABELS scenario)
+endfunction()
+# 2026-12-25: the 8 cm plate at (0.40, -0.30), the head turned -12 deg. Bite 2's carry to the mouth
+# meets joint 3's position-limit margin, then joint 6's velocity limit; at the ticks the feedback
+# alone kept the command within the limits the controller took the tip's lag for a block's and let
+# the reference run on, 10.5 mm ahead. Now the controller waits (docs/motion.md §5.3).
+feedsim_add_sweep_case(TheCarryWaitsForATipTheWristHoldsBack
+  "plate.inner_radius = 0.08" "plate.pose.xyz = {0.4, -0.3, 0.746}" "head.pose.rpy = {0, 0, -0.21436}"
+  "head.pose.xyz = {-0.089745, -0.0098, 1.237182}" "user.record_error = {-0.008729, 0.005781, -0.004801}")
+# 2026-12-25: the 13 cm plate at (0.55, 0.20). Initialization reached 2 edge points: of the others,
+# three jogs down to the edge stalled with the bowl on the plate's rim (12.7 N). The simulated user
+# now backs up and comes straight down over the edge (session.user's record_edges).
+feedsim_add_sweep_case(AnEdgeJogHeldByTheRimComesStraightDown
+  "plate.inner_radius = 0.13" "plate.pose.xyz = {0.55, 0.2, 0.746}" "head.pose.rpy = {0, 0, -0.039177}"
+  "head.pose.xyz = {-0.069918, -0.033432, 1.203554}" "user.record_error = {-0.000445, -0.005511, 0.004639}")
 
 # Golden trace hashes (tests/goldens/trace_hashes.txt, `make goldens` rewrites them): one test a
 # line, TraceHash.NAME.SEED, runs the scenario and compares its trace hash with the file's.
