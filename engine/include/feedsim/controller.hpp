@@ -28,7 +28,7 @@ namespace feedsim {
 
 struct ControllerDef {
   double control_dt = 0.01;     // s: control rate 100 Hz
-  double physics_dt = 0.01 / 3;  // s: physics rate 300 Hz, three steps a tick (docs/performance.md §2); control_dt must be a multiple of it
+  double physics_dt = kDefaultPhysicsStep;  // s: physics rate 300 Hz, three steps a tick (docs/performance.md §2); control_dt must be a multiple of it
   double damping = 0.02;        // DLS damping at the singular_stop threshold (m); 0 away from singularities
   double position_gain = 10.0;  // 1/s: tip position error feedback
   double orientation_gain = 10.0;  // 1/s: tip orientation error feedback

@@ -112,7 +112,7 @@ struct PhysicsSceneDef {
   // s: one physics step; the 10 ms control tick must be a whole number of steps. Forces are
   // sensor-style (contacts.hpp), so they do not depend on it. 3⅓ ms (three a tick):
   // docs/performance.md §2.
-  double step_s = 0.01 / 3;
+  double step_s = kDefaultPhysicsStep;
   // The Bullet settings a scene may change; their defaults are PhysicsDef's (physics.hpp).
   double contact_breaking_threshold = PhysicsDef{}.contact_breaking_threshold;  // m
   bool merge_fixed_links = PhysicsDef{}.merge_fixed_links;
