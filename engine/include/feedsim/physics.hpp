@@ -19,11 +19,11 @@
 
 namespace feedsim {
 
-// World settings with defaults; the scene issues will grow this.
 // s: the default physics step, 3⅓ ms, three to a 10 ms control tick (docs/performance.md §2): the
 // scene's `physics.step_s` and ControllerDef::physics_dt both default to it.
 inline constexpr double kDefaultPhysicsStep = 0.01 / 3;
 
+// World settings with defaults; the scene issues will grow this.
 struct PhysicsDef {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, world frame
   double collision_margin = 0.001;           // m; Bullet's 0.04 default is for metre-sized bodies

@@ -436,8 +436,7 @@ void ArmController::tick() {
   const ControlLimits& L = def_.limits;
   const Eigen::Isometry3d T = tipPose();
   const Sample arm = sample();  // q, Jacobian and singular value: the same for both uses below
-  // Did the tip follow the last tick's executed (scaled-down) command? At least half its speed
-  // along it, while the arm's own limits scaled it down.
+  // Did the tip follow the last tick's executed command? At least half its speed along it.
   const Eigen::Vector3d moved = (T.translation() - last_tip_) / dt;
   const double executed = last_cmd_.v.norm();
   // The lag is the arm's own from a tick its limits scaled the command down while the tip followed
